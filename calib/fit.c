@@ -228,6 +228,12 @@ double pf_fit_uniform(unsigned long long *s)
     return (double)(*s >> 11) / 9007199254740992.0;
 }
 
+double pf_fit_normal(unsigned long long *s)
+{
+    double u = 1.0 - pf_fit_uniform(s), v = pf_fit_uniform(s);
+    return sqrt(-2.0 * log(u)) * cos(2.0 * M_PI * v);
+}
+
 /* Start k: p0 itself first, then uniform in the bounds (or p0 scaled by a
  * factor 10^U(-1,1) where a bound is missing). */
 static void start_point(const pf_fit_problem *pb, const double *p0, int k,

@@ -61,5 +61,7 @@ double pf_fit_objective(const pf_fit_problem *pb, const double *p);
 /* The seeded generator every calib module draws from (64-bit LCG, Knuth's
  * MMIX constants): uniform in [0, 1), the state advanced. */
 double pf_fit_uniform(unsigned long long *s);
+/* A standard normal draw from the same generator (Box-Muller, two draws). */
+double pf_fit_normal(unsigned long long *s);
 
 #endif

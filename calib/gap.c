@@ -345,6 +345,14 @@ static void summarise(const pf_gap_state *g, pf_gap_summary *sum)
     }
     sum->base_rmse = g->base.rmse, sum->noise = sqrt(g->noise2);
     sum->unexplained = g->unexplained;
+    const pf_curves *hc = g->base.hc;
+    for (int k = 0; k < hc->ncurves; k++)
+        for (int i = 0; i < hc->c[k].n && sum->npred < PF_GAP_SUM_PRED; i++, sum->npred++) {
+            sum->pred[sum->npred][0] = hc->c[k].cond[0];
+            sum->pred[sum->npred][1] = hc->c[k].x[i];
+            sum->pred[sum->npred][2] = g->base.pred[k][i];
+            sum->pred[sum->npred][3] = g->neff ? g->eff[0].pred[k][i] : NAN;
+        }
 }
 
 int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output *out,

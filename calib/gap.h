@@ -65,6 +65,8 @@ typedef struct {
 
 int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errlen);
 
+#define PF_GAP_SUM_PRED 2048
+
 /* What a diagnosis concluded, for callers that judge it (the self-test). */
 typedef struct {
     int neffects;
@@ -72,6 +74,11 @@ typedef struct {
     double shrink[PF_GAP_MAX_EFFECTS], lo[PF_GAP_MAX_EFFECTS], hi[PF_GAP_MAX_EFFECTS];
     double base_rmse, noise;
     int unexplained;
+    /* The held-out predictions (condition, x, base, first effect) of the
+     * first PF_GAP_SUM_PRED points: what a twin's shrink on new data is
+     * computed from. */
+    int npred;
+    double pred[PF_GAP_SUM_PRED][4];
 } pf_gap_summary;
 
 /* Where a diagnosis goes: each output is skipped when NULL / 0. */
@@ -95,5 +102,9 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, const char 
  * false_positive_rate and the sizes. */
 int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
                           const char *json, char *err, size_t errlen);
+/* The interface twins (gap_selftest_interface.c, friction sled): the same
+ * keys as the bending self-test and the recovery per hidden effect. */
+int pf_gap_selftest_interface(const pf_entries *e, int ntwins, const char *json, char *err,
+                              size_t errlen);
 
 #endif

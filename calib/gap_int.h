@@ -3,6 +3,7 @@
 #define PF_CALIB_GAP_INT_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "fitcase.h"
 #include "gap.h"
@@ -103,6 +104,12 @@ int pf_gap_compose(const char *x_path, const char *r_path, const char *out_path,
  * then, when rc is 0, its plan.inp run quietly (conclusions to *s), and the
  * folder removed either way. */
 int pf_gap_twin_dir(char *dir, size_t n, char *err, size_t errlen);
+/* DIR/twin.csv opened with its comment line and column names (NULL with a
+ * message); closed with the close's failure folded into rc. */
+FILE *pf_gap_twin_csv(const char *dir, const char *columns, char *err, size_t errlen);
+int pf_gap_twin_close(FILE *f, const char *dir, int rc, char *err, size_t errlen);
+/* DIR/name holding text: 0, or nonzero when it cannot be written. */
+int pf_gap_twin_text(const char *dir, const char *name, const char *text);
 int pf_gap_twin_finish(const pf_entries *e, const char *dir, int rc, pf_gap_summary *s,
                        char *err, size_t errlen);
 

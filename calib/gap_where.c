@@ -9,24 +9,50 @@ static double interp(const pf_curve *c, double x)
     return pf_fit_interp(c->x, c->y, c->n, x);
 }
 
-/* The replicate scatter of condition `cond` on [lo, hi]: the standard
- * deviation across its curves on a 25-point grid, RMS over the grid. */
+/* Replicates: curves that share every condition (a design may vary a second
+ * condition, e.g. the pressure, within the first). */
+static int replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b)
+{
+    for (int k = 0; k < cs->ncond; k++)
+        if (a->cond[k] != b->cond[k])
+            return 0;
+    return 1;
+}
+
+/* Whether curve c covers x and belongs to condition cond. */
+static int covers(const pf_curve *c, double cond, double x)
+{
+    return c->cond[0] == cond && c->n >= 2 && x >= c->x[0] && x <= c->x[c->n - 1];
+}
+
+/* The replicate scatter of condition `cond` on [lo, hi]: the pooled standard
+ * deviation within its replicate groups on a 25-point grid, RMS over the grid. */
 double pf_gap_noise(const pf_curves *cs, double cond, double lo, double hi)
 {
     double s = 0;
     int m = 0;
     for (int g = 0; g < 25; g++) {
-        double x = lo + (hi - lo) * (g + 0.5) / 25, sum = 0, sum2 = 0;
-        int n = 0;
+        double x = lo + (hi - lo) * (g + 0.5) / 25, ss = 0;
+        int dof = 0;
         for (int k = 0; k < cs->ncurves; k++) {
             const pf_curve *c = &cs->c[k];
-            if (c->cond[0] != cond || c->n < 2 || x < c->x[0] || x > c->x[c->n - 1])
+            int first = 1;
+            for (int j = 0; j < k && first; j++)
+                first = !(covers(&cs->c[j], cond, x) && replicates(cs, &cs->c[j], c));
+            if (!covers(c, cond, x) || !first)
                 continue;
-            double y = interp(c, x);
-            sum += y, sum2 += y * y, n++;
+            double sum = 0, sum2 = 0;
+            int n = 0;
+            for (int j = k; j < cs->ncurves; j++)
+                if (covers(&cs->c[j], cond, x) && replicates(cs, &cs->c[j], c)) {
+                    double y = interp(&cs->c[j], x);
+                    sum += y, sum2 += y * y, n++;
+                }
+            if (n > 1)
+                ss += sum2 - sum * sum / n, dof += n - 1;
         }
-        if (n > 1)
-            s += (sum2 - sum * sum / n) / (n - 1), m++;
+        if (dof > 0)
+            s += ss / dof, m++;
     }
     return m ? sqrt(s / m) : NAN;
 }

@@ -3,6 +3,7 @@
 #include "errbuf.h"
 #include "rigs/membrane_rigs.h"
 #include "rigs/rotation_bending.h"
+#include "rigs/sled.h"
 
 #include <stdio.h>
 #include <math.h>
@@ -399,10 +400,89 @@ static const pf_fit_model mcurv = {
     mcurv_close, NULL, NULL,
 };
 
+/* ---- friction sled: the pull force against the pull displacement, at the
+ * curve's velocity (its first condition) and pressure (its second), each
+ * the rig's own value when the curve has none --------------------------- */
+
+typedef struct {
+    pf_interaction it;      /* its props overwritten per trial */
+    const pf_entries *e;
+    pf_sled_setup s;
+} sled_model;
+
+/* The interaction is the law: its props are what is fitted. */
+static int sled_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, char *err,
+                    size_t errlen)
+{
+    pf_interaction it;
+    if (pf_interaction_read(inp, pf_inp_param(rig, "INTERACTION"), &it, err, errlen))
+        return -1;
+    memset(m, 0, sizeof *m);
+    snprintf(m->name, sizeof m->name, "%s", it.name);
+    snprintf(m->where, sizeof m->where, "%s", it.where);
+    m->nprops = it.nprops, m->nstatev = it.nstatev;
+    m->props = it.props;    /* handed over */
+    return 0;
+}
+
+static int sled_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                     const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
+                     size_t errlen)
+{
+    (void)m, (void)cs;
+    sled_model *sm = calloc(1, sizeof *sm);
+    if (!sm)
+        return -1;
+    *ctx = sm;
+    sm->e = e;
+    if (pf_interaction_read(inp, pf_inp_param(rig, "INTERACTION"), &sm->it, err, errlen) ||
+        pf_sled_case(rig, &sm->it, &sm->s, err, errlen))
+        return -1;
+    sm->s.every = 1;
+    return 0;
+}
+
+static int sled_eval(void *ctx, const double *props, const pf_curve *c, double *y, char *err,
+                     size_t errlen)
+{
+    sled_model *sm = ctx;
+    pf_sled_setup s = sm->s;
+    s.velocity = c->cond[0] > 0 ? c->cond[0] : s.velocity;
+    s.pressure = c->cond[1] > 0 ? c->cond[1] : s.pressure;
+    memcpy(sm->it.props, props, (size_t)sm->it.nprops * sizeof(double));
+    pf_rig_table t;
+    pf_rig_table_init(&t, PF_SLED_NCOLS, pf_sled_cols);
+    if (pf_sled_run(&sm->it, sm->e, &s, &t, NULL, err, errlen)) {
+        pf_rig_table_free(&t);
+        return -1;
+    }
+    double *d = malloc(2 * (size_t)t.nrows * sizeof *d), *F = d ? d + t.nrows : NULL;
+    for (int r = 0; d && r < t.nrows; r++)
+        d[r] = t.v[r * t.ncols + PF_SLED_DISP], F[r] = t.v[r * t.ncols + PF_SLED_F];
+    for (int i = 0; d && i < c->n; i++)
+        y[i] = pf_fit_interp(d, F, t.nrows, c->x[i]);
+    pf_rig_table_free(&t);
+    free(d);
+    return d ? 0 : -1;
+}
+
+static void sled_close(void *ctx)
+{
+    sled_model *sm = ctx;
+    pf_interaction_free(&sm->it);
+    free(sm);
+}
+
+static const pf_fit_model sled = {
+    "FRICTION SLED", "pull displacement (mm)", "pull force (N)", sled_law, sled_open, sled_eval,
+    sled_close, NULL, NULL,
+};
+
 const pf_fit_model *const pf_fit_models[] = {
     &pframe,
     &bias,
     &rotbend,
     &mcurv,
+    &sled,
     NULL,
 };

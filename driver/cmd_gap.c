@@ -37,7 +37,7 @@ int pf_cmd_gap(int argc, char **argv)
     }
     if (!plan_path) {
         fprintf(stderr, "usage: plyform gap PLAN.inp [--json OUT.json] [--out DIR] [--lib PATH] [--quiet]\n"
-                        "       plyform gap --selftest [--menu bending|woven] [--twins N] [--pool-noise]\n"
+                        "       plyform gap --selftest [--menu bending|woven|interface] [--twins N] [--pool-noise]\n"
                         "                      [--fixtures DIR] [--json OUT.json]\n");
         return 2;
     }
@@ -55,8 +55,10 @@ int pf_cmd_gap(int argc, char **argv)
               pf_gap_selftest_woven(&e, twins, fixtures, json, err, sizeof err) == 0) ? 0 : 2;
     else if (selftest && strcmp(menu, "bending") == 0)
         rc = (twins > 0 && pf_gap_selftest(&e, twins, pool_noise, json, err, sizeof err) == 0) ? 0 : 2;
+    else if (selftest && strcmp(menu, "interface") == 0)
+        rc = (twins > 0 && pf_gap_selftest_interface(&e, twins, json, err, sizeof err) == 0) ? 0 : 2;
     else if (selftest)
-        snprintf(err, sizeof err, "--menu %s: expected bending or woven", menu);
+        snprintf(err, sizeof err, "--menu %s: expected bending, woven or interface", menu);
     else if (pf_gap_plan_read(plan_path, &plan, err, sizeof err) == 0 &&
              pf_gap_run(&plan, &e, &out, err, sizeof err) == 0)
         rc = 0;

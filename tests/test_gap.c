@@ -245,6 +245,31 @@ static void test_selftest_woven(void **state)
     assert_true(fp <= 0.1);
 }
 
+/* The interface twins (calib/gap_selftest_interface.c) in a small
+ * configuration: a hidden viscous term or adhesion recovered as the ladder's
+ * top, nothing accepted when nothing is hidden, adhesion off the menu
+ * reported unexplained. */
+static void test_selftest_interface(void **state)
+{
+    (void)state;
+    char err[4096];
+    assert_int_equal(cli_plyform("gap --selftest --menu interface --twins 8 --json %s/i.json > "
+                                 "%s/i.txt", err, sizeof err), 0);
+    char buf[4096];
+    cli_slurp("i.json", buf, sizeof buf);
+    double rec = key(buf, "recovery_rate"), fp = key(buf, "false_positive_rate");
+    double off = key(buf, "offmenu_detected"), scored = key(buf, "hidden_scored");
+    double lo = key(buf, "hidden_size_min"), cov = key(buf, "coverage");
+    print_message("interface self-test, 8 twins a scenario: recovery %.2f of %g twins of size "
+                  ">= %.1f, false positives %.2f, coverage %.2f, off-menu detected %.2f\n",
+                  rec, scored, lo, fp, cov, off);
+    assert_true(scored >= 6 && lo >= 3.0);
+    assert_true(rec >= 0.9);
+    assert_true(fp <= 0.1);
+    assert_true(off >= 0.9);
+    assert_true(cov >= 0.0 && cov <= 1.0);
+}
+
 /* The woven plan of fixtures/plans/ runs and writes the contract's keys. */
 static void test_woven_plan(void **state)
 {
@@ -276,6 +301,7 @@ int main(void)
         cmocka_unit_test(test_selftest),
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
+        cmocka_unit_test(test_selftest_interface),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);
 }

@@ -170,8 +170,8 @@ int pf_sled_grid(const pf_interaction *it, const pf_entries *e, const pf_sled_se
 
 /* ---- the case file: *RIG, TYPE=FRICTION SLED and an optional grid ---- */
 
-static int read_setup(const pf_inp_kw *kw, const pf_interaction *it, pf_sled_setup *s,
-                      char *err, size_t errlen)
+int pf_sled_case(const pf_inp_kw *kw, const pf_interaction *it, pf_sled_setup *s, char *err,
+                 size_t errlen)
 {
     static const char *const allowed[] = {"TYPE", "INTERACTION", "ENTRY", "VARIANT", "LOAD",
                                           "LENGTH", "WIDTH", "PRESSURE", "VELOCITY",
@@ -274,7 +274,7 @@ static int sled_rig(const pf_inp *inp, const pf_inp_kw *kw, const pf_rig_opts *o
     pf_rig_table t, g;
     pf_rig_table_init(&t, PF_SLED_NCOLS, pf_sled_cols);
     pf_rig_table_init(&g, PF_SLEDG_NCOLS, pf_sled_grid_cols);
-    if (read_setup(kw, &it, &s, err, errlen) ||
+    if (pf_sled_case(kw, &it, &s, err, errlen) ||
         read_grid(inp, &gp, &ngp, &gv, &ngv, err, errlen) ||
         (ngp && grid_path(opts->out, gpath, sizeof gpath, err, errlen)) ||
         pf_sled_run(&it, opts->entries, &s, &t, NULL, err, errlen) ||

@@ -62,6 +62,11 @@ extern const char *const pf_sled_cols[PF_SLED_NCOLS];
 int pf_sled_run(const pf_interaction *it, const pf_entries *e, const pf_sled_setup *s,
                 pf_rig_table *out, double last[PF_SLED_NCOLS], char *err, size_t errlen);
 
+/* The setup of a `*RIG, TYPE=FRICTION SLED` keyword for interaction it
+ * (PENALTY defaults to its props(1)); 0, or -1 with "file:line: ...". */
+int pf_sled_case(const pf_inp_kw *kw, const pf_interaction *it, pf_sled_setup *s, char *err,
+                 size_t errlen);
+
 /* Columns of the steady grid: one row per (p, v), values at the end of the pull. */
 enum { PF_SLEDG_P, PF_SLEDG_V, PF_SLEDG_AREA, PF_SLEDG_N, PF_SLEDG_F, PF_SLEDG_MU,
        PF_SLEDG_NCOLS };

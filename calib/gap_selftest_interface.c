@@ -1,0 +1,301 @@
+/* plyform gap --selftest --menu interface: twins of the interface diagnosis.
+ *
+ * Data: friction-sled pulls (pull-through, 100 x 50 mm, 2 mm) through PF_FRIC
+ * at velocities 1, 10, 100 mm/s x pressures 0.05, 0.1, 0.2 MPa, NREP
+ * replicates each whose friction coefficient scatters normally (MU_SD,
+ * surface variability), 0.5 % noise on the force.  Base: Coulomb (mu free).
+ * Hold out one velocity at a time.  Scenarios, each hidden effect first on
+ * its plan's menu:
+ *   viscous   truth mu p + eta v (eta log-uniform), menu {viscous, adhesion}:
+ *             recovered when viscous is accepted and is the ladder's top;
+ *   adhesion  truth mu p + tau0 (tau0 log-uniform), menu {adhesion, viscous}:
+ *             recovered likewise;
+ *   none      truth Coulomb, menu {viscous, adhesion}: a false positive when
+ *             either is accepted;
+ *   offmenu   truth mu p + tau0 (OFF_TAU0), menu {viscous}: detected when the
+ *             report says the gap is not explained.
+ * Coverage: the hidden twins whose interval holds the shrink of the fitted
+ * models (their held-out predictions) on the twin's population, computed
+ * exactly: F is linear in mu, so E(b - F)^2 = (b - F(mu))^2 + (dF/dmu MU_SD
+ * mu)^2 + NOISE^2 E F^2.  The size of a hidden effect, measured without the
+ * tool: the RMSE the best Coulomb law leaves on the nominal truth, over the
+ * RMSE of the data about it. */
+#include "gap_int.h"
+
+#include "errbuf.h"
+#include "fit.h"
+#include "json.h"
+#include "rigs/sled.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MU 0.2
+#define MU_SD 0.03        /* replicate scatter of mu, relative */
+#define NOISE 0.005       /* force noise, relative standard deviation */
+#define NREP 3
+#define ETA_LO 1e-5       /* MPa s / mm: sizes about 1 to 40 */
+#define ETA_HI 1e-3
+#define TAU0_LO 1e-3      /* MPa: likewise */
+#define TAU0_HI 0.1
+#define OFF_TAU0 5e-3
+
+static const double VEL[3] = {1, 10, 100}, PRES[3] = {0.05, 0.1, 0.2};
+
+typedef enum { IT_VISCOUS, IT_ADHESION, IT_NONE, IT_OFFMENU, IT_KINDS } ikind;
+
+typedef struct {
+    ikind kind;
+    double eta, tau0;
+    unsigned long long rng;
+    double size;
+} itwin;
+
+#define RIG "*RIG, TYPE=FRICTION SLED, INTERACTION=PF_FRIC_T, VARIANT=PULL-THROUGH, " \
+            "LENGTH=100., WIDTH=50., DISTANCE=2., POINTS=1, INC=20\n"
+
+/* One pull at (v, p) with friction coefficient mu: the force at each output
+ * row (displacement in d, force in F, n rows). */
+static int pull(const pf_entries *e, const itwin *tw, double mu, double v, double p,
+                double d[32], double F[32], int *n, char *err, size_t errlen)
+{
+    double props[7] = {1000, 100, mu, tw->eta, tw->tau0, 0, 0};
+    pf_interaction it = {.props = props, .nprops = 7, .nstatev = 8};
+    snprintf(it.name, sizeof it.name, "PF_FRIC_TWIN");
+    pf_sled_setup s;
+    pf_sled_defaults(&s);
+    s.pressure = p, s.velocity = v, s.distance = 2, s.points = s.nblock = 1, s.n = 20;
+    s.length = 100, s.width = 50, s.penalty = 1000, s.every = 1;
+    pf_rig_table t;
+    pf_rig_table_init(&t, PF_SLED_NCOLS, pf_sled_cols);
+    int rc = pf_sled_run(&it, e, &s, &t, NULL, err, errlen);
+    *n = 0;
+    for (int r = 0; rc == 0 && r < t.nrows && *n < 32; r++, ++*n)
+        d[*n] = t.v[r * t.ncols + PF_SLED_DISP], F[*n] = t.v[r * t.ncols + PF_SLED_F];
+    pf_rig_table_free(&t);
+    return rc;
+}
+
+/* Writes the data; the size from the best Coulomb fit to the nominal truth
+ * (F0 = mu N is linear in mu: least squares on the nominal pulls). */
+static int write_data(const pf_entries *e, itwin *tw, const char *dir, char *err,
+                      size_t errlen)
+{
+    FILE *f = pf_gap_twin_csv(dir, "curve,velocity,pressure,disp_mm,force_N", err, errlen);
+    if (!f)
+        return -1;
+    double ff = 0, fm = 0, mm = 0, se = 0, d[32], F[32], dr[32], Fr[32];
+    long np = 0;
+    int rc = 0, n, nr;
+    for (int i = 0; rc == 0 && i < 3; i++)
+        for (int j = 0; rc == 0 && j < 3; j++) {
+            if ((rc = pull(e, tw, MU, VEL[i], PRES[j], d, F, &n, err, errlen)) != 0)
+                break;
+            for (int q = 1; q < n; q++) {
+                double c = PRES[j] * 5000.0;   /* N per unit mu */
+                ff += c * c, fm += c * F[q], mm += F[q] * F[q];
+            }
+            for (int r = 0; rc == 0 && r < NREP; r++) {
+                double mu = MU * (1 + MU_SD * pf_fit_normal(&tw->rng));
+                rc = pull(e, tw, mu, VEL[i], PRES[j], dr, Fr, &nr, err, errlen);
+                for (int q = 1; rc == 0 && q < nr; q++) {
+                    double y = Fr[q] * (1 + NOISE * sqrt(3.0) * (2 * pf_fit_uniform(&tw->rng) - 1));
+                    fprintf(f, "v%g_p%g_%d,%g,%g,%.17g,%.17g\n", VEL[i], PRES[j], r, VEL[i],
+                            PRES[j], dr[q], y);
+                    se += (F[q] - y) * (F[q] - y), np++;
+                }
+            }
+        }
+    rc = pf_gap_twin_close(f, dir, rc, err, errlen);
+    double resid = ff > 0 ? fmax(mm - fm * fm / ff, 0.0) : 0.0;
+    tw->size = np ? sqrt(NREP * resid / np) / sqrt(se / np) : NAN;
+    return rc;
+}
+
+
+/* A case: the law's start values (eta, tau0) and the props freed beyond mu. */
+static int write_case(const char *dir, const char *name, double eta, double tau0,
+                      const char *free_extra)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=7, DEPVAR=8\n"
+             " 1000., 100., 0.3, %g, %g, 0., 0.\n" RIG
+             "*FIT, DATA=twin.csv, CURVE=curve, X=disp_mm, Y=force_N, COND1=velocity, "
+             "COND2=pressure, SKIP=0.15, STARTS=1, SEED=1\n*FREE\n 3, 0.01, 1.\n%s",
+             eta, tau0, free_extra);
+    return pf_gap_twin_text(dir, name, text);
+}
+
+static int write_cases(const char *dir, ikind kind)
+{
+    static const char *const menu[IT_KINDS] = {
+        "*EFFECT, NAME=viscous, CASE=viscous.inp\n*EFFECT, NAME=adhesion, CASE=adhesion.inp\n",
+        "*EFFECT, NAME=adhesion, CASE=adhesion.inp\n*EFFECT, NAME=viscous, CASE=viscous.inp\n",
+        "*EFFECT, NAME=viscous, CASE=viscous.inp\n*EFFECT, NAME=adhesion, CASE=adhesion.inp\n",
+        "*EFFECT, NAME=viscous, CASE=viscous.inp\n",
+    };
+    char plan[768];
+    snprintf(plan, sizeof plan, "*GAP, NAME=interface_twin\n*BASE, CASE=coulomb.inp\n%s"
+             "*REGIMES\n 0.15, 2.01\n*BOOTSTRAP, B=200, SEED=5\n", menu[kind]);
+    return write_case(dir, "coulomb.inp", 0, 0, "") |
+           write_case(dir, "viscous.inp", 1e-4, 0, " 4, 1e-7, 0.01\n") |
+           write_case(dir, "adhesion.inp", 0, 1e-3, " 5, 1e-6, 0.1\n") |
+           pf_gap_twin_text(dir, "plan.inp", plan);
+}
+
+/* The base's and the first effect's held-out predictions at (velocity,
+ * pressure, x): the summary's rows run over the held-out curves in order,
+ * and every replicate of a condition carries the same predictions. */
+static const double *pred_at(const pf_gap_summary *s, int row)
+{
+    return row < s->npred ? s->pred[row] : NULL;
+}
+
+/* The shrink the interval should hold: the fitted models' held-out
+ * predictions on the twin's population (see the top). */
+static int population_shrink(const pf_entries *e, const itwin *tw, const pf_gap_summary *s,
+                             double *shrink, char *err, size_t errlen)
+{
+    double sb = 0, se = 0, d[32], F[32], d1[32], F1[32];
+    int row = 0, n, n1;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            if (pull(e, tw, MU, VEL[i], PRES[j], d, F, &n, err, errlen) ||
+                pull(e, tw, MU * (1 + MU_SD), VEL[i], PRES[j], d1, F1, &n1, err, errlen))
+                return -1;
+            for (int r = 0; r < NREP; r++)
+                for (int q = 1; q < n; q++) {
+                    const double *b = pred_at(s, row);
+                    if (!b || b[0] != VEL[i] || b[1] != d[q])
+                        continue;   /* outside the fit's window */
+                    row++;
+                    double v = (F1[q] - F[q]) * (F1[q] - F[q]) + NOISE * NOISE * F[q] * F[q];
+                    sb += (b[2] - F[q]) * (b[2] - F[q]) + v;
+                    se += (b[3] - F[q]) * (b[3] - F[q]) + v;
+                }
+        }
+    if (row != s->npred) {
+        pf_errbuf(err, errlen, "interface twin: %d held-out points, %d matched", s->npred, row);
+        return -1;
+    }
+    *shrink = se > 0 ? sqrt(sb / se) : NAN;
+    return 0;
+}
+
+typedef struct {
+    int n[IT_KINDS], hits[IT_KINDS], covered;
+    int nsmall, small_hits;
+    double size_lo, size_hi;
+} itally;
+
+/* The ladder's top: the accepted effect with the largest shrink (-1: none). */
+static int top(const pf_gap_summary *s)
+{
+    int best = -1;
+    for (int i = 0; i < s->neffects; i++)
+        if (strcmp(s->verdict[i], "accepted") == 0 && (best < 0 || s->shrink[i] > s->shrink[best]))
+            best = i;
+    return best;
+}
+
+static int one_twin(const pf_entries *e, itwin *tw, itally *t, char *err, size_t errlen)
+{
+    char dir[64];
+    if (pf_gap_twin_dir(dir, sizeof dir, err, errlen))
+        return -1;
+    pf_gap_summary s;
+    int rc = write_data(e, tw, dir, err, errlen);
+    if (rc == 0 && write_cases(dir, tw->kind)) {
+        pf_errbuf(err, errlen, "cannot write the twin's cases in %s", dir);
+        rc = -1;
+    }
+    if ((rc = pf_gap_twin_finish(e, dir, rc, &s, err, errlen)) != 0)
+        return rc;
+    int k = tw->kind, best = top(&s);
+    if (k == IT_NONE)
+        t->n[k]++, t->hits[k] += best >= 0;
+    else if (k == IT_OFFMENU)
+        t->n[k]++, t->hits[k] += s.unexplained;
+    else if (tw->size < 3)
+        t->nsmall++, t->small_hits += best == 0;
+    else {
+        double truth = NAN;
+        if ((rc = population_shrink(e, tw, &s, &truth, err, errlen)) != 0)
+            return rc;
+        t->n[k]++, t->hits[k] += best == 0;
+        t->covered += truth >= s.lo[0] && truth <= s.hi[0];
+        t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
+    }
+    return 0;
+}
+
+static double rate(int hits, int n)
+{
+    return n ? (double)hits / n : NAN;
+}
+
+static void report(const itally *t, int ntwins)
+{
+    int nh = t->n[IT_VISCOUS] + t->n[IT_ADHESION];
+    printf("plyform gap self-test: %d twins per scenario (interface, friction sled)\n", ntwins);
+    printf("  hidden viscous term recovered      %5.1f %%  (%d twins)\n",
+           100 * rate(t->hits[IT_VISCOUS], t->n[IT_VISCOUS]), t->n[IT_VISCOUS]);
+    printf("  hidden adhesion recovered          %5.1f %%  (%d twins)\n",
+           100 * rate(t->hits[IT_ADHESION], t->n[IT_ADHESION]), t->n[IT_ADHESION]);
+    printf("  both, sizes %.1f-%.1f x noise       %5.1f %%  (target >= 90)\n", t->size_lo,
+           t->size_hi, 100 * rate(t->hits[IT_VISCOUS] + t->hits[IT_ADHESION], nh));
+    printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
+           100 * rate(t->small_hits, t->nsmall), t->nsmall);
+    printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n",
+           100 * rate(t->hits[IT_NONE], t->n[IT_NONE]));
+    printf("  shrink intervals holding the truth %5.1f %%  (target 90-98)\n",
+           100 * rate(t->covered, nh));
+    printf("  off-menu effect reported unexplained %5.1f %%\n",
+           100 * rate(t->hits[IT_OFFMENU], t->n[IT_OFFMENU]));
+}
+
+int pf_gap_selftest_interface(const pf_entries *e, int ntwins, const char *json, char *err,
+                              size_t errlen)
+{
+    itally t = {.size_lo = INFINITY};
+    int rc = 0;
+    for (int k = 0; rc == 0 && k < ntwins; k++)
+        for (int kind = 0; rc == 0 && kind < IT_KINDS; kind++) {
+            itwin tw = {(ikind)kind, 0, 0,
+                        0xBF58476D1CE4E5B9ULL * (unsigned long long)(k * IT_KINDS + kind + 1), NAN};
+            double u = pf_fit_uniform(&tw.rng);
+            if (kind == IT_VISCOUS)
+                tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, u);
+            else if (kind == IT_ADHESION)
+                tw.tau0 = TAU0_LO * pow(TAU0_HI / TAU0_LO, u);
+            else if (kind == IT_OFFMENU)
+                tw.tau0 = OFF_TAU0;
+            rc = one_twin(e, &tw, &t, err, errlen);
+        }
+    if (rc)
+        return rc;
+    report(&t, ntwins);
+    int nh = t.n[IT_VISCOUS] + t.n[IT_ADHESION];
+    pf_json j;
+    pf_json_init(&j);
+    pf_json_begin_object(&j, NULL);
+    pf_json_string(&j, "menu", "interface");
+    pf_json_number(&j, "twins_per_scenario", ntwins);
+    pf_json_number(&j, "recovery_rate", rate(t.hits[IT_VISCOUS] + t.hits[IT_ADHESION], nh));
+    pf_json_number(&j, "recovery_rate_viscous", rate(t.hits[IT_VISCOUS], t.n[IT_VISCOUS]));
+    pf_json_number(&j, "recovery_rate_adhesion", rate(t.hits[IT_ADHESION], t.n[IT_ADHESION]));
+    pf_json_number(&j, "hidden_scored", nh);
+    pf_json_number(&j, "hidden_size_min", t.size_lo);
+    pf_json_number(&j, "hidden_size_max", t.size_hi);
+    pf_json_number(&j, "hidden_below_3x", t.nsmall);
+    pf_json_number(&j, "false_positive_rate", rate(t.hits[IT_NONE], t.n[IT_NONE]));
+    pf_json_number(&j, "coverage", rate(t.covered, nh));
+    pf_json_number(&j, "offmenu_detected", rate(t.hits[IT_OFFMENU], t.n[IT_OFFMENU]));
+    pf_json_end_object(&j);
+    rc = json ? pf_json_write(&j, json, err, errlen) : 0;
+    pf_json_free(&j);
+    return rc;
+}
