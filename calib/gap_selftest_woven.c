@@ -8,9 +8,13 @@
  * the fixture plan's base (the seed's model, nothing free) and the menu
  * {friction, locking}, fitted on the picture-frame twin, judged on the
  * bias-extension twin.  Recovered: friction accepted, locking not; a false
- * positive: either accepted when nothing is hidden.  The size of a hidden
- * effect, measured without the tool: the RMSE between the bias-extension
- * truth with and without tauf over the RMSE of the data about the truth. */
+ * positive: either accepted when nothing is hidden.  Off-menu: tauf =
+ * OFF_TAUF hidden and only locking on the menu, detected when the report
+ * says the gap is not explained.  Coverage: the hidden twins whose interval
+ * holds the fitted models' shrink on the twin's population (new labs and
+ * noise, exactly; population_shrink).  The size of a hidden effect,
+ * measured without the tool: the RMSE between the bias-extension truth with
+ * and without tauf over the RMSE of the data about the truth. */
 #include "gap_int.h"
 
 #include "errbuf.h"
@@ -26,8 +30,16 @@
 #define TAUF_LO 0.002   /* N/mm: sizes about 2 to 20 (docs/gap.md) */
 #define TAUF_HI 0.02
 
+#define LAB 0.06        /* lab factor 1 + LAB (2u - 1) per curve */
+#define NOISE 0.005     /* relative noise, standard deviation */
+#define OFF_TAUF 0.01   /* the off-menu twins' friction (size about 10) */
+
+typedef enum { WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_KINDS } wkind;
+
 typedef struct {
     double se_effect, se_noise;   /* for the size, on the judged data */
+    int ntruth;                   /* the judged truth, point by point */
+    double truth[PF_GAP_SUM_PRED];
 } sums;
 
 /* One case's curves through its rig at tauf, scaled and noised, to out. */
@@ -46,7 +58,7 @@ static int write_curves(const pf_entries *e, const char *case_path, double tauf,
     for (int k = 0; rc == 0 && k < fc.curves.ncurves; k++) {
         const pf_curve *c = &fc.curves.c[k];
         double *y = malloc(2 * ((size_t)c->n + 1) * sizeof *y), *y0 = y ? y + c->n + 1 : NULL;
-        double lab = 1 + 0.06 * (2 * pf_fit_uniform(rng) - 1);
+        double lab = 1 + LAB * (2 * pf_fit_uniform(rng) - 1);
         pf_fit_case_props(&fc, fc.start, c, props);
         props[13] = tauf;
         rc = y ? fc.model->eval(fc.model_ctx, props, c, y, err, errlen) : -1;
@@ -54,9 +66,11 @@ static int write_curves(const pf_entries *e, const char *case_path, double tauf,
         if (rc == 0)
             rc = fc.model->eval(fc.model_ctx, props, c, y0, err, errlen);
         for (int i = 0; rc == 0 && i < c->n; i++) {
-            double d = y[i] * (lab + 0.005 * (2 * pf_fit_uniform(rng) - 1) * sqrt(3.0));
+            double d = y[i] * (lab + NOISE * (2 * pf_fit_uniform(rng) - 1) * sqrt(3.0));
             fprintf(f, "%s,%.17g,%.17g\n", c->id, c->x[i], d);
             z->se_effect += (y[i] - y0[i]) * (y[i] - y0[i]), z->se_noise += (d - y[i]) * (d - y[i]);
+            if (z->ntruth < PF_GAP_SUM_PRED)
+                z->truth[z->ntruth++] = y[i];
         }
         free(y);
     }
@@ -87,17 +101,27 @@ static int write_case(const char *fixture, const char *data, const char *out)
     return fclose(f);
 }
 
-static int write_twin(const pf_entries *e, const char *fx, const char *dir, double tauf,
-                      unsigned long long *rng, double *size, char *err, size_t errlen)
+static const char *const menus[WT_KINDS] = {
+    "*EFFECT, NAME=friction, CASE=friction_pf.inp, VALIDATE=friction_be.inp\n"
+    "*EFFECT, NAME=locking, CASE=locking_pf.inp, VALIDATE=locking_be.inp\n",
+    "*EFFECT, NAME=friction, CASE=friction_pf.inp, VALIDATE=friction_be.inp\n"
+    "*EFFECT, NAME=locking, CASE=locking_pf.inp, VALIDATE=locking_be.inp\n",
+    "*EFFECT, NAME=locking, CASE=locking_pf.inp, VALIDATE=locking_be.inp\n",
+};
+
+/* The twin's data, cases and plan in dir; zbe gets the size's sums and the
+ * bias-extension truth. */
+static int write_twin(const pf_entries *e, const char *fx, const char *dir, wkind kind,
+                      double tauf, unsigned long long *rng, sums *zbe, char *err, size_t errlen)
 {
     static const char *const kinds[3] = {"seed", "friction", "locking"};
     static const char *const tests[2] = {"pf", "be"};
     char in[1200], out[1200], data[1200];
-    sums zpf = {0, 0}, zbe = {0, 0};
+    sums zpf = {0};
     for (int t = 0; t < 2; t++) {
         snprintf(in, sizeof in, "%s/cases/gap_woven_friction_%s.inp", fx, tests[t]);
         snprintf(data, sizeof data, "%s/%s.csv", dir, tests[t]);
-        if (write_curves(e, in, tauf, rng, data, t ? &zbe : &zpf, err, errlen))
+        if (write_curves(e, in, tauf, rng, data, t ? zbe : &zpf, err, errlen))
             return -1;
         for (int k = 0; k < 3; k++) {
             snprintf(in, sizeof in, "%s/cases/gap_woven_%s_%s.inp", fx, kinds[k], tests[t]);
@@ -108,42 +132,62 @@ static int write_twin(const pf_entries *e, const char *fx, const char *dir, doub
             }
         }
     }
-    *size = sqrt(zbe.se_effect / zbe.se_noise);
-    snprintf(out, sizeof out, "%s/plan.inp", dir);
-    FILE *f = fopen(out, "w");
-    if (!f)
+    char plan[1024];
+    snprintf(plan, sizeof plan, "*GAP, NAME=woven_twin\n*BASE, CASE=seed_pf.inp, "
+             "VALIDATE=seed_be.inp\n%s*REGIMES\n 1., 10., 20., 30., 40., 45.\n"
+             "*BOOTSTRAP, B=200, SEED=1\n", menus[kind]);
+    return pf_gap_twin_text(dir, "plan.inp", plan);
+}
+
+/* The shrink the interval should hold: the fitted models' held-out
+ * predictions on the twin's population, new labs and noise on the same
+ * truth: E(b - y0 (L + e))^2 = (b - y0)^2 + y0^2 (LAB^2 / 3 + NOISE^2). */
+static int population_shrink(const sums *z, const pf_gap_summary *s, double *shrink,
+                             char *err, size_t errlen)
+{
+    if (z->ntruth != s->npred) {
+        pf_errbuf(err, errlen, "woven twin: %d held-out points, %d truth points", s->npred,
+                  z->ntruth);
         return -1;
-    fputs("*GAP, NAME=woven_twin\n*BASE, CASE=seed_pf.inp, VALIDATE=seed_be.inp\n"
-          "*EFFECT, NAME=friction, CASE=friction_pf.inp, VALIDATE=friction_be.inp\n"
-          "*EFFECT, NAME=locking, CASE=locking_pf.inp, VALIDATE=locking_be.inp\n"
-          "*REGIMES\n 1., 10., 20., 30., 40., 45.\n*BOOTSTRAP, B=200, SEED=1\n", f);
-    return fclose(f);
+    }
+    double sb = 0, se = 0, v = LAB * LAB / 3 + NOISE * NOISE;
+    for (int k = 0; k < s->npred; k++) {
+        double y0 = z->truth[k], b = s->pred[k][2], f = s->pred[k][3];
+        sb += (b - y0) * (b - y0) + y0 * y0 * v, se += (f - y0) * (f - y0) + y0 * y0 * v;
+    }
+    *shrink = se > 0 ? sqrt(sb / se) : NAN;
+    return 0;
 }
 
 typedef struct {
-    int n[2], hits[2], nsmall, small_hits;   /* [0] hidden (size >= 3), [1] nothing hidden */
+    int n[WT_KINDS], hits[WT_KINDS], nsmall, small_hits, covered;   /* hidden: size >= 3 */
     double size_lo, size_hi;
 } wtally;
 
-static int one_twin(const pf_entries *e, const char *fx, double tauf, unsigned long long *rng,
-                    wtally *t, char *err, size_t errlen)
+static int one_twin(const pf_entries *e, const char *fx, wkind kind, double tauf,
+                    unsigned long long *rng, wtally *t, char *err, size_t errlen)
 {
     char dir[64];
     if (pf_gap_twin_dir(dir, sizeof dir, err, errlen))
         return -1;
-    double size = 0;
+    sums z = {0};
     pf_gap_summary s;
-    int rc = write_twin(e, fx, dir, tauf, rng, &size, err, errlen);
-    rc = pf_gap_twin_finish(e, dir, rc, &s, err, errlen);
-    if (rc == 0) {
-        int fr = strcmp(s.verdict[0], "accepted") == 0, lk = strcmp(s.verdict[1], "accepted") == 0;
-        if (tauf == 0)
-            t->n[1]++, t->hits[1] += fr || lk;
-        else if (size < 3)
-            t->nsmall++, t->small_hits += fr && !lk;
-        else
-            t->n[0]++, t->hits[0] += fr && !lk, t->size_lo = fmin(t->size_lo, size),
-                t->size_hi = fmax(t->size_hi, size);
+    int rc = write_twin(e, fx, dir, kind, tauf, rng, &z, err, errlen);
+    if ((rc = pf_gap_twin_finish(e, dir, rc, &s, err, errlen)) != 0)
+        return rc;
+    double size = sqrt(z.se_effect / z.se_noise), truth = NAN;
+    int fr = strcmp(s.verdict[0], "accepted") == 0;
+    int lk = s.neffects > 1 && strcmp(s.verdict[1], "accepted") == 0;
+    if (kind == WT_NONE)
+        t->n[kind]++, t->hits[kind] += fr || lk;
+    else if (kind == WT_OFFMENU)
+        t->n[kind]++, t->hits[kind] += s.unexplained;
+    else if (size < 3)
+        t->nsmall++, t->small_hits += fr && !lk;
+    else if ((rc = population_shrink(&z, &s, &truth, err, errlen)) == 0) {
+        t->n[kind]++, t->hits[kind] += fr && !lk;
+        t->covered += truth >= s.lo[0] && truth <= s.hi[0];
+        t->size_lo = fmin(t->size_lo, size), t->size_hi = fmax(t->size_hi, size);
     }
     return rc;
 }
@@ -154,21 +198,29 @@ int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
     wtally t = {.size_lo = INFINITY};
     int rc = 0;
     for (int k = 0; rc == 0 && k < ntwins; k++)
-        for (int none = 0; rc == 0 && none < 2; none++) {
-            unsigned long long rng = 0x9E3779B97F4A7C15ULL * (unsigned long long)(2 * k + none + 1);
-            double tauf = none ? 0.0 : TAUF_LO * pow(TAUF_HI / TAUF_LO, pf_fit_uniform(&rng));
-            rc = one_twin(e, fixtures, tauf, &rng, &t, err, errlen);
+        for (int kind = 0; rc == 0 && kind < WT_KINDS; kind++) {
+            /* the first two kinds keep the seeds of the two-scenario version */
+            unsigned long long rng = 0x9E3779B97F4A7C15ULL *
+                (unsigned long long)(kind < 2 ? 2 * k + kind + 1 : 2 * ntwins + k + 1);
+            double tauf = kind == WT_NONE      ? 0.0
+                          : kind == WT_OFFMENU ? OFF_TAUF
+                                               : TAUF_LO * pow(TAUF_HI / TAUF_LO, pf_fit_uniform(&rng));
+            rc = one_twin(e, fixtures, (wkind)kind, tauf, &rng, &t, err, errlen);
         }
     if (rc)
         return rc;
     double rec = t.n[0] ? (double)t.hits[0] / t.n[0] : NAN, fp = (double)t.hits[1] / t.n[1];
     double small = t.nsmall ? (double)t.small_hits / t.nsmall : NAN;
+    double cov = t.n[0] ? (double)t.covered / t.n[0] : NAN;
+    double off = (double)t.hits[WT_OFFMENU] / t.n[WT_OFFMENU];
     printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs)\n", ntwins);
     printf("  hidden inter-yarn friction recovered %5.1f %%  (target >= 90; %d twins, sizes "
            "%.1f-%.1f x noise)\n", 100 * rec, t.n[0], t.size_lo, t.size_hi);
     printf("  ... below three times the noise      %5.1f %%  (%d twins, not scored)\n",
            100 * small, t.nsmall);
     printf("  false positives, nothing hidden      %5.1f %%  (target <= 10)\n", 100 * fp);
+    printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98)\n", 100 * cov);
+    printf("  off-menu friction (menu: locking) reported unexplained %5.1f %%\n", 100 * off);
     pf_json j;
     pf_json_init(&j);
     pf_json_begin_object(&j, NULL);
@@ -179,6 +231,8 @@ int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
     pf_json_number(&j, "recovery_rate_below_3x", small);
     pf_json_number(&j, "false_positive_rate", fp);
+    pf_json_number(&j, "coverage", cov);
+    pf_json_number(&j, "offmenu_detected", off);
     pf_json_end_object(&j);
     rc = json ? pf_json_write(&j, json, err, errlen) : 0;
     pf_json_free(&j);

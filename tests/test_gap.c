@@ -227,7 +227,7 @@ static void test_selftest(void **state)
 
 /* The woven twins (calib/gap_selftest_woven.c) in a small configuration:
  * hidden inter-yarn friction recovered, nothing accepted when nothing is
- * hidden. */
+ * hidden, friction off the menu reported unexplained. */
 static void test_selftest_woven(void **state)
 {
     (void)state;
@@ -237,12 +237,16 @@ static void test_selftest_woven(void **state)
     char buf[4096];
     cli_slurp("w.json", buf, sizeof buf);
     double rec = key(buf, "recovery_rate"), fp = key(buf, "false_positive_rate");
-    double scored = key(buf, "hidden_scored");
+    double scored = key(buf, "hidden_scored"), off = key(buf, "offmenu_detected");
+    double cov = key(buf, "coverage");
     print_message("woven self-test, 4 twins a scenario: recovery %.2f of %g twins of size >= 3, "
-                  "false positives %.2f\n", rec, scored, fp);
+                  "false positives %.2f, coverage %.2f, off-menu detected %.2f\n", rec, scored,
+                  fp, cov, off);
     assert_true(scored >= 2);
     assert_true(rec >= 0.9);
     assert_true(fp <= 0.1);
+    assert_true(off >= 0.9);
+    assert_true(cov >= 0.0 && cov <= 1.0);
 }
 
 /* The interface twins (calib/gap_selftest_interface.c) in a small
