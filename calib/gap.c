@@ -40,6 +40,9 @@ static void *fit_worker(void *arg)
         int rc = pf_gap_open(&fp->g->eff[i], pm, fp->e, err, sizeof err);
         if (rc == 0)
             rc = pf_gap_heldout(&fp->g->eff[i], err, sizeof err);
+        if (rc == 0)
+            rc = pf_gap_refit(&fp->g->eff[i], fp->g->plan->refit, fp->g->plan->seed, err,
+                              sizeof err);
         if (rc) {
             pthread_mutex_lock(&fp->lock);
             if (!fp->failed)
@@ -191,6 +194,8 @@ static int rung(pf_gap_state *g, int level, int ref)
         pf_gap_effect *e = &g->ge[i];
         e->rung = level, e->ref = ref;
         pf_gap_shrink(model(g, ref), &g->eff[i], p->bootstrap, p->seed + (unsigned)i, g->w, e);
+        if (p->refit && pf_gap_refit_interval(model(g, ref), &g->eff[i], &e->lo, &e->hi))
+            e->lo = e->hi = NAN;
         judge_regimes(g, i, model(g, ref));
         double ge = fmax(0.0, g->eff[i].rmse * g->eff[i].rmse - g->noise2);
         e->fraction = gap_base > 0 ? 1.0 - ge / gap_base : 0.0;
@@ -372,6 +377,10 @@ int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output
         rc = pf_gap_where(g, err, errlen);
     if (rc == 0)
         rc = pf_gap_heldout(&g->base, err, errlen);
+    if (rc == 0 && plan->refit && !quiet)
+        fprintf(stderr, "plyform gap: %d refits of every model's held-out fits ...\n", plan->refit);
+    if (rc == 0)
+        rc = pf_gap_refit(&g->base, plan->refit, plan->seed, err, errlen);
     if (rc == 0 && g->base.validate)
         pf_gap_where_validation(g);
     if (rc == 0)

@@ -16,7 +16,8 @@
  *   (another test: same law and props, another rig and data)
  *   *REGIMES                       phase edges of the abscissa
  *    0.1, 0.2, 0.35, 0.5
- *   *BOOTSTRAP, B=200, SEED=1      cluster bootstrap over curves
+ *   *BOOTSTRAP, B=200, SEED=1, REFIT=0   cluster bootstrap over curves; REFIT=n:
+ *                                  pooled intervals from n refits instead
  *   *NOISE, FLOOR=x                optional: a stated uncertainty
  *
  * WHERE: with the base model fitted on all curves, per condition and phase:
@@ -58,6 +59,7 @@ typedef struct {
     double edges[PF_GAP_MAX_PHASES + 1];   /* phase edges of x */
     int nedges;
     int bootstrap;
+    int refit;                             /* REFIT=n: pooled intervals from n refits */
     unsigned long seed;
     double noise_floor;                    /* > 0: stated, else from replicates */
     int pool_noise;                        /* POOL=NOISE: pooled errors in noise units */
@@ -94,9 +96,9 @@ int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output
 
 /* The self-test on twins (docs/gap.md): JSON keys recovery_rate,
  * false_positive_rate, coverage, offmenu_detected.  ntwins per scenario;
- * pool_noise: the twins' plans pool in noise units. */
-int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, const char *json,
-                    char *err, size_t errlen);
+ * pool_noise: the twins' plans pool in noise units; refit: their REFIT=. */
+int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
+                    const char *json, char *err, size_t errlen);
 /* The woven twins (gap_selftest_woven.c), from the fixture cases under
  * fixtures (cases/gap_woven_*.inp): JSON keys recovery_rate,
  * false_positive_rate and the sizes. */
@@ -104,7 +106,7 @@ int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
                           const char *json, char *err, size_t errlen);
 /* The interface twins (gap_selftest_interface.c, friction sled): the same
  * keys as the bending self-test and the recovery per hidden effect. */
-int pf_gap_selftest_interface(const pf_entries *e, int ntwins, const char *json, char *err,
-                              size_t errlen);
+int pf_gap_selftest_interface(const pf_entries *e, int ntwins, int refit, const char *json,
+                              char *err, size_t errlen);
 
 #endif

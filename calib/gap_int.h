@@ -26,6 +26,8 @@ typedef struct {
     double folds[PF_GAP_MAX_FOLDS][PF_FIT_MAX_PARAMS];   /* params per fold */
     int stable;             /* every param within +-25 % of its mean across folds */
     double aic, bic;        /* of the fit to every curve of its case */
+    double *refit;          /* held-out squared errors of each refit resample */
+    int nrefit;
 } pf_gap_fitted;
 
 typedef struct {
@@ -84,8 +86,12 @@ int pf_gap_fit_subset(pf_fit_case *fc, double c, int only, pf_fit_result *res, c
 /* Held-out predictions (leave one condition out, or the validation case),
  * fold stability, information criteria. */
 int pf_gap_heldout(pf_gap_fitted *m, char *err, size_t errlen);
-/* Shrink of eff against ref on the held-out curves, 90 % cluster-bootstrap
- * interval over curves; w (per held-out curve and point) weights the squared
+/* Replicates: curves that share every condition (a design may vary a second
+ * condition, e.g. the pressure, within the first). */
+int pf_gap_replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b);
+
+/* gap_interval.c: shrink of eff against ref on the held-out curves, 90 %
+ * interval (the plan's method); w (per held-out curve and point) weights the squared
  * errors, NULL: none (errors in the data's units). */
 void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
                    unsigned long seed, double *const *w, pf_gap_effect *g);
@@ -94,6 +100,17 @@ void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
 void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
                       unsigned long seed, const pf_gap_regime *q, double *const *w,
                       pf_gap_interval *out);
+
+/* The 5 and 95 % points of n values (sorted in place). */
+void pf_gap_percentiles(double *s, int n, double *lo, double *hi);
+
+/* gap_refit.c: m's held-out squared errors on n resamples of the specimens
+ * (m->refit), the whole procedure refitted each time; resample b is the same
+ * for every model of a plan.  0, or -1 with a message. */
+int pf_gap_refit(pf_gap_fitted *m, int n, unsigned long seed, char *err, size_t errlen);
+/* The 90 % percentile interval of the refitted shrinks of eff against ref. */
+int pf_gap_refit_interval(const pf_gap_fitted *ref, const pf_gap_fitted *eff, double *lo,
+                          double *hi);
 
 /* gap_compose.c: x's case plus the rig effect r's rig options and free rig
  * params, written to out_path. */

@@ -26,6 +26,7 @@ void pf_gap_close(pf_gap_fitted *m)
     for (int k = 0; m->pred && m->hc && k < m->hc->ncurves; k++)
         free(m->pred[k]);
     free(m->pred);
+    free(m->refit);
     pf_fit_case_free(&m->fc);
     if (m->validate)
         pf_fit_case_free(&m->vfc);
@@ -168,71 +169,4 @@ int pf_gap_heldout(pf_gap_fitted *m, char *err, size_t errlen)
     m->nparams = m->fc.nfree;
     m->stable = stable(m);
     return 0;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* Squared errors of a prediction inside [lo, hi) of x; *n counts them. */
-/* Squared errors, weighted by w when not NULL. */
-static double sse_in(const double *m, const pf_curve *c, const double *w, double lo, double hi,
-                     long *n)
-{
-    double s = 0;
-    for (int i = 0; i < c->n; i++)
-        if (c->x[i] >= lo && c->x[i] < hi)
-            s += (w ? w[i] : 1.0) * (m[i] - c->y[i]) * (m[i] - c->y[i]), (*n)++;
-    return s;
-}
-
-void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
-                      unsigned long seed, const pf_gap_regime *q, double *const *w,
-                      pf_gap_interval *out)
-{
-    /* the curves of the regime: the clusters the bootstrap draws */
-    int nc = 0, *idx = malloc((size_t)ref->hc->ncurves * sizeof *idx);
-    double sr = 0, se = 0;
-    for (int k = 0; idx && k < ref->hc->ncurves; k++) {
-        const pf_curve *c = &ref->hc->c[k];
-        long n = 0;
-        const double *wk = w ? w[k] : NULL;
-        double r = sse_in(ref->pred[k], c, wk, q->lo, q->hi, &n);
-        if ((isnan(q->cond) || c->cond[0] == q->cond) && n > 0)
-            idx[nc++] = k, sr += r, se += sse_in(eff->pred[k], c, wk, q->lo, q->hi, &n);
-    }
-    out->shrink = nc && se > 0 ? sqrt(sr / se) : NAN;
-    out->lo = out->hi = out->shrink;
-    double *s = nc ? malloc((size_t)B * sizeof *s) : NULL;
-    unsigned long long st = 0x2545F4914F6CDD1DULL ^ seed;
-    for (int b = 0; s && b < B; b++) {
-        double br = 0, be = 0;
-        long n = 0;
-        for (int k = 0; k < nc; k++) {
-            int j = idx[(int)(pf_fit_uniform(&st) * nc)];
-            const double *wj = w ? w[j] : NULL;
-            br += sse_in(ref->pred[j], &ref->hc->c[j], wj, q->lo, q->hi, &n);
-            be += sse_in(eff->pred[j], &eff->hc->c[j], wj, q->lo, q->hi, &n);
-        }
-        s[b] = be > 0 ? sqrt(br / be) : HUGE_VAL;
-    }
-    if (s) {
-        qsort(s, (size_t)B, sizeof *s, cmp_double);
-        out->lo = s[(int)(0.05 * (B - 1))];
-        out->hi = s[(int)(0.95 * (B - 1))];
-    }
-    free(s);
-    free(idx);
-}
-
-void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
-                   unsigned long seed, double *const *w, pf_gap_effect *g)
-{
-    const pf_gap_regime all = {.cond = NAN, .lo = -HUGE_VAL, .hi = HUGE_VAL};
-    pf_gap_interval v;
-    pf_gap_shrink_in(ref, eff, B, seed, &all, w, &v);
-    g->lo = v.lo, g->hi = v.hi;
-    g->shrink = w ? v.shrink : ref->rmse / eff->rmse;
 }

@@ -96,12 +96,18 @@ int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errl
     double seed = 1;
     if ((kw = pf_inp_kw_at(inp, pf_inp_find(inp, "BOOTSTRAP", -1))) &&
         (pf_inp_param_int(kw, "B", 200, &plan->bootstrap, err, errlen) ||
+         pf_inp_param_int(kw, "REFIT", 0, &plan->refit, err, errlen) ||
          pf_inp_param_double(kw, "SEED", 1, &seed, err, errlen)))
         goto done;
     plan->seed = (unsigned long)seed;
     if ((kw = pf_inp_kw_at(inp, pf_inp_find(inp, "NOISE", -1))) &&
         pf_inp_param_double(kw, "FLOOR", 0, &plan->noise_floor, err, errlen))
         goto done;
+    if (plan->refit < 0 || (plan->refit > 0 && plan->pool_noise)) {
+        pf_errbuf(err, errlen, "%s: *BOOTSTRAP, REFIT=%d: need REFIT >= 0, and POOL=DATA "
+                  "with REFIT > 0", path, plan->refit);
+        goto done;
+    }
     if (plan->nedges < 2) {
         pf_errbuf(err, errlen, "%s: *REGIMES needs at least two phase edges", path);
         goto done;

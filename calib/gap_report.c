@@ -67,6 +67,17 @@ static const char *ref_name(const pf_gap_state *g, int ref)
     return ref < 0 ? "base" : g->plan->effects[ref].name;
 }
 
+/* How the pooled intervals were made, in t. */
+static const char *interval_text(const pf_gap_plan *p, char *t, size_t n)
+{
+    if (p->refit)
+        snprintf(t, n, "interval from %d refits of resampled specimens (regimes: curve "
+                 "bootstrap, B = %d)", p->refit, p->bootstrap);
+    else
+        snprintf(t, n, "cluster-bootstrap interval over curves, B = %d", p->bootstrap);
+    return t;
+}
+
 void pf_gap_report(const pf_gap_state *g)
 {
     const pf_gap_plan *p = g->plan;
@@ -74,11 +85,11 @@ void pf_gap_report(const pf_gap_state *g)
            p->name, p->base.case_path, g->base.nparams, g->base.fc.curves.ncurves, g->ncond,
            g->base.fc.curves.cond_names[0]);
     print_where(g);
+    char how[160];
     printf("\nWHICH / HOW FAR (%s; shrink = held-out RMSE of the model judged against / the "
-           "effect's,\n90%% cluster-bootstrap interval over curves, B = %d; dAIC, dBIC of the "
-           "fit to every curve against the base)\n",
+           "effect's,\n90%% %s; dAIC, dBIC of the fit to every curve against the base)\n",
            g->base.validate ? "fitted on the case's data, judged on the validation case's"
-                            : "leave one condition out", p->bootstrap);
+                            : "leave one condition out", interval_text(p, how, sizeof how));
     printf("  %-38s %4s %4s %10s %7s %17s %7s %8s %5s %6s  %s\n", "effect", "rung", "prop",
            "rmse held", "shrink", "interval", "removed", "dAIC", "ident", "stable", "verdict");
     printf("  %-38s %4s %4d %10.4g\n", "(base)", "", g->base.nparams, g->base.rmse);
@@ -207,6 +218,7 @@ void pf_gap_json(const pf_gap_state *g, pf_json *j)
     pf_json_string(j, "holdout", g->base.validate ? "validation case (another test)"
                                                   : "leave one condition out");
     pf_json_number(j, "bootstrap", p->bootstrap);
+    pf_json_number(j, "refit", p->refit);
     pf_json_number(j, "seed", (double)p->seed);
     pf_json_end_object(j);
     pf_json_number(j, "noise", sqrt(g->noise2));

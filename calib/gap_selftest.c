@@ -42,6 +42,7 @@
 #define THICK_SD 0.02   /* replicate thickness scatter, relative */
 #define NOISE 0.005     /* measurement noise, relative standard deviation */
 #define NHERM 20        /* Gauss-Hermite nodes of the population shrink */
+#define NTRUTH 20       /* new data sets for the procedure's shrink */
 #define NREP 3          /* replicates per speed */
 static const double RPM[3] = {0.1, 1, 10};   /* the speeds */
 
@@ -54,6 +55,7 @@ typedef struct {
     unsigned long long rng;
     double size;            /* of the hidden effect, in noise units (write_data) */
     int pool_noise;         /* the plans' POOL=NOISE */
+    int refit;              /* the plans' REFIT= */
 } twin;
 
 /* One truth curve through the rig. */
@@ -196,7 +198,7 @@ int pf_gap_twin_close(FILE *f, const char *dir, int rc, char *err, size_t errlen
     return rc;
 }
 
-static int write_cases(const char *dir, twin_kind kind, int pool_noise)
+static int write_cases(const char *dir, const twin *tw, int B)
 {
     int rc = pf_gap_twin_text(dir, "elastic.inp",
                         "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, "
@@ -209,15 +211,16 @@ static int write_cases(const char *dir, twin_kind kind, int pool_noise)
     char plan[512];
     snprintf(plan, sizeof plan,
              "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=elastic.inp\n*EFFECT, NAME=vk, CASE=vk.inp\n"
-             "%s*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=200, SEED=5\n",
-             pool_noise ? "NOISE" : "DATA",
-             kind == TWIN_HIDDEN ? "*EFFECT, NAME=null, CASE=elastic.inp\n" : "");
+             "%s*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d\n",
+             tw->pool_noise ? "NOISE" : "DATA",
+             tw->kind == TWIN_HIDDEN ? "*EFFECT, NAME=null, CASE=elastic.inp\n" : "", B,
+             tw->refit);
     rc |= pf_gap_twin_text(dir, "plan.inp", plan);
     return rc;
 }
 
 typedef struct {
-    int n[3], hits[3], covered;
+    int n[3], hits[3], covered, covered_proc;   /* these fits' / the procedure's shrink */
     int nsmall, small_hits;          /* hidden twins below three times the noise */
     double size_lo, size_hi;         /* of the scored hidden twins */
 } tally;
@@ -255,65 +258,125 @@ static const double *base_at(const pf_gap_summary *s, double cond, double x)
     return NULL;
 }
 
-/* The shrink a hidden twin's interval should hold: that of the fitted
- * models as the tool fitted them (their held-out predictions) on the twin's
- * population, the expected squared errors over the thickness scatter
- * (Gauss-Hermite, NHERM nodes) and the noise (m^2 NOISE^2), exactly. */
-static int population_shrink(const pf_entries *e, const twin *tw, const pf_gap_summary *s,
-                             double *shrink, char *err, size_t errlen)
+/* A twin's population: the truth at NHERM Gauss-Hermite thickness nodes
+ * per speed, and the nodes' weights (normalised). */
+typedef struct {
+    pf_rig_table t[3][NHERM];
+    double w[NHERM];
+} population;
+
+static void population_close(population *P)
 {
+    for (int i = 0; i < 3; i++)
+        for (int q = 0; q < NHERM; q++)
+            pf_rig_table_free(&P->t[i][q]);
+}
+
+static int population_open(const pf_entries *e, const twin *tw, population *P, char *err,
+                           size_t errlen)
+{
+    memset(P, 0, sizeof *P);
     gsl_integration_fixed_workspace *gh =
         gsl_integration_fixed_alloc(gsl_integration_fixed_hermite, NHERM, 0.0, 0.5, 0.0, 0.0);
     if (!gh)
         return -1;
     const double *z = gsl_integration_fixed_nodes(gh), *w = gsl_integration_fixed_weights(gh);
-    double sb = 0, se = 0, wsum = 0;
-    int rc = 0;
+    double wsum = 0;
     for (int q = 0; q < NHERM; q++)
         wsum += w[q];
+    int rc = 0;
+    for (int q = 0; q < NHERM; q++)
+        P->w[q] = w[q] / wsum;
     for (int i = 0; rc == 0 && i < 3; i++)
-        for (int q = 0; rc == 0 && q < NHERM; q++) {
-            pf_rig_table tb;
-            if ((rc = truth_curve(e, tw, RPM[i], 0.2 * (1 + THICK_SD * z[q]), &tb, err,
-                                  errlen)) != 0)
-                break;
-            for (int j = 1; j < tb.nrows; j++) {
-                double m = tb.v[j * tb.ncols + 3], n2 = m * m * NOISE * NOISE;
-                const double *b = base_at(s, RPM[i], tb.v[j * tb.ncols + 1]);
-                if (b)
-                    sb += w[q] / wsum * ((b[0] - m) * (b[0] - m) + n2),
-                    se += w[q] / wsum * ((b[1] - m) * (b[1] - m) + n2);
-            }
-            pf_rig_table_free(&tb);
-        }
+        for (int q = 0; rc == 0 && q < NHERM; q++)
+            rc = truth_curve(e, tw, RPM[i], 0.2 * (1 + THICK_SD * z[q]), &P->t[i][q], err,
+                             errlen);
     gsl_integration_fixed_free(gh);
-    *shrink = se > 0 ? sqrt(sb / se) : NAN;
+    if (rc)
+        population_close(P);
+    return rc;
+}
+
+/* The expected squared errors on new specimens of the summary's held-out
+ * predictions, base (*sb) and first effect (*se), added to: over the
+ * thickness scatter by quadrature, the noise exactly (m^2 NOISE^2). */
+static void population_sse(const population *P, const pf_gap_summary *s, double *sb,
+                           double *se)
+{
+    for (int i = 0; i < 3; i++)
+        for (int q = 0; q < NHERM; q++) {
+            const pf_rig_table *tb = &P->t[i][q];
+            for (int j = 1; j < tb->nrows; j++) {
+                double m = tb->v[j * tb->ncols + 3], n2 = m * m * NOISE * NOISE;
+                const double *b = base_at(s, RPM[i], tb->v[j * tb->ncols + 1]);
+                if (b)
+                    *sb += P->w[q] * ((b[0] - m) * (b[0] - m) + n2),
+                    *se += P->w[q] * ((b[1] - m) * (b[1] - m) + n2);
+            }
+        }
+}
+
+/* The twin's diagnosis: its data (tw->rng advanced), cases and plan with B
+ * bootstrap samples, the summary in s. */
+static int run_twin(const pf_entries *e, twin *tw, int B, pf_gap_summary *s, char *err,
+                    size_t errlen)
+{
+    char dir[64];
+    if (pf_gap_twin_dir(dir, sizeof dir, err, errlen))
+        return -1;
+    int rc = write_data(e, tw, dir, err, errlen);
+    if (rc == 0 && write_cases(dir, tw, B)) {
+        pf_errbuf(err, errlen, "cannot write the twin's cases in %s", dir);
+        rc = -1;
+    }
+    return pf_gap_twin_finish(e, dir, rc, s, err, errlen);
+}
+
+/* The shrinks a hidden twin's interval may hold.  *fits: that of the
+ * diagnosis' own fitted models (s) on new specimens (what `coverage`
+ * scores).  *proc: that of the procedure, which leave-one-condition-out estimates: the expected held-out
+ * errors of base and effect, each fitted anew on NTRUTH new data sets of the
+ * twin (docs/gap.md, "Intervals"). */
+static int true_shrinks(const pf_entries *e, const twin *tw, const pf_gap_summary *s,
+                        double *fits, double *proc, char *err, size_t errlen)
+{
+    population P;
+    if (population_open(e, tw, &P, err, errlen))
+        return -1;
+    double sb = 0, se = 0;
+    population_sse(&P, s, &sb, &se);
+    *fits = sqrt(sb / se);
+    sb = se = 0;
+    int rc = 0;
+    pf_gap_summary r;
+    for (int k = 0; rc == 0 && k < NTRUTH; k++) {
+        twin d = *tw;
+        d.rng = tw->rng ^ (0xD1B54A32D192ED03ULL * (unsigned long long)(k + 1));
+        d.refit = 0;
+        if ((rc = run_twin(e, &d, 10, &r, err, errlen)) == 0)
+            population_sse(&P, &r, &sb, &se);
+    }
+    population_close(&P);
+    *proc = sqrt(sb / se);
     return rc;
 }
 
 static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t errlen)
 {
-    char dir[64];
-    if (pf_gap_twin_dir(dir, sizeof dir, err, errlen))
-        return -1;
     pf_gap_summary s;
-    int rc = write_data(e, tw, dir, err, errlen);
-    if (rc == 0 && write_cases(dir, tw->kind, tw->pool_noise)) {
-        pf_errbuf(err, errlen, "cannot write the twin's cases in %s", dir);
-        rc = -1;
-    }
-    rc = pf_gap_twin_finish(e, dir, rc, &s, err, errlen);
+    int rc = run_twin(e, tw, 200, &s, err, errlen);
     if (rc == 0) {
         int accepted = strcmp(s.verdict[0], "accepted") == 0;
         int recovered = accepted && strcmp(s.verdict[1], "accepted") != 0;
         if (tw->kind == TWIN_HIDDEN && tw->size < 3.0) {
             t->nsmall++, t->small_hits += recovered;
         } else if (tw->kind == TWIN_HIDDEN) {
-            double truth = NAN;
-            if ((rc = population_shrink(e, tw, &s, &truth, err, errlen)) != 0)
+            double fits = NAN, proc = NAN;
+            if ((rc = true_shrinks(e, tw, &s, &fits, &proc, err, errlen)) != 0)
                 return rc;
             t->n[0]++, t->hits[0] += recovered;
-            t->covered += truth >= s.lo[0] && truth <= s.hi[0];
+            t->covered += fits >= s.lo[0] && fits <= s.hi[0];
+            t->covered_proc += proc >= s.lo[0] && proc <= s.hi[0];
             t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
         } else if (tw->kind == TWIN_NONE) {
             t->n[1]++, t->hits[1] += accepted;
@@ -324,8 +387,8 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
     return rc;
 }
 
-int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, const char *json,
-                    char *err, size_t errlen)
+int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
+                    const char *json, char *err, size_t errlen)
 {
     tally t = {.size_lo = INFINITY, .size_hi = 0};
     int rc = 0;
@@ -333,7 +396,7 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, const char 
         for (int kind = 0; rc == 0 && kind < 3; kind++) {
             twin tw = {(twin_kind)kind, 125.0, 0.0, kind == TWIN_OFFMENU,
                        0x9E3779B97F4A7C15ULL * (unsigned long long)(k * 3 + kind + 1), NAN,
-                       pool_noise};
+                       pool_noise, refit};
             if (kind == TWIN_HIDDEN)
                 tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&tw.rng));
             rc = one_twin(e, &tw, &t, err, errlen);
@@ -342,9 +405,11 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, const char 
         return rc;
     double rec = (double)t.hits[0] / t.n[0], fp = (double)t.hits[1] / t.n[1];
     double cov = (double)t.covered / t.n[0], off = (double)t.hits[2] / t.n[2];
+    double cov_proc = (double)t.covered_proc / t.n[0];
     double small = t.nsmall ? (double)t.small_hits / t.nsmall : NAN;
     printf("plyform gap self-test: %d twins per scenario (bending, rotation-bending rig, "
-           "POOL=%s)\n", ntwins, pool_noise ? "NOISE" : "DATA");
+           "POOL=%s, %s intervals)\n", ntwins, pool_noise ? "NOISE" : "DATA",
+           refit ? "refit" : "curve-bootstrap");
     if (t.n[0])
         printf("  hidden rate dependence recovered   %5.1f %%  (target >= 90; %d twins, sizes "
                "%.1f-%.1f x noise)\n", 100 * rec, t.n[0], t.size_lo, t.size_hi);
@@ -354,7 +419,10 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, const char 
         printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
                100 * small, t.nsmall);
     printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n", 100 * fp);
-    printf("  shrink intervals holding the truth %5.1f %%  (target 90-98)\n", 100 * cov);
+    printf("  shrink intervals holding the truth %5.1f %%  (target 90-98; these fits' shrink "
+           "on new specimens)\n", 100 * cov);
+    printf("  ... the procedure's shrink         %5.1f %%  (refitted on new data sets)\n",
+           100 * cov_proc);
     printf("  off-menu effect reported unexplained %5.1f %%\n", 100 * off);
     pf_json j;
     pf_json_init(&j);
@@ -369,6 +437,8 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, const char 
         pf_json_number(&j, "recovery_rate_below_3x", small);
     pf_json_number(&j, "false_positive_rate", fp);
     pf_json_number(&j, "coverage", cov);
+    pf_json_number(&j, "coverage_procedure", cov_proc);
+    pf_json_number(&j, "refit", refit);
     pf_json_number(&j, "offmenu_detected", off);
     pf_json_end_object(&j);
     rc = json ? pf_json_write(&j, json, err, errlen) : 0;

@@ -129,7 +129,7 @@ static int write_case(const char *dir, const char *name, double eta, double tau0
     return pf_gap_twin_text(dir, name, text);
 }
 
-static int write_cases(const char *dir, ikind kind)
+static int write_cases(const char *dir, ikind kind, int refit)
 {
     static const char *const menu[IT_KINDS] = {
         "*EFFECT, NAME=viscous, CASE=viscous.inp\n*EFFECT, NAME=adhesion, CASE=adhesion.inp\n",
@@ -139,7 +139,7 @@ static int write_cases(const char *dir, ikind kind)
     };
     char plan[768];
     snprintf(plan, sizeof plan, "*GAP, NAME=interface_twin\n*BASE, CASE=coulomb.inp\n%s"
-             "*REGIMES\n 0.15, 2.01\n*BOOTSTRAP, B=200, SEED=5\n", menu[kind]);
+             "*REGIMES\n 0.15, 2.01\n*BOOTSTRAP, B=200, SEED=5, REFIT=%d\n", menu[kind], refit);
     return write_case(dir, "coulomb.inp", 0, 0, "") |
            write_case(dir, "viscous.inp", 1e-4, 0, " 4, 1e-7, 0.01\n") |
            write_case(dir, "adhesion.inp", 0, 1e-3, " 5, 1e-6, 0.1\n") |
@@ -201,14 +201,15 @@ static int top(const pf_gap_summary *s)
     return best;
 }
 
-static int one_twin(const pf_entries *e, itwin *tw, itally *t, char *err, size_t errlen)
+static int one_twin(const pf_entries *e, itwin *tw, int refit, itally *t, char *err,
+                    size_t errlen)
 {
     char dir[64];
     if (pf_gap_twin_dir(dir, sizeof dir, err, errlen))
         return -1;
     pf_gap_summary s;
     int rc = write_data(e, tw, dir, err, errlen);
-    if (rc == 0 && write_cases(dir, tw->kind)) {
+    if (rc == 0 && write_cases(dir, tw->kind, refit)) {
         pf_errbuf(err, errlen, "cannot write the twin's cases in %s", dir);
         rc = -1;
     }
@@ -237,10 +238,11 @@ static double rate(int hits, int n)
     return n ? (double)hits / n : NAN;
 }
 
-static void report(const itally *t, int ntwins)
+static void report(const itally *t, int ntwins, int refit)
 {
     int nh = t->n[IT_VISCOUS] + t->n[IT_ADHESION];
-    printf("plyform gap self-test: %d twins per scenario (interface, friction sled)\n", ntwins);
+    printf("plyform gap self-test: %d twins per scenario (interface, friction sled, %s "
+           "intervals)\n", ntwins, refit ? "refit" : "curve-bootstrap");
     printf("  hidden viscous term recovered      %5.1f %%  (%d twins)\n",
            100 * rate(t->hits[IT_VISCOUS], t->n[IT_VISCOUS]), t->n[IT_VISCOUS]);
     printf("  hidden adhesion recovered          %5.1f %%  (%d twins)\n",
@@ -257,8 +259,8 @@ static void report(const itally *t, int ntwins)
            100 * rate(t->hits[IT_OFFMENU], t->n[IT_OFFMENU]));
 }
 
-int pf_gap_selftest_interface(const pf_entries *e, int ntwins, const char *json, char *err,
-                              size_t errlen)
+int pf_gap_selftest_interface(const pf_entries *e, int ntwins, int refit, const char *json,
+                              char *err, size_t errlen)
 {
     itally t = {.size_lo = INFINITY};
     int rc = 0;
@@ -273,11 +275,11 @@ int pf_gap_selftest_interface(const pf_entries *e, int ntwins, const char *json,
                 tw.tau0 = TAU0_LO * pow(TAU0_HI / TAU0_LO, u);
             else if (kind == IT_OFFMENU)
                 tw.tau0 = OFF_TAU0;
-            rc = one_twin(e, &tw, &t, err, errlen);
+            rc = one_twin(e, &tw, refit, &t, err, errlen);
         }
     if (rc)
         return rc;
-    report(&t, ntwins);
+    report(&t, ntwins, refit);
     int nh = t.n[IT_VISCOUS] + t.n[IT_ADHESION];
     pf_json j;
     pf_json_init(&j);
@@ -293,6 +295,7 @@ int pf_gap_selftest_interface(const pf_entries *e, int ntwins, const char *json,
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
     pf_json_number(&j, "false_positive_rate", rate(t.hits[IT_NONE], t.n[IT_NONE]));
     pf_json_number(&j, "coverage", rate(t.covered, nh));
+    pf_json_number(&j, "refit", refit);
     pf_json_number(&j, "offmenu_detected", rate(t.hits[IT_OFFMENU], t.n[IT_OFFMENU]));
     pf_json_end_object(&j);
     rc = json ? pf_json_write(&j, json, err, errlen) : 0;

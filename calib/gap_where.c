@@ -9,9 +9,7 @@ static double interp(const pf_curve *c, double x)
     return pf_fit_interp(c->x, c->y, c->n, x);
 }
 
-/* Replicates: curves that share every condition (a design may vary a second
- * condition, e.g. the pressure, within the first). */
-static int replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b)
+int pf_gap_replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b)
 {
     for (int k = 0; k < cs->ncond; k++)
         if (a->cond[k] != b->cond[k])
@@ -38,13 +36,13 @@ double pf_gap_noise(const pf_curves *cs, double cond, double lo, double hi)
             const pf_curve *c = &cs->c[k];
             int first = 1;
             for (int j = 0; j < k && first; j++)
-                first = !(covers(&cs->c[j], cond, x) && replicates(cs, &cs->c[j], c));
+                first = !(covers(&cs->c[j], cond, x) && pf_gap_replicates(cs, &cs->c[j], c));
             if (!covers(c, cond, x) || !first)
                 continue;
             double sum = 0, sum2 = 0;
             int n = 0;
             for (int j = k; j < cs->ncurves; j++)
-                if (covers(&cs->c[j], cond, x) && replicates(cs, &cs->c[j], c)) {
+                if (covers(&cs->c[j], cond, x) && pf_gap_replicates(cs, &cs->c[j], c)) {
                     double y = interp(&cs->c[j], x);
                     sum += y, sum2 += y * y, n++;
                 }

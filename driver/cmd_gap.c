@@ -10,7 +10,7 @@ int pf_cmd_gap(int argc, char **argv)
 {
     const char *plan_path = NULL, *json = NULL, *lib = NULL, *dir = NULL, *menu = "bending";
     const char *fixtures = "fixtures";
-    int quiet = 0, selftest = 0, twins = 10, pool_noise = 0;
+    int quiet = 0, selftest = 0, twins = 10, pool_noise = 0, refit = -1;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--selftest") == 0)
             selftest = 1, plan_path = plan_path ? plan_path : "";
@@ -20,6 +20,8 @@ int pf_cmd_gap(int argc, char **argv)
             fixtures = argv[++i];
         else if (strcmp(argv[i], "--pool-noise") == 0)
             pool_noise = 1;
+        else if (strcmp(argv[i], "--refit") == 0 && i + 1 < argc)
+            refit = atoi(argv[++i]);
         else if (strcmp(argv[i], "--twins") == 0 && i + 1 < argc)
             twins = atoi(argv[++i]);
         else if (strcmp(argv[i], "--json") == 0 && i + 1 < argc)
@@ -38,7 +40,7 @@ int pf_cmd_gap(int argc, char **argv)
     if (!plan_path) {
         fprintf(stderr, "usage: plyform gap PLAN.inp [--json OUT.json] [--out DIR] [--lib PATH] [--quiet]\n"
                         "       plyform gap --selftest [--menu bending|woven|interface] [--twins N] [--pool-noise]\n"
-                        "                      [--fixtures DIR] [--json OUT.json]\n");
+                        "                      [--refit N] [--fixtures DIR] [--json OUT.json]\n");
         return 2;
     }
     char err[2048] = "";
@@ -50,13 +52,18 @@ int pf_cmd_gap(int argc, char **argv)
         fprintf(stderr, "plyform: %s\n", err);
         return 2;
     }
-    if (selftest && strcmp(menu, "woven") == 0)
+    /* bending twins refit by default: their intervals then hold (docs/gap.md) */
+    int bending = strcmp(menu, "bending") == 0;
+    refit = refit >= 0 ? refit : bending ? 40 : 0;
+    if (selftest && strcmp(menu, "woven") == 0 && refit)
+        snprintf(err, sizeof err, "--refit %d: the woven twins have no refit option", refit);
+    else if (selftest && strcmp(menu, "woven") == 0)
         rc = (twins > 0 &&
               pf_gap_selftest_woven(&e, twins, fixtures, json, err, sizeof err) == 0) ? 0 : 2;
-    else if (selftest && strcmp(menu, "bending") == 0)
-        rc = (twins > 0 && pf_gap_selftest(&e, twins, pool_noise, json, err, sizeof err) == 0) ? 0 : 2;
+    else if (selftest && bending)
+        rc = (twins > 0 && pf_gap_selftest(&e, twins, pool_noise, refit, json, err, sizeof err) == 0) ? 0 : 2;
     else if (selftest && strcmp(menu, "interface") == 0)
-        rc = (twins > 0 && pf_gap_selftest_interface(&e, twins, json, err, sizeof err) == 0) ? 0 : 2;
+        rc = (twins > 0 && pf_gap_selftest_interface(&e, twins, refit, json, err, sizeof err) == 0) ? 0 : 2;
     else if (selftest)
         snprintf(err, sizeof err, "--menu %s: expected bending, woven or interface", menu);
     else if (pf_gap_plan_read(plan_path, &plan, err, sizeof err) == 0 &&

@@ -62,10 +62,9 @@ static void write_twin(double eta, int friction)
             "*FIT, DATA=twin.csv, CURVE=curve, X=angle_rad, Y=moment_Nmm, COND1=rate_rpm, " \
             "XMAX=0.5, SKIP=0.05, STARTS=1, SEED=1\n"
 
-static void test_twin_recovers_hidden_effect(void **state)
+/* The base (elastic) and the true effect's (VK) cases on twin.csv. */
+static void write_cases(void)
 {
-    (void)state;
-    write_twin(775, 0);
     cli_write("elastic.inp",
               "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, VARIABLES=3\n"
               " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n" FIT "*FREE\n 8, 1., 10000.\n");
@@ -73,6 +72,13 @@ static void test_twin_recovers_hidden_effect(void **state)
               "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=12, VARIABLES=7\n"
               " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n 500., 0., 0., 1.\n" FIT
               "*FREE\n 8, 1., 10000.\n 9, 1., 100000.\n");
+}
+
+static void test_twin_recovers_hidden_effect(void **state)
+{
+    (void)state;
+    write_twin(775, 0);
+    write_cases();
     cli_write("plan.inp", "*GAP, NAME=twin\n*BASE, CASE=elastic.inp\n"
                           "*EFFECT, NAME=rate dependence, CASE=vk.inp\n"
                           "*EFFECT, NAME=null, CASE=elastic.inp\n"
@@ -147,9 +153,7 @@ static const char *verdict_of(const char *buf, const char *effect)
 static void ladder_twin(double eta, const char *pool)
 {
     write_twin(eta, 1);
-    cli_write("elastic.inp",
-              "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, VARIABLES=3\n"
-              " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n" FIT "*FREE\n 8, 1., 10000.\n");
+    write_cases();
     cli_write("friction.inp",
               "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, VARIABLES=3\n"
               " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n"
@@ -158,10 +162,6 @@ static void ladder_twin(double eta, const char *pool)
               "*FIT, DATA=twin.csv, CURVE=curve, X=angle_rad, Y=moment_Nmm, COND1=rate_rpm, "
               "XMAX=0.5, SKIP=0.05, STARTS=1, SEED=1\n"
               "*FREE\n 8, 1., 10000.\n*FREE, RIG\n MF, 0., 1.\n PHIF, 0.05, 0.5\n");
-    cli_write("vk.inp",
-              "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=12, VARIABLES=7\n"
-              " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n 500., 0., 0., 1.\n" FIT
-              "*FREE\n 8, 1., 10000.\n 9, 1., 100000.\n");
     char plan[512];
     snprintf(plan, sizeof plan, "*GAP, NAME=twin%s\n*BASE, CASE=elastic.inp\n"
                           "*EFFECT, NAME=vk, CASE=vk.inp\n"
@@ -192,6 +192,51 @@ static void test_pool_noise(void **state)
 {
     (void)state;
     ladder_twin(775, ", POOL=NOISE");
+}
+
+/* Writes the twin's base and VK cases and a plan with the given *BOOTSTRAP
+ * options and POOL. */
+static void refit_plan(const char *pool, const char *boot)
+{
+    write_twin(100, 0);
+    write_cases();
+    char plan[512];
+    snprintf(plan, sizeof plan, "*GAP, NAME=refit%s\n*BASE, CASE=elastic.inp\n"
+             "*EFFECT, NAME=vk, CASE=vk.inp\n*EFFECT, NAME=null, CASE=elastic.inp\n"
+             "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=100, SEED=3%s\n", pool, boot);
+    cli_write("plan.inp", plan);
+}
+
+static double interval_lo(const char *buf)
+{
+    return atof(strstr(strstr(buf, "\"name\": \"vk\""), "\"shrink_lo\": ") + 13);
+}
+
+/* REFIT=n: the pooled intervals from n refits of resampled specimens; the
+ * same bits on every run (the effects are fitted on two threads), the
+ * verdicts of the curve bootstrap's run here, the interval not the same;
+ * refused with POOL=NOISE (whose weights the refits do not carry). */
+static void test_refit(void **state)
+{
+    (void)state;
+    refit_plan("", "");
+    double lo_curves = interval_lo(run_plan());
+    refit_plan("", ", REFIT=8");
+    static char first[65536];
+    snprintf(first, sizeof first, "%s", run_plan());
+    const char *again = run_plan();
+    assert_string_equal(first, again);
+    assert_non_null(strstr(first, "\"refit\": 8"));
+    assert_true(strncmp(verdict_of(first, "vk"), "accepted", 8) == 0);
+    assert_true(strncmp(verdict_of(first, "null"), "not supported", 13) == 0);
+    double lo_refit = interval_lo(first);
+    print_message("refit: vk accepted, interval lower end %.3f (curve bootstrap %.3f)\n",
+                  lo_refit, lo_curves);
+    assert_true(lo_refit > 1.0 && lo_refit != lo_curves);
+    refit_plan(", POOL=NOISE", ", REFIT=8");
+    char err[8192];
+    assert_int_equal(cli_plyform("gap %s/plan.inp --quiet > %s/r.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "REFIT=8"));
 }
 
 static double key(const char *buf, const char *k)
@@ -302,6 +347,7 @@ int main(void)
         cmocka_unit_test(test_twin_recovers_hidden_effect),
         cmocka_unit_test(test_ladder_composes_rig_effect),
         cmocka_unit_test(test_pool_noise),
+        cmocka_unit_test(test_refit),
         cmocka_unit_test(test_selftest),
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
