@@ -1,6 +1,8 @@
 #include "fitcase.h"
 
 #include "../vugens/bend.h"
+#include "../vuinteraction/entry.h"
+#include "../vuinteraction/fric.h"
 #include "../vumat/xlaw.h"
 #include "csvout.h"
 #include "errbuf.h"
@@ -23,6 +25,10 @@ static void prop_name(const char *material, int i, char *buf, size_t n)
             snprintf(buf, n, "%s", pf_xlaws[k]->props[i].name);
             return;
         }
+    if (strncasecmp(material, PF_FRIC_PREFIX, strlen(PF_FRIC_PREFIX)) == 0 && i < PF_FRIC_NPROPS) {
+        snprintf(buf, n, "%s", pf_fric_props[i].name);
+        return;
+    }
     for (int k = 0; pf_bend_laws[k]; k++)
         if (strncasecmp(material, pf_bend_laws[k]->prefix, strlen(pf_bend_laws[k]->prefix)) ==
                 0 && i < pf_bend_laws[k]->nprops) {

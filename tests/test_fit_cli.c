@@ -1,5 +1,6 @@
 /* plyform fit end to end: curves the rig itself generated from known props
- * are fitted back; the same case and seed give the same numbers. */
+ * (or a closed form) are fitted back; the same case and seed give the same
+ * numbers. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -49,6 +50,43 @@ static void test_recovers_generating_props(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* The friction-sled fit model against the closed form of steady slip
+ * (VERIFICATION.md 5), an independent reference: pull forces F = mu p A +
+ * (eta v + tau0) A at 2 velocities x 2 pressures, written by the test, are
+ * fitted back through the rig and PF_FRIC's entry point. */
+static void test_sled_fit_closed_form(void **state)
+{
+    (void)state;
+    const double mu = 0.25, eta = 0.002, tau0 = 0.003, A = 100.0 * 50.0;
+    char path[512], err[4096];
+    snprintf(path, sizeof path, "%s/sled.csv", cli_dir());
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "# closed form, steady slip\ncurve,velocity,pressure,disp,force\n");
+    const double v[2] = {1, 10}, p[2] = {0.05, 0.2};
+    for (int i = 0; i < 4; i++)
+        for (int k = 2; k <= 20; k++)
+            fprintf(f, "v%g_p%g,%g,%g,%.17g,%.17g\n", v[i / 2], p[i % 2], v[i / 2], p[i % 2],
+                    0.1 * k, mu * p[i % 2] * A + (eta * v[i / 2] + tau0) * A);
+    fclose(f);
+    cli_write("sled.inp",
+              "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=7, DEPVAR=8\n"
+              " 1000., 100., 0.3, 0.001, 0.001, 0., 0.\n"
+              "*RIG, TYPE=FRICTION SLED, INTERACTION=PF_FRIC_T, VARIANT=PULL-THROUGH, "
+              "LENGTH=100., WIDTH=50., DISTANCE=2., POINTS=1, INC=20\n"
+              "*FIT, DATA=sled.csv, CURVE=curve, X=disp, Y=force, COND1=velocity, "
+              "COND2=pressure, SKIP=0.15, OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
+              "*FREE\n 3, 0.01, 1.\n 4, 1e-6, 0.1\n 5, 1e-6, 0.1\n");
+    assert_int_equal(cli_plyform("fit %s/sled.inp --json %s/s.json --quiet", err, sizeof err), 0);
+    double fm = cli_json_number("s.json", NULL, "MU"), fe = cli_json_number("s.json", NULL, "ETA");
+    double ft = cli_json_number("s.json", NULL, "TAU0");
+    print_message("sled fit: mu %.9f, eta %.10f, tau0 %.10f (truth 0.25, 0.002, 0.003)\n", fm,
+                  fe, ft);
+    PF_ASSERT_REL(fm, mu, 1e-5);
+    PF_ASSERT_REL(fe, eta, 1e-5);
+    PF_ASSERT_REL(ft, tau0, 1e-5);
+}
+
 static void test_bad_fit_cases(void **state)
 {
     (void)state;
@@ -74,6 +112,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_recovers_generating_props),
+        cmocka_unit_test(test_sled_fit_closed_form),
         cmocka_unit_test(test_bad_fit_cases),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);
