@@ -215,10 +215,15 @@ int pf_fit_case_read(const char *path, const pf_entries *e, pf_fit_case *fc, cha
     for (int i = 0; type && pf_fit_models[i]; i++)
         if (strcasecmp(type, pf_fit_models[i]->rig) == 0)
             fc->model = pf_fit_models[i];
-    if (!rig || !fit || !fc->model)
+    if (!rig || !fit || !fc->model) {
+        char types[256] = "";
+        for (int i = 0; pf_fit_models[i]; i++)
+            snprintf(types + strlen(types), sizeof types - strlen(types), "%s%s",
+                     i ? ", " : "", pf_fit_models[i]->rig);
         pf_errbuf(err, errlen, "%s: a fit case needs *RIG (TYPE= a rig that can be fitted: "
-                  "PICTURE FRAME, ROTATION BENDING) and *FIT", path);
-    else if (fc->model->law(inp, rig, &fc->mat, err, errlen) == 0 &&
+                  "%s) and *FIT", path, types);
+    } else if (fc->model->law(inp, rig, &fc->mat, err, errlen) == 0 &&
+             fc->model->head(inp, rig, &fc->mat, fc->law_head, sizeof fc->law_head) == 0 &&
              (fc->mat.nprops <= 256 ||
               (pf_errbuf(err, errlen, "%s: more than 256 props", path), 0)) &&
              read_fit(fit, path, fc, err, errlen) == 0 &&

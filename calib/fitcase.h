@@ -39,6 +39,7 @@ typedef struct {
     double lo[PF_FIT_MAX_PARAMS], hi[PF_FIT_MAX_PARAMS];
     char names[PF_FIT_MAX_PARAMS][48];
     char data_path[1024];
+    char law_head[512];                    /* the model's head(): the law block's keywords */
 } pf_fit_case;
 
 /* The props of one curve: the start values with the fit's params p applied

@@ -30,6 +30,11 @@ typedef struct {
      * 0 on success, -1 if the rig has no such parameter. */
     int (*rig_get)(void *ctx, const char *name, double *v);
     int (*rig_set)(void *ctx, const char *name, double v);
+    /* The Abaqus keyword lines that open the law's block (the fitted props
+     * follow them, 8 a line): *USER MATERIAL, *SHELL GENERAL SECTION with
+     * its thickness line, or *SURFACE INTERACTION. */
+    int (*head)(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m, char *buf,
+                size_t n);
 } pf_fit_model;
 
 extern const pf_fit_model *const pf_fit_models[];

@@ -162,12 +162,11 @@ static void json_by_condition(pf_json *j, const pf_fit_case *fc, const pf_fit_ou
     pf_json_end_object(j);
 }
 
-/* The *USER MATERIAL block with the fitted props, 8 a line as Abaqus wants. */
+/* The law's block with the fitted props, 8 a line as Abaqus wants. */
 static void user_material(const pf_fit_case *fc, const pf_fit_outcome *out, char *buf,
                           size_t n)
 {
-    size_t o = (size_t)snprintf(buf, n, "*MATERIAL, NAME=%s\n*USER MATERIAL, CONSTANTS=%d\n",
-                                fc->mat.name, fc->mat.nprops);
+    size_t o = (size_t)snprintf(buf, n, "%s", fc->law_head);
     for (int i = 0; i < fc->mat.nprops && o < n; i++)
         o += (size_t)snprintf(buf + o, n - o, "%s%.10g%s", i % 8 ? " " : "", out->props[i],
                               i == fc->mat.nprops - 1 ? "\n" : (i % 8 == 7 ? ",\n" : ","));

@@ -44,6 +44,15 @@ static int membrane_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m,
     return pf_rig_material(inp, rig, m, err, errlen);
 }
 
+static int membrane_head(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                         char *buf, size_t n)
+{
+    (void)inp, (void)rig;
+    snprintf(buf, n, "*MATERIAL, NAME=%s\n*USER MATERIAL, CONSTANTS=%d\n*DEPVAR\n %d,\n",
+             m->name, m->nprops, m->nstatev);
+    return 0;
+}
+
 static int membrane_open(const pf_inp_kw *rig, const pf_material *m, const pf_entries *e,
                          int bias, void **ctx, char *err, size_t errlen)
 {
@@ -119,12 +128,12 @@ static void membrane_close(void *ctx)
 
 static const pf_fit_model pframe = {
     "PICTURE FRAME", "shear angle (deg)", "Fnorm (N/mm)", membrane_law, pframe_open,
-    membrane_eval, membrane_close, NULL, NULL,
+    membrane_eval, membrane_close, NULL, NULL, membrane_head,
 };
 
 static const pf_fit_model bias = {
     "BIAS EXTENSION", "shear angle (deg)", "Fsh (N/mm)", membrane_law, bias_open,
-    membrane_eval, membrane_close, NULL, NULL,
+    membrane_eval, membrane_close, NULL, NULL, membrane_head,
 };
 
 /* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */
@@ -159,6 +168,20 @@ static int rotbend_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, 
             memcpy(m->props, sec.props, (size_t)sec.nprops * sizeof(double));
         rc = m->props ? 0 : -1;
     }
+    pf_section_case_free(&sec);
+    return rc;
+}
+
+/* The section's keyword line and its thickness line. */
+static int section_head(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                        char *buf, size_t n)
+{
+    pf_section_case sec = {0};
+    char err[256];
+    int rc = pf_section_read(inp, pf_inp_param(rig, "ELSET"), &sec, err, sizeof err);
+    if (rc == 0)
+        snprintf(buf, n, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=%d, "
+                 "VARIABLES=%d\n %.10g\n", m->name, m->nprops, m->nstatev, sec.thickness);
     pf_section_case_free(&sec);
     return rc;
 }
@@ -277,7 +300,7 @@ static void rotbend_close(void *ctx)
 
 static const pf_fit_model rotbend = {
     "ROTATION BENDING", "rotation (rad)", "moment (N mm)", rotbend_law, rotbend_open,
-    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set,
+    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, section_head,
 };
 
 /* ---- moment curvature: section moment vs curvature at one section point --- */
@@ -397,17 +420,19 @@ static void mcurv_close(void *ctx)
 static const pf_fit_model mcurv = {
     "MOMENT CURVATURE", "curvature (1/m; UNITS=MM: 1/mm)",
     "moment per unit width (N m/m; UNITS=MM: N mm/mm)", rotbend_law, mcurv_open, mcurv_eval,
-    mcurv_close, NULL, NULL,
+    mcurv_close, NULL, NULL, section_head,
 };
 
 /* ---- friction sled: the pull force against the pull displacement, at the
  * curve's velocity (its first condition) and pressure (its second), each
- * the rig's own value when the curve has none --------------------------- */
+ * the rig's own value when the curve has none, and at its temperature (a
+ * third condition, passed to the law as the slave temperature) ---------- */
 
 typedef struct {
     pf_interaction it;      /* its props overwritten per trial */
     const pf_entries *e;
     pf_sled_setup s;
+    int temperature;        /* the curves have a third condition: the temperature */
 } sled_model;
 
 /* The interaction is the law: its props are what is fitted. */
@@ -425,16 +450,26 @@ static int sled_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, cha
     return 0;
 }
 
+static int sled_head(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m, char *buf,
+                     size_t n)
+{
+    (void)inp, (void)rig;
+    snprintf(buf, n, "*SURFACE INTERACTION, NAME=%s, USER, PROPERTIES=%d, DEPVAR=%d\n",
+             m->name, m->nprops, m->nstatev);
+    return 0;
+}
+
 static int sled_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
                      const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
                      size_t errlen)
 {
-    (void)m, (void)cs;
+    (void)m;
     sled_model *sm = calloc(1, sizeof *sm);
     if (!sm)
         return -1;
     *ctx = sm;
     sm->e = e;
+    sm->temperature = cs->ncond >= 3;
     if (pf_interaction_read(inp, pf_inp_param(rig, "INTERACTION"), &sm->it, err, errlen) ||
         pf_sled_case(rig, &sm->it, &sm->s, err, errlen))
         return -1;
@@ -449,6 +484,8 @@ static int sled_eval(void *ctx, const double *props, const pf_curve *c, double *
     pf_sled_setup s = sm->s;
     s.velocity = c->cond[0] > 0 ? c->cond[0] : s.velocity;
     s.pressure = c->cond[1] > 0 ? c->cond[1] : s.pressure;
+    if (sm->temperature)
+        s.temperature = c->cond[2], s.has_temp = 1;
     memcpy(sm->it.props, props, (size_t)sm->it.nprops * sizeof(double));
     pf_rig_table t;
     pf_rig_table_init(&t, PF_SLED_NCOLS, pf_sled_cols);
@@ -475,7 +512,7 @@ static void sled_close(void *ctx)
 
 static const pf_fit_model sled = {
     "FRICTION SLED", "pull displacement (mm)", "pull force (N)", sled_law, sled_open, sled_eval,
-    sled_close, NULL, NULL,
+    sled_close, NULL, NULL, sled_head,
 };
 
 const pf_fit_model *const pf_fit_models[] = {

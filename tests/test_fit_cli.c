@@ -50,6 +50,10 @@ static void test_recovers_generating_props(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+#define SLED_RIG                                                                       \
+    "*RIG, TYPE=FRICTION SLED, INTERACTION=PF_FRIC_T, VARIANT=PULL-THROUGH, LENGTH=100., " \
+    "WIDTH=50., DISTANCE=2., POINTS=1, INC=20\n"
+
 /* The friction-sled fit model against the closed form of steady slip
  * (VERIFICATION.md 5), an independent reference: pull forces F = mu p A +
  * (eta v + tau0) A at 2 velocities x 2 pressures, written by the test, are
@@ -71,9 +75,7 @@ static void test_sled_fit_closed_form(void **state)
     fclose(f);
     cli_write("sled.inp",
               "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=7, DEPVAR=8\n"
-              " 1000., 100., 0.3, 0.001, 0.001, 0., 0.\n"
-              "*RIG, TYPE=FRICTION SLED, INTERACTION=PF_FRIC_T, VARIANT=PULL-THROUGH, "
-              "LENGTH=100., WIDTH=50., DISTANCE=2., POINTS=1, INC=20\n"
+              " 1000., 100., 0.3, 0.001, 0.001, 0., 0.\n" SLED_RIG
               "*FIT, DATA=sled.csv, CURVE=curve, X=disp, Y=force, COND1=velocity, "
               "COND2=pressure, SKIP=0.15, OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
               "*FREE\n 3, 0.01, 1.\n 4, 1e-6, 0.1\n 5, 1e-6, 0.1\n");
@@ -85,6 +87,48 @@ static void test_sled_fit_closed_form(void **state)
     PF_ASSERT_REL(fm, mu, 1e-5);
     PF_ASSERT_REL(fe, eta, 1e-5);
     PF_ASSERT_REL(ft, tau0, 1e-5);
+    /* the block to paste is the interaction's, not a material's */
+    static char buf[65536];
+    cli_slurp("s.json", buf, sizeof buf);
+    assert_non_null(strstr(buf, "\"user_material\": \"*SURFACE INTERACTION, NAME=PF_FRIC_T, "
+                                "USER, PROPERTIES=7, DEPVAR=8\\u000a1000, 100, 0.2500000"));
+}
+
+/* The temperature effect of the interface menu: eta(T) = ETA exp(QETA
+ * (1/(T + TZERO) - 1/(TREF + TZERO))) (PF_FRIC's Arrhenius factor), the
+ * curve's third condition passed to the law as its temperature; closed-form
+ * steady-slip forces at 2 velocities x 3 temperatures are fitted back. */
+static void test_sled_fit_temperature(void **state)
+{
+    (void)state;
+    const double mu = 0.2, eta = 0.004, q = 3000, A = 100.0 * 50.0, p = 0.1;
+    char path[512], err[4096];
+    snprintf(path, sizeof path, "%s/sledT.csv", cli_dir());
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "# closed form, steady slip, Arrhenius eta\ncurve,velocity,pressure,T,disp,force\n");
+    const double v[2] = {1, 10}, T[3] = {180, 200, 230};
+    for (int i = 0; i < 6; i++) {
+        double e = eta * exp(q * (1 / (T[i % 3] + 273.15) - 1 / (200 + 273.15)));
+        for (int k = 2; k <= 20; k++)
+            fprintf(f, "v%g_T%g,%g,%g,%g,%.17g,%.17g\n", v[i / 3], T[i % 3], v[i / 3], p,
+                    T[i % 3], 0.1 * k, mu * p * A + e * v[i / 3] * A);
+    }
+    fclose(f);
+    cli_write("sledT.inp",
+              "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=12, DEPVAR=8\n"
+              " 1000., 100., 0.3, 0.002, 0., 0., 0., 0.\n 1000., 0., 200., 273.15\n" SLED_RIG
+              "*FIT, DATA=sledT.csv, CURVE=curve, X=disp, Y=force, COND1=velocity, "
+              "COND2=pressure, COND3=T, SKIP=0.15, OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
+              "*FREE\n 3, 0.01, 1.\n 4, 1e-6, 0.1\n 9, -20000., 20000.\n");
+    assert_int_equal(cli_plyform("fit %s/sledT.inp --json %s/t.json --quiet", err, sizeof err), 0);
+    double fm = cli_json_number("t.json", NULL, "MU"), fe = cli_json_number("t.json", NULL, "ETA");
+    double fq = cli_json_number("t.json", NULL, "QETA");
+    print_message("sled fit over temperature: mu %.9f, eta %.10f, QETA %.4f K (truth 0.2, "
+                  "0.004, 3000)\n", fm, fe, fq);
+    PF_ASSERT_REL(fm, mu, 1e-5);
+    PF_ASSERT_REL(fe, eta, 1e-5);
+    PF_ASSERT_REL(fq, q, 1e-5);
 }
 
 static void test_bad_fit_cases(void **state)
@@ -113,6 +157,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_recovers_generating_props),
         cmocka_unit_test(test_sled_fit_closed_form),
+        cmocka_unit_test(test_sled_fit_temperature),
         cmocka_unit_test(test_bad_fit_cases),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);

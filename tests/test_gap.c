@@ -253,7 +253,7 @@ static void test_selftest(void **state)
 {
     (void)state;
     char err[4096];
-    assert_int_equal(cli_plyform("gap --selftest --twins 8 --json %s/self.json > %s/self.txt",
+    assert_int_equal(cli_plyform("gap --selftest --twins 8 --refit 10 --json %s/self.json > %s/self.txt",
                                  err, sizeof err), 0);
     char buf[4096];
     cli_slurp("self.json", buf, sizeof buf);
