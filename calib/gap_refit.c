@@ -37,8 +37,13 @@ static int resample(const pf_curves *cs, unsigned long long *st, pf_curves *out)
                 group[n++] = j;
         out->c[k] = cs->c[group[(int)(pf_fit_uniform(st) * n)]];
     }
+    if (!group) {
+        free(out->c);
+        out->c = NULL;
+        return -1;
+    }
     free(group);
-    return group ? 0 : -1;
+    return 0;
 }
 
 /* Squared errors of on's model with the params p of fc on the curves of cs
@@ -68,9 +73,11 @@ static int sse_on(const pf_fit_case *fc, const pf_fit_case *on, const double *p,
 static int refit_once(pf_gap_fitted *m, unsigned long long st, double *sse, char *err,
                       size_t errlen)
 {
-    pf_curves all = m->fc.curves, set, vset = {0};
-    if (resample(&all, &st, &set) || (m->validate && resample(&m->vfc.curves, &st, &vset)))
+    pf_curves all = m->fc.curves, set = {0}, vset = {0};
+    if (resample(&all, &st, &set) || (m->validate && resample(&m->vfc.curves, &st, &vset))) {
+        free(set.c);
         return -1;
+    }
     m->fc.curves = set;
     *sse = 0;
     pf_fit_result r;
