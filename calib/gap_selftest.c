@@ -39,6 +39,9 @@
 /* eta range of the hidden twins, MPa s: sizes about 1.3 to 13 (docs/gap.md) */
 #define ETA_LO 5.0
 #define ETA_HI 200.0
+#define MF_LO 0.01      /* N mm: the hidden fixture friction, sizes about 1 to 20 */
+#define MF_HI 0.3
+#define MF_OFF 0.02     /* the off-menu twins' */
 #define THICK_SD 0.02   /* replicate thickness scatter, relative */
 #define NOISE 0.005     /* measurement noise, relative standard deviation */
 #define NHERM 20        /* Gauss-Hermite nodes of the population shrink */
@@ -46,12 +49,13 @@
 #define NREP 3          /* replicates per speed */
 static const double RPM[3] = {0.1, 1, 10};   /* the speeds */
 
-typedef enum { TWIN_HIDDEN, TWIN_NONE, TWIN_OFFMENU } twin_kind;
+typedef enum { TWIN_HIDDEN, TWIN_NONE, TWIN_OFFMENU, TWIN_FRICTION, TWIN_KINDS } twin_kind;
 
 typedef struct {
     twin_kind kind;
     double E, eta;          /* truth; eta = 0: elastic */
     int friction;
+    double mf;              /* the fixture friction torque, N mm */
     unsigned long long rng;
     double size;            /* of the hidden effect, in noise units (write_data) */
     int pool_noise;         /* the plans' POOL=NOISE */
@@ -72,7 +76,7 @@ static int truth_curve(const pf_entries *e, const twin *tw, double rpm, double t
     memcpy(sec.props, p, sizeof p);
     pf_rotbend_setup s = {.rpm = rpm, .length = 20, .width = 25, .phi_max = 0.5, .n = 50,
                           .every = 1, .entry = PF_SENTRY_UGENS, .friction = tw->friction,
-                          .mf = 0.02, .phi_f = 0.2};
+                          .mf = tw->mf, .phi_f = 0.2};
     int rc = pf_rotbend_run(&sec, e, &s, tb, err, errlen);
     pf_section_case_free(&sec);
     return rc;
@@ -162,9 +166,10 @@ static int write_data(const pf_entries *e, twin *tw, const char *dir, char *err,
     return rc;
 }
 
-#define FIT "*RIG, TYPE=ROTATION BENDING, LENGTH=20, WIDTH=25, ROTATION=0.52, INC=52\n" \
-            "*FIT, DATA=twin.csv, CURVE=curve, X=angle_rad, Y=moment_Nmm, COND1=rate_rpm, " \
-            "XMAX=0.5, SKIP=0.05, STARTS=1, SEED=1\n"
+#define FIT_LINE                                                                       \
+    "*FIT, DATA=twin.csv, CURVE=curve, X=angle_rad, Y=moment_Nmm, COND1=rate_rpm, XMAX=0.5, " \
+    "SKIP=0.05, STARTS=1, SEED=1\n"
+#define FIT "*RIG, TYPE=ROTATION BENDING, LENGTH=20, WIDTH=25, ROTATION=0.52, INC=52\n" FIT_LINE
 
 int pf_gap_twin_text(const char *dir, const char *name, const char *text)
 {
@@ -208,19 +213,32 @@ static int write_cases(const char *dir, const twin *tw, int B)
                      "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=12, "
                      "VARIABLES=7\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n 500., 0., 0., 1.\n"
                      FIT "*FREE\n 8, 1., 10000.\n 9, 1., 100000.\n");
+    rc |= pf_gap_twin_text(dir, "friction.inp",
+                     "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, "
+                     "VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n"
+                     "*RIG, TYPE=ROTATION BENDING, LENGTH=20, WIDTH=25, ROTATION=0.52, INC=52, "
+                     "FRICTION, MF=0.01, PHIF=0.3\n" FIT_LINE
+                     "*FREE\n 8, 1., 10000.\n*FREE, RIG\n MF, 0., 1.\n PHIF, 0.05, 0.5\n");
+    /* the hidden effect first on its menu (the self-test reads effect 0) */
+    static const char *const menus[TWIN_KINDS] = {
+        "*EFFECT, NAME=vk, CASE=vk.inp\n*EFFECT, NAME=null, CASE=elastic.inp\n",
+        "*EFFECT, NAME=vk, CASE=vk.inp\n",
+        "*EFFECT, NAME=vk, CASE=vk.inp\n",
+        "*EFFECT, NAME=friction, CASE=friction.inp, RIG\n*EFFECT, NAME=vk, CASE=vk.inp\n",
+    };
     char plan[512];
     snprintf(plan, sizeof plan,
-             "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=elastic.inp\n*EFFECT, NAME=vk, CASE=vk.inp\n"
-             "%s*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d\n",
-             tw->pool_noise ? "NOISE" : "DATA",
-             tw->kind == TWIN_HIDDEN ? "*EFFECT, NAME=null, CASE=elastic.inp\n" : "", B,
-             tw->refit);
+             "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=elastic.inp\n%s"
+             "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d\n",
+             tw->pool_noise ? "NOISE" : "DATA", menus[tw->kind], B, tw->refit);
     rc |= pf_gap_twin_text(dir, "plan.inp", plan);
     return rc;
 }
 
 typedef struct {
-    int n[3], hits[3], covered, covered_proc;   /* these fits' / the procedure's shrink */
+    int n[TWIN_KINDS], hits[TWIN_KINDS];
+    int covered, covered_proc;       /* these fits' / the procedure's shrink (VK twins) */
+    int fsmall, fsmall_hits;         /* friction twins below three times the noise */
     int nsmall, small_hits;          /* hidden twins below three times the noise */
     double size_lo, size_hi;         /* of the scored hidden twins */
 } tally;
@@ -361,30 +379,74 @@ static int true_shrinks(const pf_entries *e, const twin *tw, const pf_gap_summar
     return rc;
 }
 
+/* The accepted effect with the largest shrink (-1: none): the ladder's top. */
+static int top(const pf_gap_summary *s)
+{
+    int best = -1;
+    for (int i = 0; i < s->neffects; i++)
+        if (strcmp(s->verdict[i], "accepted") == 0 && (best < 0 || s->shrink[i] > s->shrink[best]))
+            best = i;
+    return best;
+}
+
 static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t errlen)
 {
     pf_gap_summary s;
     int rc = run_twin(e, tw, 200, &s, err, errlen);
-    if (rc == 0) {
-        int accepted = strcmp(s.verdict[0], "accepted") == 0;
-        int recovered = accepted && strcmp(s.verdict[1], "accepted") != 0;
-        if (tw->kind == TWIN_HIDDEN && tw->size < 3.0) {
-            t->nsmall++, t->small_hits += recovered;
-        } else if (tw->kind == TWIN_HIDDEN) {
-            double fits = NAN, proc = NAN;
-            if ((rc = true_shrinks(e, tw, &s, &fits, &proc, err, errlen)) != 0)
-                return rc;
-            t->n[0]++, t->hits[0] += recovered;
-            t->covered += fits >= s.lo[0] && fits <= s.hi[0];
-            t->covered_proc += proc >= s.lo[0] && proc <= s.hi[0];
-            t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
-        } else if (tw->kind == TWIN_NONE) {
-            t->n[1]++, t->hits[1] += accepted;
-        } else {
-            t->n[2]++, t->hits[2] += s.unexplained;
-        }
+    if (rc)
+        return rc;
+    int accepted = strcmp(s.verdict[0], "accepted") == 0;
+    int recovered = accepted && strcmp(s.verdict[1], "accepted") != 0;
+    int k = tw->kind;
+    if (k == TWIN_HIDDEN && tw->size < 3.0) {
+        t->nsmall++, t->small_hits += recovered;
+    } else if (k == TWIN_HIDDEN) {
+        double fits = NAN, proc = NAN;
+        if ((rc = true_shrinks(e, tw, &s, &fits, &proc, err, errlen)) != 0)
+            return rc;
+        t->n[k]++, t->hits[k] += recovered;
+        t->covered += fits >= s.lo[0] && fits <= s.hi[0];
+        t->covered_proc += proc >= s.lo[0] && proc <= s.hi[0];
+        t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
+    } else if (k == TWIN_FRICTION && tw->size < 3.0) {
+        t->fsmall++, t->fsmall_hits += top(&s) == 0;
+    } else {
+        t->n[k]++;
+        t->hits[k] += k == TWIN_NONE ? accepted : k == TWIN_OFFMENU ? s.unexplained : top(&s) == 0;
     }
-    return rc;
+    return 0;
+}
+
+static double rate(int hits, int n)
+{
+    return n ? (double)hits / n : NAN;
+}
+
+static void report(const tally *t, int ntwins, int pool_noise, int refit)
+{
+    printf("plyform gap self-test: %d twins per scenario (bending, rotation-bending rig, "
+           "POOL=%s, %s intervals)\n", ntwins, pool_noise ? "NOISE" : "DATA",
+           refit ? "refit" : "curve-bootstrap");
+    if (t->n[TWIN_HIDDEN])
+        printf("  hidden rate dependence recovered   %5.1f %%  (target >= 90; %d twins, sizes "
+               "%.1f-%.1f x noise)\n", 100 * rate(t->hits[0], t->n[0]), t->n[0], t->size_lo,
+               t->size_hi);
+    else
+        printf("  hidden rate dependence: no twin of size >= 3 x noise (raise --twins)\n");
+    if (t->nsmall)
+        printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
+               100 * rate(t->small_hits, t->nsmall), t->nsmall);
+    printf("  hidden fixture friction recovered  %5.1f %%  (%d twins of size >= 3; menu "
+           "{friction, vk}; %d below)\n", 100 * rate(t->hits[TWIN_FRICTION], t->n[TWIN_FRICTION]),
+           t->n[TWIN_FRICTION], t->fsmall);
+    printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n",
+           100 * rate(t->hits[TWIN_NONE], t->n[TWIN_NONE]));
+    printf("  shrink intervals holding the truth %5.1f %%  (target 90-98; these fits' shrink "
+           "on new specimens)\n", 100 * rate(t->covered, t->n[0]));
+    printf("  ... the procedure's shrink         %5.1f %%  (refitted on new data sets)\n",
+           100 * rate(t->covered_proc, t->n[0]));
+    printf("  off-menu effect reported unexplained %5.1f %%\n",
+           100 * rate(t->hits[TWIN_OFFMENU], t->n[TWIN_OFFMENU]));
 }
 
 int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
@@ -393,53 +455,39 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
     tally t = {.size_lo = INFINITY, .size_hi = 0};
     int rc = 0;
     for (int k = 0; rc == 0 && k < ntwins; k++)
-        for (int kind = 0; rc == 0 && kind < 3; kind++) {
-            twin tw = {(twin_kind)kind, 125.0, 0.0, kind == TWIN_OFFMENU,
-                       0x9E3779B97F4A7C15ULL * (unsigned long long)(k * 3 + kind + 1), NAN,
-                       pool_noise, refit};
+        for (int kind = 0; rc == 0 && kind < TWIN_KINDS; kind++) {
+            /* the first three kinds keep the seeds they had before the fourth */
+            unsigned long long seed = kind < TWIN_FRICTION ? (unsigned long long)(k * 3 + kind + 1)
+                                                           : 0x5851F42DULL + (unsigned long long)k;
+            twin tw = {(twin_kind)kind, 125.0, 0.0, kind >= TWIN_OFFMENU, MF_OFF,
+                       0x9E3779B97F4A7C15ULL * seed, NAN, pool_noise, refit};
             if (kind == TWIN_HIDDEN)
                 tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&tw.rng));
+            if (kind == TWIN_FRICTION)
+                tw.mf = MF_LO * pow(MF_HI / MF_LO, pf_fit_uniform(&tw.rng));
             rc = one_twin(e, &tw, &t, err, errlen);
         }
     if (rc)
         return rc;
-    double rec = (double)t.hits[0] / t.n[0], fp = (double)t.hits[1] / t.n[1];
-    double cov = (double)t.covered / t.n[0], off = (double)t.hits[2] / t.n[2];
-    double cov_proc = (double)t.covered_proc / t.n[0];
-    double small = t.nsmall ? (double)t.small_hits / t.nsmall : NAN;
-    printf("plyform gap self-test: %d twins per scenario (bending, rotation-bending rig, "
-           "POOL=%s, %s intervals)\n", ntwins, pool_noise ? "NOISE" : "DATA",
-           refit ? "refit" : "curve-bootstrap");
-    if (t.n[0])
-        printf("  hidden rate dependence recovered   %5.1f %%  (target >= 90; %d twins, sizes "
-               "%.1f-%.1f x noise)\n", 100 * rec, t.n[0], t.size_lo, t.size_hi);
-    else
-        printf("  hidden rate dependence: no twin of size >= 3 x noise (raise --twins)\n");
-    if (t.nsmall)
-        printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
-               100 * small, t.nsmall);
-    printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n", 100 * fp);
-    printf("  shrink intervals holding the truth %5.1f %%  (target 90-98; these fits' shrink "
-           "on new specimens)\n", 100 * cov);
-    printf("  ... the procedure's shrink         %5.1f %%  (refitted on new data sets)\n",
-           100 * cov_proc);
-    printf("  off-menu effect reported unexplained %5.1f %%\n", 100 * off);
+    report(&t, ntwins, pool_noise, refit);
     pf_json j;
     pf_json_init(&j);
     pf_json_begin_object(&j, NULL);
     pf_json_number(&j, "twins_per_scenario", ntwins);
-    pf_json_number(&j, "recovery_rate", rec);
+    pf_json_number(&j, "recovery_rate", rate(t.hits[0], t.n[0]));
     pf_json_number(&j, "hidden_scored", t.n[0]);
     pf_json_number(&j, "hidden_size_min", t.size_lo);
     pf_json_number(&j, "hidden_size_max", t.size_hi);
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
     if (t.nsmall)
-        pf_json_number(&j, "recovery_rate_below_3x", small);
-    pf_json_number(&j, "false_positive_rate", fp);
-    pf_json_number(&j, "coverage", cov);
-    pf_json_number(&j, "coverage_procedure", cov_proc);
+        pf_json_number(&j, "recovery_rate_below_3x", rate(t.small_hits, t.nsmall));
+    pf_json_number(&j, "recovery_rate_friction", rate(t.hits[TWIN_FRICTION], t.n[TWIN_FRICTION]));
+    pf_json_number(&j, "friction_scored", t.n[TWIN_FRICTION]);
+    pf_json_number(&j, "false_positive_rate", rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
+    pf_json_number(&j, "coverage", rate(t.covered, t.n[0]));
+    pf_json_number(&j, "coverage_procedure", rate(t.covered_proc, t.n[0]));
     pf_json_number(&j, "refit", refit);
-    pf_json_number(&j, "offmenu_detected", off);
+    pf_json_number(&j, "offmenu_detected", rate(t.hits[TWIN_OFFMENU], t.n[TWIN_OFFMENU]));
     pf_json_end_object(&j);
     rc = json ? pf_json_write(&j, json, err, errlen) : 0;
     pf_json_free(&j);

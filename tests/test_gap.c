@@ -260,6 +260,7 @@ static void test_selftest(void **state)
     double rec = key(buf, "recovery_rate"), fp = key(buf, "false_positive_rate");
     double cov = key(buf, "coverage"), off = key(buf, "offmenu_detected");
     double scored = key(buf, "hidden_scored"), lo = key(buf, "hidden_size_min");
+    double frec = key(buf, "recovery_rate_friction"), fscored = key(buf, "friction_scored");
     print_message("self-test, 8 twins a scenario: recovery %.2f of %g twins of size >= %.1f "
                   "x noise, false positives %.2f, coverage %.2f, off-menu detected %.2f\n",
                   rec, scored, lo, fp, cov, off);
@@ -268,6 +269,9 @@ static void test_selftest(void **state)
     assert_true(fp <= 0.1);
     assert_true(off >= 0.9);
     assert_true(cov >= 0.0 && cov <= 1.0);
+    print_message("  hidden fixture friction (menu {friction, vk}) recovered %.2f of %g\n", frec,
+                  fscored);
+    assert_true(fscored >= 4 && frec >= 0.9);
 }
 
 /* The woven twins (calib/gap_selftest_woven.c) in a small configuration:
