@@ -121,6 +121,8 @@ int pf_gap_compose(const char *x_path, const char *r_path, const char *out_path,
  * then, when rc is 0, its plan.inp run quietly (conclusions to *s), and the
  * folder removed either way. */
 int pf_gap_twin_dir(char *dir, size_t n, char *err, size_t errlen);
+/* The accepted effect with the largest shrink (-1: none): the ladder's top. */
+int pf_gap_top(const pf_gap_summary *s);
 /* DIR/twin.csv opened with its comment line and column names (NULL with a
  * message); closed with the close's failure folded into rc. */
 FILE *pf_gap_twin_csv(const char *dir, const char *columns, char *err, size_t errlen);

@@ -379,8 +379,7 @@ static int true_shrinks(const pf_entries *e, const twin *tw, const pf_gap_summar
     return rc;
 }
 
-/* The accepted effect with the largest shrink (-1: none): the ladder's top. */
-static int top(const pf_gap_summary *s)
+int pf_gap_top(const pf_gap_summary *s)
 {
     int best = -1;
     for (int i = 0; i < s->neffects; i++)
@@ -409,10 +408,12 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
         t->covered_proc += proc >= s.lo[0] && proc <= s.hi[0];
         t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
     } else if (k == TWIN_FRICTION && tw->size < 3.0) {
-        t->fsmall++, t->fsmall_hits += top(&s) == 0;
+        t->fsmall++, t->fsmall_hits += pf_gap_top(&s) == 0;
     } else {
         t->n[k]++;
-        t->hits[k] += k == TWIN_NONE ? accepted : k == TWIN_OFFMENU ? s.unexplained : top(&s) == 0;
+        t->hits[k] += k == TWIN_NONE      ? accepted
+                      : k == TWIN_OFFMENU ? s.unexplained
+                                          : pf_gap_top(&s) == 0;
     }
     return 0;
 }

@@ -191,16 +191,6 @@ typedef struct {
     double size_lo, size_hi;
 } itally;
 
-/* The ladder's top: the accepted effect with the largest shrink (-1: none). */
-static int top(const pf_gap_summary *s)
-{
-    int best = -1;
-    for (int i = 0; i < s->neffects; i++)
-        if (strcmp(s->verdict[i], "accepted") == 0 && (best < 0 || s->shrink[i] > s->shrink[best]))
-            best = i;
-    return best;
-}
-
 static int one_twin(const pf_entries *e, itwin *tw, int refit, itally *t, char *err,
                     size_t errlen)
 {
@@ -215,7 +205,7 @@ static int one_twin(const pf_entries *e, itwin *tw, int refit, itally *t, char *
     }
     if ((rc = pf_gap_twin_finish(e, dir, rc, &s, err, errlen)) != 0)
         return rc;
-    int k = tw->kind, best = top(&s);
+    int k = tw->kind, best = pf_gap_top(&s);
     if (k == IT_NONE)
         t->n[k]++, t->hits[k] += best >= 0;
     else if (k == IT_OFFMENU)
