@@ -223,14 +223,15 @@ int pf_fit_case_read(const char *path, const pf_entries *e, pf_fit_case *fc, cha
         pf_errbuf(err, errlen, "%s: a fit case needs *RIG (TYPE= a rig that can be fitted: "
                   "%s) and *FIT", path, types);
     } else if (fc->model->law(inp, rig, &fc->mat, err, errlen) == 0 &&
-             fc->model->head(inp, rig, &fc->mat, fc->law_head, sizeof fc->law_head) == 0 &&
              (fc->mat.nprops <= 256 ||
               (pf_errbuf(err, errlen, "%s: more than 256 props", path), 0)) &&
              read_fit(fit, path, fc, err, errlen) == 0 &&
              fc->model->open(inp, rig, &fc->mat, e, &fc->curves, &fc->model_ctx, err,
                              errlen) == 0 &&
-             read_free(inp, fc, err, errlen) == 0)
+             read_free(inp, fc, err, errlen) == 0) {
+        fc->model->head(fc->model_ctx, &fc->mat, fc->law_head, sizeof fc->law_head);
         rc = 0;
+    }
     pf_inp_free(inp);
     if (rc)
         pf_fit_case_free(fc);

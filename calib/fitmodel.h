@@ -32,9 +32,8 @@ typedef struct {
     int (*rig_set)(void *ctx, const char *name, double v);
     /* The Abaqus keyword lines that open the law's block (the fitted props
      * follow them, 8 a line): *USER MATERIAL, *SHELL GENERAL SECTION with
-     * its thickness line, or *SURFACE INTERACTION. */
-    int (*head)(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m, char *buf,
-                size_t n);
+     * its thickness line, or *SURFACE INTERACTION; from the opened model. */
+    void (*head)(const void *ctx, const pf_material *m, char *buf, size_t n);
 } pf_fit_model;
 
 extern const pf_fit_model *const pf_fit_models[];

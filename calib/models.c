@@ -44,13 +44,11 @@ static int membrane_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m,
     return pf_rig_material(inp, rig, m, err, errlen);
 }
 
-static int membrane_head(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                         char *buf, size_t n)
+static void membrane_head(const void *ctx, const pf_material *m, char *buf, size_t n)
 {
-    (void)inp, (void)rig;
+    (void)ctx;
     snprintf(buf, n, "*MATERIAL, NAME=%s\n*USER MATERIAL, CONSTANTS=%d\n*DEPVAR\n %d,\n",
              m->name, m->nprops, m->nstatev);
-    return 0;
 }
 
 static int membrane_open(const pf_inp_kw *rig, const pf_material *m, const pf_entries *e,
@@ -173,17 +171,16 @@ static int rotbend_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, 
 }
 
 /* The section's keyword line and its thickness line. */
-static int section_head(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                        char *buf, size_t n)
+static void section_head(const pf_section_case *sec, const pf_material *m, char *buf,
+                         size_t n)
 {
-    pf_section_case sec = {0};
-    char err[256];
-    int rc = pf_section_read(inp, pf_inp_param(rig, "ELSET"), &sec, err, sizeof err);
-    if (rc == 0)
-        snprintf(buf, n, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=%d, "
-                 "VARIABLES=%d\n %.10g\n", m->name, m->nprops, m->nstatev, sec.thickness);
-    pf_section_case_free(&sec);
-    return rc;
+    snprintf(buf, n, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=%d, VARIABLES=%d\n"
+             " %.10g\n", m->name, m->nprops, m->nstatev, sec->thickness);
+}
+
+static void rotbend_head(const void *ctx, const pf_material *m, char *buf, size_t n)
+{
+    section_head(&((const rotbend_model *)ctx)->sec, m, buf, n);
 }
 
 static int rotbend_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
@@ -300,7 +297,7 @@ static void rotbend_close(void *ctx)
 
 static const pf_fit_model rotbend = {
     "ROTATION BENDING", "rotation (rad)", "moment (N mm)", rotbend_law, rotbend_open,
-    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, section_head,
+    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, rotbend_head,
 };
 
 /* ---- moment curvature: section moment vs curvature at one section point --- */
@@ -417,10 +414,15 @@ static void mcurv_close(void *ctx)
     free(mm);
 }
 
+static void mcurv_head(const void *ctx, const pf_material *m, char *buf, size_t n)
+{
+    section_head(&((const mcurv_model *)ctx)->sec, m, buf, n);
+}
+
 static const pf_fit_model mcurv = {
     "MOMENT CURVATURE", "curvature (1/m; UNITS=MM: 1/mm)",
     "moment per unit width (N m/m; UNITS=MM: N mm/mm)", rotbend_law, mcurv_open, mcurv_eval,
-    mcurv_close, NULL, NULL, section_head,
+    mcurv_close, NULL, NULL, mcurv_head,
 };
 
 /* ---- friction sled: the pull force against the pull displacement, at the
@@ -450,13 +452,11 @@ static int sled_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, cha
     return 0;
 }
 
-static int sled_head(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m, char *buf,
-                     size_t n)
+static void sled_head(const void *ctx, const pf_material *m, char *buf, size_t n)
 {
-    (void)inp, (void)rig;
+    (void)ctx;
     snprintf(buf, n, "*SURFACE INTERACTION, NAME=%s, USER, PROPERTIES=%d, DEPVAR=%d\n",
              m->name, m->nprops, m->nstatev);
-    return 0;
 }
 
 static int sled_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
