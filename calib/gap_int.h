@@ -123,6 +123,8 @@ int pf_gap_compose(const char *x_path, const char *r_path, const char *out_path,
 int pf_gap_twin_dir(char *dir, size_t n, char *err, size_t errlen);
 /* The accepted effect with the largest shrink (-1: none): the ladder's top. */
 int pf_gap_top(const pf_gap_summary *s);
+/* hits / n, NAN when n = 0: the self-tests' rates. */
+double pf_gap_rate(int hits, int n);
 /* DIR/twin.csv opened with its comment line and column names (NULL with a
  * message); closed with the close's failure folded into rc. */
 FILE *pf_gap_twin_csv(const char *dir, const char *columns, char *err, size_t errlen);

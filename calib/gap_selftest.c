@@ -418,7 +418,7 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
     return 0;
 }
 
-static double rate(int hits, int n)
+double pf_gap_rate(int hits, int n)
 {
     return n ? (double)hits / n : NAN;
 }
@@ -430,24 +430,25 @@ static void report(const tally *t, int ntwins, int pool_noise, int refit)
            refit ? "refit" : "curve-bootstrap");
     if (t->n[TWIN_HIDDEN])
         printf("  hidden rate dependence recovered   %5.1f %%  (target >= 90; %d twins, sizes "
-               "%.1f-%.1f x noise)\n", 100 * rate(t->hits[0], t->n[0]), t->n[0], t->size_lo,
+               "%.1f-%.1f x noise)\n", 100 * pf_gap_rate(t->hits[0], t->n[0]), t->n[0], t->size_lo,
                t->size_hi);
     else
         printf("  hidden rate dependence: no twin of size >= 3 x noise (raise --twins)\n");
     if (t->nsmall)
         printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
-               100 * rate(t->small_hits, t->nsmall), t->nsmall);
+               100 * pf_gap_rate(t->small_hits, t->nsmall), t->nsmall);
     printf("  hidden fixture friction recovered  %5.1f %%  (%d twins of size >= 3; menu "
-           "{friction, vk}; %d below)\n", 100 * rate(t->hits[TWIN_FRICTION], t->n[TWIN_FRICTION]),
-           t->n[TWIN_FRICTION], t->fsmall);
+           "{friction, vk}; %d below)\n",
+           100 * pf_gap_rate(t->hits[TWIN_FRICTION], t->n[TWIN_FRICTION]), t->n[TWIN_FRICTION],
+           t->fsmall);
     printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n",
-           100 * rate(t->hits[TWIN_NONE], t->n[TWIN_NONE]));
+           100 * pf_gap_rate(t->hits[TWIN_NONE], t->n[TWIN_NONE]));
     printf("  shrink intervals holding the truth %5.1f %%  (target 90-98; these fits' shrink "
-           "on new specimens)\n", 100 * rate(t->covered, t->n[0]));
+           "on new specimens)\n", 100 * pf_gap_rate(t->covered, t->n[0]));
     printf("  ... the procedure's shrink         %5.1f %%  (refitted on new data sets)\n",
-           100 * rate(t->covered_proc, t->n[0]));
+           100 * pf_gap_rate(t->covered_proc, t->n[0]));
     printf("  off-menu effect reported unexplained %5.1f %%\n",
-           100 * rate(t->hits[TWIN_OFFMENU], t->n[TWIN_OFFMENU]));
+           100 * pf_gap_rate(t->hits[TWIN_OFFMENU], t->n[TWIN_OFFMENU]));
 }
 
 int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
@@ -475,20 +476,20 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
     pf_json_init(&j);
     pf_json_begin_object(&j, NULL);
     pf_json_number(&j, "twins_per_scenario", ntwins);
-    pf_json_number(&j, "recovery_rate", rate(t.hits[0], t.n[0]));
+    pf_json_number(&j, "recovery_rate", pf_gap_rate(t.hits[0], t.n[0]));
     pf_json_number(&j, "hidden_scored", t.n[0]);
     pf_json_number(&j, "hidden_size_min", t.size_lo);
     pf_json_number(&j, "hidden_size_max", t.size_hi);
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
     if (t.nsmall)
-        pf_json_number(&j, "recovery_rate_below_3x", rate(t.small_hits, t.nsmall));
-    pf_json_number(&j, "recovery_rate_friction", rate(t.hits[TWIN_FRICTION], t.n[TWIN_FRICTION]));
+        pf_json_number(&j, "recovery_rate_below_3x", pf_gap_rate(t.small_hits, t.nsmall));
+    pf_json_number(&j, "recovery_rate_friction", pf_gap_rate(t.hits[TWIN_FRICTION], t.n[TWIN_FRICTION]));
     pf_json_number(&j, "friction_scored", t.n[TWIN_FRICTION]);
-    pf_json_number(&j, "false_positive_rate", rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
-    pf_json_number(&j, "coverage", rate(t.covered, t.n[0]));
-    pf_json_number(&j, "coverage_procedure", rate(t.covered_proc, t.n[0]));
+    pf_json_number(&j, "false_positive_rate", pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
+    pf_json_number(&j, "coverage", pf_gap_rate(t.covered, t.n[0]));
+    pf_json_number(&j, "coverage_procedure", pf_gap_rate(t.covered_proc, t.n[0]));
     pf_json_number(&j, "refit", refit);
-    pf_json_number(&j, "offmenu_detected", rate(t.hits[TWIN_OFFMENU], t.n[TWIN_OFFMENU]));
+    pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[TWIN_OFFMENU], t.n[TWIN_OFFMENU]));
     pf_json_end_object(&j);
     rc = json ? pf_json_write(&j, json, err, errlen) : 0;
     pf_json_free(&j);

@@ -43,6 +43,8 @@
 #define OFF_TAU0 5e-3
 
 static const double VEL[3] = {1, 10, 100}, PRES[3] = {0.05, 0.1, 0.2};
+#define SLED_L 100.0      /* mm: the patch, as RIG below */
+#define SLED_W 50.0
 
 typedef enum { IT_VISCOUS, IT_ADHESION, IT_NONE, IT_OFFMENU, IT_KINDS } ikind;
 
@@ -67,7 +69,7 @@ static int pull(const pf_entries *e, const itwin *tw, double mu, double v, doubl
     pf_sled_setup s;
     pf_sled_defaults(&s);
     s.pressure = p, s.velocity = v, s.distance = 2, s.points = s.nblock = 1, s.n = 20;
-    s.length = 100, s.width = 50, s.penalty = 1000, s.every = 1;
+    s.length = SLED_L, s.width = SLED_W, s.penalty = 1000, s.every = 1;
     pf_rig_table t;
     pf_rig_table_init(&t, PF_SLED_NCOLS, pf_sled_cols);
     int rc = pf_sled_run(&it, e, &s, &t, NULL, err, errlen);
@@ -94,7 +96,7 @@ static int write_data(const pf_entries *e, itwin *tw, const char *dir, char *err
             if ((rc = pull(e, tw, MU, VEL[i], PRES[j], d, F, &n, err, errlen)) != 0)
                 break;
             for (int q = 1; q < n; q++) {
-                double c = PRES[j] * 5000.0;   /* N per unit mu */
+                double c = PRES[j] * (SLED_L * SLED_W);   /* N per unit mu */
                 ff += c * c, fm += c * F[q], mm += F[q] * F[q];
             }
             for (int r = 0; rc == 0 && r < NREP; r++) {
@@ -146,9 +148,9 @@ static int write_cases(const char *dir, ikind kind, int refit)
            pf_gap_twin_text(dir, "plan.inp", plan);
 }
 
-/* The base's and the first effect's held-out predictions at (velocity,
- * pressure, x): the summary's rows run over the held-out curves in order,
- * and every replicate of a condition carries the same predictions. */
+/* Row `row` of the summary's held-out predictions (velocity, x, base, first
+ * effect), NULL past the last: the rows run over the held-out curves in the
+ * order the twin wrote them. */
 static const double *pred_at(const pf_gap_summary *s, int row)
 {
     return row < s->npred ? s->pred[row] : NULL;
@@ -223,30 +225,25 @@ static int one_twin(const pf_entries *e, itwin *tw, int refit, itally *t, char *
     return 0;
 }
 
-static double rate(int hits, int n)
-{
-    return n ? (double)hits / n : NAN;
-}
-
 static void report(const itally *t, int ntwins, int refit)
 {
     int nh = t->n[IT_VISCOUS] + t->n[IT_ADHESION];
     printf("plyform gap self-test: %d twins per scenario (interface, friction sled, %s "
            "intervals)\n", ntwins, refit ? "refit" : "curve-bootstrap");
     printf("  hidden viscous term recovered      %5.1f %%  (%d twins)\n",
-           100 * rate(t->hits[IT_VISCOUS], t->n[IT_VISCOUS]), t->n[IT_VISCOUS]);
+           100 * pf_gap_rate(t->hits[IT_VISCOUS], t->n[IT_VISCOUS]), t->n[IT_VISCOUS]);
     printf("  hidden adhesion recovered          %5.1f %%  (%d twins)\n",
-           100 * rate(t->hits[IT_ADHESION], t->n[IT_ADHESION]), t->n[IT_ADHESION]);
+           100 * pf_gap_rate(t->hits[IT_ADHESION], t->n[IT_ADHESION]), t->n[IT_ADHESION]);
     printf("  both, sizes %.1f-%.1f x noise       %5.1f %%  (target >= 90)\n", t->size_lo,
-           t->size_hi, 100 * rate(t->hits[IT_VISCOUS] + t->hits[IT_ADHESION], nh));
+           t->size_hi, 100 * pf_gap_rate(t->hits[IT_VISCOUS] + t->hits[IT_ADHESION], nh));
     printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
-           100 * rate(t->small_hits, t->nsmall), t->nsmall);
+           100 * pf_gap_rate(t->small_hits, t->nsmall), t->nsmall);
     printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n",
-           100 * rate(t->hits[IT_NONE], t->n[IT_NONE]));
+           100 * pf_gap_rate(t->hits[IT_NONE], t->n[IT_NONE]));
     printf("  shrink intervals holding the truth %5.1f %%  (target 90-98)\n",
-           100 * rate(t->covered, nh));
+           100 * pf_gap_rate(t->covered, nh));
     printf("  off-menu effect reported unexplained %5.1f %%\n",
-           100 * rate(t->hits[IT_OFFMENU], t->n[IT_OFFMENU]));
+           100 * pf_gap_rate(t->hits[IT_OFFMENU], t->n[IT_OFFMENU]));
 }
 
 int pf_gap_selftest_interface(const pf_entries *e, int ntwins, int refit, const char *json,
@@ -276,17 +273,17 @@ int pf_gap_selftest_interface(const pf_entries *e, int ntwins, int refit, const 
     pf_json_begin_object(&j, NULL);
     pf_json_string(&j, "menu", "interface");
     pf_json_number(&j, "twins_per_scenario", ntwins);
-    pf_json_number(&j, "recovery_rate", rate(t.hits[IT_VISCOUS] + t.hits[IT_ADHESION], nh));
-    pf_json_number(&j, "recovery_rate_viscous", rate(t.hits[IT_VISCOUS], t.n[IT_VISCOUS]));
-    pf_json_number(&j, "recovery_rate_adhesion", rate(t.hits[IT_ADHESION], t.n[IT_ADHESION]));
+    pf_json_number(&j, "recovery_rate", pf_gap_rate(t.hits[IT_VISCOUS] + t.hits[IT_ADHESION], nh));
+    pf_json_number(&j, "recovery_rate_viscous", pf_gap_rate(t.hits[IT_VISCOUS], t.n[IT_VISCOUS]));
+    pf_json_number(&j, "recovery_rate_adhesion", pf_gap_rate(t.hits[IT_ADHESION], t.n[IT_ADHESION]));
     pf_json_number(&j, "hidden_scored", nh);
     pf_json_number(&j, "hidden_size_min", t.size_lo);
     pf_json_number(&j, "hidden_size_max", t.size_hi);
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
-    pf_json_number(&j, "false_positive_rate", rate(t.hits[IT_NONE], t.n[IT_NONE]));
-    pf_json_number(&j, "coverage", rate(t.covered, nh));
+    pf_json_number(&j, "false_positive_rate", pf_gap_rate(t.hits[IT_NONE], t.n[IT_NONE]));
+    pf_json_number(&j, "coverage", pf_gap_rate(t.covered, nh));
     pf_json_number(&j, "refit", refit);
-    pf_json_number(&j, "offmenu_detected", rate(t.hits[IT_OFFMENU], t.n[IT_OFFMENU]));
+    pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[IT_OFFMENU], t.n[IT_OFFMENU]));
     pf_json_end_object(&j);
     rc = json ? pf_json_write(&j, json, err, errlen) : 0;
     pf_json_free(&j);

@@ -209,10 +209,9 @@ int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
         }
     if (rc)
         return rc;
-    double rec = t.n[0] ? (double)t.hits[0] / t.n[0] : NAN, fp = (double)t.hits[1] / t.n[1];
-    double small = t.nsmall ? (double)t.small_hits / t.nsmall : NAN;
-    double cov = t.n[0] ? (double)t.covered / t.n[0] : NAN;
-    double off = (double)t.hits[WT_OFFMENU] / t.n[WT_OFFMENU];
+    double rec = pf_gap_rate(t.hits[0], t.n[0]), fp = pf_gap_rate(t.hits[1], t.n[1]);
+    double small = pf_gap_rate(t.small_hits, t.nsmall), cov = pf_gap_rate(t.covered, t.n[0]);
+    double off = pf_gap_rate(t.hits[WT_OFFMENU], t.n[WT_OFFMENU]);
     printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs)\n", ntwins);
     printf("  hidden inter-yarn friction recovered %5.1f %%  (target >= 90; %d twins, sizes "
            "%.1f-%.1f x noise)\n", 100 * rec, t.n[0], t.size_lo, t.size_hi);
