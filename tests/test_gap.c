@@ -248,27 +248,40 @@ static double key(const char *buf, const char *k)
     return atof(p + strlen(want));
 }
 
-/* The self-test in its small configuration (docs/gap.md has the large run). */
-static void test_selftest(void **state)
+/* Runs `plyform gap --selftest ARGS` into NAME.json (kept in buf) and
+ * asserts what every menu's twins must meet: at least min_scored twins of
+ * size >= 3 scored, recovery >= 90 %, false positives <= 10 %, the off-menu
+ * effect reported unexplained >= 90 %, a coverage that is a rate. */
+static void selftest_rates(const char *args, const char *name, double min_scored, char *buf,
+                           size_t n)
 {
-    (void)state;
-    char err[4096];
-    assert_int_equal(cli_plyform("gap --selftest --twins 8 --refit 10 --json %s/self.json > %s/self.txt",
-                                 err, sizeof err), 0);
-    char buf[4096];
-    cli_slurp("self.json", buf, sizeof buf);
+    char cmd[512], err[4096], json[64];
+    snprintf(cmd, sizeof cmd, "gap --selftest %s --json %%s/%s.json > %%s/%s.txt", args, name,
+             name);
+    assert_int_equal(cli_plyform(cmd, err, sizeof err), 0);
+    snprintf(json, sizeof json, "%s.json", name);
+    cli_slurp(json, buf, n);
     double rec = key(buf, "recovery_rate"), fp = key(buf, "false_positive_rate");
     double cov = key(buf, "coverage"), off = key(buf, "offmenu_detected");
-    double scored = key(buf, "hidden_scored"), lo = key(buf, "hidden_size_min");
-    double frec = key(buf, "recovery_rate_friction"), fscored = key(buf, "friction_scored");
-    print_message("self-test, 8 twins a scenario: recovery %.2f of %g twins of size >= %.1f "
-                  "x noise, false positives %.2f, coverage %.2f, off-menu detected %.2f\n",
-                  rec, scored, lo, fp, cov, off);
-    assert_true(scored >= 4 && lo >= 3.0);
+    double scored = key(buf, "hidden_scored");
+    print_message("self-test %s: recovery %.2f of %g twins of size >= 3, false positives %.2f, "
+                  "coverage %.2f, off-menu detected %.2f\n", args, rec, scored, fp, cov, off);
+    assert_true(scored >= min_scored);
     assert_true(rec >= 0.9);
     assert_true(fp <= 0.1);
     assert_true(off >= 0.9);
     assert_true(cov >= 0.0 && cov <= 1.0);
+}
+
+/* The self-test in its small configuration (docs/gap.md has the large run);
+ * the bending twins also hide a fixture friction (menu {friction, vk}). */
+static void test_selftest(void **state)
+{
+    (void)state;
+    char buf[4096];
+    selftest_rates("--twins 8 --refit 10", "self", 4, buf, sizeof buf);
+    assert_true(key(buf, "hidden_size_min") >= 3.0);
+    double frec = key(buf, "recovery_rate_friction"), fscored = key(buf, "friction_scored");
     print_message("  hidden fixture friction (menu {friction, vk}) recovered %.2f of %g\n", frec,
                   fscored);
     assert_true(fscored >= 4 && frec >= 0.9);
@@ -280,22 +293,8 @@ static void test_selftest(void **state)
 static void test_selftest_woven(void **state)
 {
     (void)state;
-    char err[4096];
-    assert_int_equal(cli_plyform("gap --selftest --menu woven --twins 4 --json %s/w.json > "
-                                 "%s/w.txt", err, sizeof err), 0);
     char buf[4096];
-    cli_slurp("w.json", buf, sizeof buf);
-    double rec = key(buf, "recovery_rate"), fp = key(buf, "false_positive_rate");
-    double scored = key(buf, "hidden_scored"), off = key(buf, "offmenu_detected");
-    double cov = key(buf, "coverage");
-    print_message("woven self-test, 4 twins a scenario: recovery %.2f of %g twins of size >= 3, "
-                  "false positives %.2f, coverage %.2f, off-menu detected %.2f\n", rec, scored,
-                  fp, cov, off);
-    assert_true(scored >= 2);
-    assert_true(rec >= 0.9);
-    assert_true(fp <= 0.1);
-    assert_true(off >= 0.9);
-    assert_true(cov >= 0.0 && cov <= 1.0);
+    selftest_rates("--menu woven --twins 4", "w", 2, buf, sizeof buf);
 }
 
 /* The interface twins (calib/gap_selftest_interface.c) in a small
@@ -305,22 +304,9 @@ static void test_selftest_woven(void **state)
 static void test_selftest_interface(void **state)
 {
     (void)state;
-    char err[4096];
-    assert_int_equal(cli_plyform("gap --selftest --menu interface --twins 8 --json %s/i.json > "
-                                 "%s/i.txt", err, sizeof err), 0);
     char buf[4096];
-    cli_slurp("i.json", buf, sizeof buf);
-    double rec = key(buf, "recovery_rate"), fp = key(buf, "false_positive_rate");
-    double off = key(buf, "offmenu_detected"), scored = key(buf, "hidden_scored");
-    double lo = key(buf, "hidden_size_min"), cov = key(buf, "coverage");
-    print_message("interface self-test, 8 twins a scenario: recovery %.2f of %g twins of size "
-                  ">= %.1f, false positives %.2f, coverage %.2f, off-menu detected %.2f\n",
-                  rec, scored, lo, fp, cov, off);
-    assert_true(scored >= 6 && lo >= 3.0);
-    assert_true(rec >= 0.9);
-    assert_true(fp <= 0.1);
-    assert_true(off >= 0.9);
-    assert_true(cov >= 0.0 && cov <= 1.0);
+    selftest_rates("--menu interface --twins 8", "i", 6, buf, sizeof buf);
+    assert_true(key(buf, "hidden_size_min") >= 3.0);
 }
 
 /* The woven plan of fixtures/plans/ runs and writes the contract's keys. */
