@@ -6,6 +6,19 @@
 #include "../calib/gap.h"
 #include "cmds.h"
 
+/* A whole number >= min for flag; 0, or -1 with a message naming it. */
+static int count_arg(const char *flag, const char *s, int min, int *out)
+{
+    char *end;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || v < min || v > 1000000) {
+        fprintf(stderr, "plyform gap: %s '%s': expected a whole number >= %d\n", flag, s, min);
+        return -1;
+    }
+    *out = (int)v;
+    return 0;
+}
+
 int pf_cmd_gap(int argc, char **argv)
 {
     const char *plan_path = NULL, *json = NULL, *lib = NULL, *dir = NULL, *menu = "bending";
@@ -20,10 +33,13 @@ int pf_cmd_gap(int argc, char **argv)
             fixtures = argv[++i];
         else if (strcmp(argv[i], "--pool-noise") == 0)
             pool_noise = 1;
-        else if (strcmp(argv[i], "--refit") == 0 && i + 1 < argc)
-            refit = atoi(argv[++i]);
-        else if (strcmp(argv[i], "--twins") == 0 && i + 1 < argc)
-            twins = atoi(argv[++i]);
+        else if (strcmp(argv[i], "--refit") == 0 && i + 1 < argc) {
+            if (count_arg("--refit", argv[++i], 0, &refit))
+                return 2;
+        } else if (strcmp(argv[i], "--twins") == 0 && i + 1 < argc) {
+            if (count_arg("--twins", argv[++i], 1, &twins))
+                return 2;
+        }
         else if (strcmp(argv[i], "--json") == 0 && i + 1 < argc)
             json = argv[++i];
         else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
@@ -58,12 +74,11 @@ int pf_cmd_gap(int argc, char **argv)
     if (selftest && strcmp(menu, "woven") == 0 && refit)
         snprintf(err, sizeof err, "--refit %d: the woven twins have no refit option", refit);
     else if (selftest && strcmp(menu, "woven") == 0)
-        rc = (twins > 0 &&
-              pf_gap_selftest_woven(&e, twins, fixtures, json, err, sizeof err) == 0) ? 0 : 2;
+        rc = pf_gap_selftest_woven(&e, twins, fixtures, json, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest && bending)
-        rc = (twins > 0 && pf_gap_selftest(&e, twins, pool_noise, refit, json, err, sizeof err) == 0) ? 0 : 2;
+        rc = pf_gap_selftest(&e, twins, pool_noise, refit, json, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest && strcmp(menu, "interface") == 0)
-        rc = (twins > 0 && pf_gap_selftest_interface(&e, twins, refit, json, err, sizeof err) == 0) ? 0 : 2;
+        rc = pf_gap_selftest_interface(&e, twins, refit, json, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest)
         snprintf(err, sizeof err, "--menu %s: expected bending, woven or interface", menu);
     else if (pf_gap_plan_read(plan_path, &plan, err, sizeof err) == 0 &&

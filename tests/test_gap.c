@@ -309,6 +309,20 @@ static void test_selftest_interface(void **state)
     assert_true(key(buf, "hidden_size_min") >= 3.0);
 }
 
+/* A count the self-test cannot use is refused, naming the flag and value. */
+static void test_selftest_bad_counts(void **state)
+{
+    (void)state;
+    char err[4096];
+    assert_int_equal(cli_plyform("gap --selftest --twins 0 > %s/b.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "--twins '0': expected a whole number >= 1"));
+    assert_int_equal(cli_plyform("gap --selftest --refit x2 > %s/b.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "--refit 'x2': expected a whole number >= 0"));
+    assert_int_equal(cli_plyform("gap --selftest --menu woven --refit 5 > %s/b.txt", err,
+                                 sizeof err), 2);
+    assert_non_null(strstr(err, "--refit 5: the woven twins have no refit option"));
+}
+
 /* The woven plan of fixtures/plans/ runs and writes the contract's keys. */
 static void test_woven_plan(void **state)
 {
@@ -342,6 +356,7 @@ int main(void)
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
         cmocka_unit_test(test_selftest_interface),
+        cmocka_unit_test(test_selftest_bad_counts),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);
 }
