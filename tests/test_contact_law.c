@@ -1,7 +1,8 @@
 /* The PF_FRIC interface law at single contact points, driven through the three
  * Fortran-callable entry points (vuinteraction_, vuinter_, vfriction_) with
  * their argument layouts, checked against the closed forms of
- * VERIFICATION.md section 5 (tau_crit = mu p + eta v + tau0).
+ * VERIFICATION.md section 5 (tau_crit = mu p + eta v + tau0), and with the
+ * optional Stribeck term mu(v) = mu + dmu exp(-v / vs) (docs/interface.md).
  *
  * Local frame used throughout: normal e3, tangents t1 = e1, t2 = e2, so the
  * slip increments and tractions of vuinter_/vuinteraction_ are global x, y
@@ -553,23 +554,103 @@ static void test_nblock(void **st)
 static void test_arrhenius(void **st)
 {
     (void)st;
-    const double pr[12] = {1000.0, 100.0, 0.2, 0.01, 0.005, 0.0, 0.0,
-                           500.0, 3000.0, -800.0, 260.0, 273.15};
-    cfg_t c = cfg(pr, 12);
-    c.ntemp = 1;
+    const double pr[14] = {1000.0, 100.0, 0.2, 0.01, 0.005, 0.0, 0.0,
+                           500.0, 3000.0, -800.0, 260.0, 273.15, 0.1, 1.0};
     const double temps[3] = {260.0, 240.0, 300.0};
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < 6; i++) {
+        /* 12 props, then 14: the Stribeck excess scales with mu's factor */
+        cfg_t c = cfg(pr, i < 3 ? 12 : 14);
+        c.ntemp = 1;
         double state[NSV] = {0};
-        inc_t in = {1, 1e-3, {1e-4}, {{1e-3, 0.0}}, {temps[i]}};
+        inc_t in = {1, 1e-3, {1e-4}, {{1e-3, 0.0}}, {temps[i % 3]}};
         out_t o;
         for (int n = 0; n < 300; n++)
             call(E_VUINTERACTION, &c, state, &in, &o);
-        double x = 1.0 / (temps[i] + 273.15) - 1.0 / (260.0 + 273.15);
-        double tc = 0.2 * exp(500.0 * x) * 0.1 + 0.01 * exp(3000.0 * x) * 1.0 +
+        double x = 1.0 / (temps[i % 3] + 273.15) - 1.0 / (260.0 + 273.15);
+        double mu = 0.2 + (i < 3 ? 0.0 : 0.1 * exp(-1.0));
+        double tc = mu * exp(500.0 * x) * 0.1 + 0.01 * exp(3000.0 * x) * 1.0 +
                     0.005 * exp(-800.0 * x);
-        print_message("  T = %g: tau = %.17g, closed form %.17g\n", temps[i], o.tau[0], -tc);
+        print_message("  %d props, T = %g: tau = %.17g, closed form %.17g\n", c.nprops,
+                      temps[i % 3], o.tau[0], -tc);
         PF_ASSERT_REL(o.tau[0], -tc, 1e-12);
     }
+}
+
+/* kn kt mu eta tau0 ka dadh, no temperature, dmu vs: the Stribeck term */
+static const double P14[14] = {1000.0, 100.0, 0.15, 0.002, 0.005, 0.0, 0.0,
+                               0.0, 0.0, 0.0, 20.0, 273.15, 0.25, 2.0};
+
+/* Steady slip with the Stribeck term: |tau| = (mu + dmu exp(-v/vs)) p + eta v
+ * + tau0 at rates across the transition, for every entry point. */
+static void test_stribeck_steady(void **st)
+{
+    (void)st;
+    cfg_t c = cfg(P14, 14);
+    const double speeds[5] = {0.1, 1.0, 2.0, 10.0, 100.0}, p = 0.1;
+    for (int e = 0; e < 3; e++)
+        for (int k = 0; k < 5; k++) {
+            double state[NSV] = {0}, v = speeds[k];
+            out_t o = run_steady((entry_t)e, &c, state, 1e-4, 0.6 * v, 0.8 * v, 1e-3, 400);
+            double tc = (0.15 + 0.25 * exp(-v / 2.0)) * p + 0.002 * v + 0.005;
+            PF_ASSERT_REL(norm2(o.tau), tc, 1e-12);
+            PF_ASSERT_REL(state[SV_V], v, 1e-9);
+            if (e == 0)
+                print_message("  v = %6g: |tau| = %.17g, closed form %.17g\n", v, norm2(o.tau),
+                              tc);
+        }
+}
+
+/* The slip condition is solved, not approximated: at every slipping increment
+ * the traction equals tau_crit of the rate returned, also when the velocity
+ * weakening outruns the penalty (dmu p / (dt vs) = 3000 MPa/mm > KT here:
+ * the residual g is not monotone in the slip), and the traction stays between
+ * the kinetic and the static limits. */
+static void test_stribeck_return(void **st)
+{
+    (void)st;
+    double pr[14];
+    memcpy(pr, P14, sizeof pr);
+    pr[3] = 0.0, pr[12] = 0.3, pr[13] = 0.01;
+    cfg_t c = cfg(pr, 14);
+    double state[NSV] = {0};
+    const double p = 0.1, dt = 1e-3, lo = 0.15 * p + 0.005, hi = 0.45 * p + 0.005;
+    int nslip = 0;
+    double worst = 0.0;
+    for (int n = 0; n < 300; n++) {
+        double v = n < 150 ? 0.002 * n : 0.3;   /* a ramp through the transition */
+        out_t o = step1(E_VUINTER, &c, state, 1e-4, v * dt, 0.0, dt);
+        double t = fabs(o.tau[0]), vr = state[SV_V];
+        assert_true(t <= hi * (1 + 1e-15));
+        if (vr > 0.0) {
+            double tc = 0.15 * p + 0.3 * p * exp(-vr / 0.01) + 0.005;
+            worst = fmax(worst, fabs(t - tc) / tc);
+            assert_true(t >= lo * (1 - 1e-15));
+            nslip++;
+        }
+    }
+    print_message("  %d slipping increments, worst |tau - tau_crit(v)| / tau_crit %.3g\n", nslip,
+                  worst);
+    assert_true(nslip > 100);
+    assert_true(worst <= 1e-13);
+}
+
+/* dmu = 0 with 14 props gives the bits of the 7-prop law. */
+static void test_stribeck_off(void **st)
+{
+    (void)st;
+    double pr[14];
+    memcpy(pr, P14, sizeof pr);
+    memcpy(pr, P7, sizeof P7);
+    pr[12] = 0.0;
+    cfg_t c7 = cfg(P7, 7), c14 = cfg(pr, 14);
+    double s7[NSV] = {0}, s14[NSV] = {0};
+    for (int n = 0; n < 200; n++) {
+        double dx = 1e-3 * sin(0.05 * n), dy = 5e-4;
+        out_t a = step1(E_VUINTERACTION, &c7, s7, 1e-4, dx, dy, 1e-3);
+        out_t b = step1(E_VUINTERACTION, &c14, s14, 1e-4, dx, dy, 1e-3);
+        assert_memory_equal(&a, &b, sizeof a);
+    }
+    assert_memory_equal(s7, s14, sizeof s7);
 }
 
 /* Elastic (penalty) energy in stick: KN h^2/2 + |tau|^2/(2 KT). */
@@ -653,7 +734,7 @@ static void test_bad_props(void **st)
     p[2] = 0.2;
     p[6] = 0.01;
     m = run_bad(E_VUINTER, "PF_FRIC", p, 9, NSV, 0);
-    expect(m, "7 props (isothermal) or 12");
+    expect(m, "7 props (isothermal), 12 (with temperature) or 14");
     expect(m, "needs 12, got 9");
     expect(run_bad(E_VUINTERACTION, "PF_FRIC", p, 5, NSV, 0), "needs 7, got 5");
     m = run_bad(E_VUINTERACTION, "STEEL_ON_PLY", p, 7, NSV, 0);
@@ -663,6 +744,13 @@ static void test_bad_props(void **st)
     expect(run_bad(E_VUINTER, "PF_FRIC", p, 12, NSV, 0), "no temperature is passed");
     p[10] = -300.0;
     expect(run_bad(E_VUINTER, "PF_FRIC", p, 12, NSV, 1), "prop 11 (TREF) = -300");
+    double q[14];
+    memcpy(q, P14, sizeof q);
+    expect(run_bad(E_VUINTER, "PF_FRIC", q, 13, NSV, 0), "needs 14, got 13");
+    q[13] = 0.0;
+    expect(run_bad(E_VUINTERACTION, "PF_FRIC", q, 14, NSV, 0), "prop 14 (VS) = 0; valid: > 0");
+    q[13] = 2.0, q[12] = -0.1;
+    expect(run_bad(E_VFRICTION, "PF_FRIC", q, 14, NSV, 0), "prop 13 (DMU) = -0.1; valid: >= 0");
 }
 
 static void test_bad_temperature(void **st)
@@ -697,6 +785,9 @@ int main(void)
         cmocka_unit_test(test_three_entries_oblique),
         cmocka_unit_test(test_nblock),
         cmocka_unit_test(test_arrhenius),
+        cmocka_unit_test(test_stribeck_steady),
+        cmocka_unit_test(test_stribeck_return),
+        cmocka_unit_test(test_stribeck_off),
         cmocka_unit_test(test_elastic_energy),
         cmocka_unit_test(test_zero_dt),
         cmocka_unit_test(test_vfriction_stick_cap),

@@ -54,6 +54,24 @@ static void test_recovers_generating_props(void **state)
     "*RIG, TYPE=FRICTION SLED, INTERACTION=PF_FRIC_T, VARIANT=PULL-THROUGH, LENGTH=100., " \
     "WIDTH=50., DISTANCE=2., POINTS=1, INC=20\n"
 
+/* Writes a closed-form sled data file: curve i at velocity v[i], pressure
+ * p[i] (and temperature T[i] if T is given) with the steady-slip force F[i]
+ * at every output displacement 0.2 .. 2 mm. */
+static void write_sled_csv(const char *file, int n, const double *v, const double *p,
+                           const double *T, const double *F)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", cli_dir(), file);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "# closed form, steady slip\ncurve,velocity,pressure,T,disp,force\n");
+    for (int i = 0; i < n; i++)
+        for (int k = 2; k <= 20; k++)
+            fprintf(f, "c%d,%g,%g,%g,%.17g,%.17g\n", i, v[i], p[i], T ? T[i] : 20.0, 0.1 * k,
+                    F[i]);
+    fclose(f);
+}
+
 /* The friction-sled fit model against the closed form of steady slip
  * (VERIFICATION.md 5), an independent reference: pull forces F = mu p A +
  * (eta v + tau0) A at 2 velocities x 2 pressures, written by the test, are
@@ -62,17 +80,12 @@ static void test_sled_fit_closed_form(void **state)
 {
     (void)state;
     const double mu = 0.25, eta = 0.002, tau0 = 0.003, A = 100.0 * 50.0;
-    char path[512], err[4096];
-    snprintf(path, sizeof path, "%s/sled.csv", cli_dir());
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fprintf(f, "# closed form, steady slip\ncurve,velocity,pressure,disp,force\n");
-    const double v[2] = {1, 10}, p[2] = {0.05, 0.2};
+    const double v[4] = {1, 1, 10, 10}, p[4] = {0.05, 0.2, 0.05, 0.2};
+    char err[4096];
+    double F[4];
     for (int i = 0; i < 4; i++)
-        for (int k = 2; k <= 20; k++)
-            fprintf(f, "v%g_p%g,%g,%g,%.17g,%.17g\n", v[i / 2], p[i % 2], v[i / 2], p[i % 2],
-                    0.1 * k, mu * p[i % 2] * A + (eta * v[i / 2] + tau0) * A);
-    fclose(f);
+        F[i] = mu * p[i] * A + (eta * v[i] + tau0) * A;
+    write_sled_csv("sled.csv", 4, v, p, NULL, F);
     cli_write("sled.inp",
               "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=7, DEPVAR=8\n"
               " 1000., 100., 0.3, 0.001, 0.001, 0., 0.\n" SLED_RIG
@@ -101,20 +114,14 @@ static void test_sled_fit_closed_form(void **state)
 static void test_sled_fit_temperature(void **state)
 {
     (void)state;
-    const double mu = 0.2, eta = 0.004, q = 3000, A = 100.0 * 50.0, p = 0.1;
-    char path[512], err[4096];
-    snprintf(path, sizeof path, "%s/sledT.csv", cli_dir());
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fprintf(f, "# closed form, steady slip, Arrhenius eta\ncurve,velocity,pressure,T,disp,force\n");
-    const double v[2] = {1, 10}, T[3] = {180, 200, 230};
-    for (int i = 0; i < 6; i++) {
-        double e = eta * exp(q * (1 / (T[i % 3] + 273.15) - 1 / (200 + 273.15)));
-        for (int k = 2; k <= 20; k++)
-            fprintf(f, "v%g_T%g,%g,%g,%g,%.17g,%.17g\n", v[i / 3], T[i % 3], v[i / 3], p,
-                    T[i % 3], 0.1 * k, mu * p * A + e * v[i / 3] * A);
-    }
-    fclose(f);
+    const double mu = 0.2, eta = 0.004, q = 3000, A = 100.0 * 50.0;
+    const double v[6] = {1, 1, 1, 10, 10, 10}, p[6] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
+    const double T[6] = {180, 200, 230, 180, 200, 230};
+    char err[4096];
+    double F[6];
+    for (int i = 0; i < 6; i++)
+        F[i] = mu * p[i] * A + eta * exp(q * (1 / (T[i] + 273.15) - 1 / (200 + 273.15))) * v[i] * A;
+    write_sled_csv("sledT.csv", 6, v, p, T, F);
     cli_write("sledT.inp",
               "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=12, DEPVAR=8\n"
               " 1000., 100., 0.3, 0.002, 0., 0., 0., 0.\n 1000., 0., 200., 273.15\n" SLED_RIG
@@ -129,6 +136,39 @@ static void test_sled_fit_temperature(void **state)
     PF_ASSERT_REL(fm, mu, 1e-5);
     PF_ASSERT_REL(fe, eta, 1e-5);
     PF_ASSERT_REL(fq, q, 1e-5);
+}
+
+/* The Stribeck term of the interface menu: mu(v) = MU + DMU exp(-v/VS)
+ * (PF_FRIC props 13-14) with the viscous term, the whole Stribeck curve:
+ * closed-form steady-slip forces at five velocities across the transition
+ * are fitted back, VS free with the others. */
+static void test_sled_fit_stribeck(void **state)
+{
+    (void)state;
+    const double mu = 0.15, dmu = 0.2, vs = 3.0, eta = 0.001, A = 100.0 * 50.0;
+    const double v[5] = {0.3, 1, 3, 10, 30}, p[5] = {0.1, 0.1, 0.1, 0.1, 0.1};
+    char err[4096];
+    double F[5];
+    for (int i = 0; i < 5; i++)
+        F[i] = ((mu + dmu * exp(-v[i] / vs)) * p[i] + eta * v[i]) * A;
+    write_sled_csv("sledS.csv", 5, v, p, NULL, F);
+    cli_write("sledS.inp",
+              "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=14, DEPVAR=8\n"
+              " 1000., 100., 0.3, 0.002, 0., 0., 0., 0.\n 0., 0., 20., 273.15, 0.1, 1.\n"
+              SLED_RIG
+              "*FIT, DATA=sledS.csv, CURVE=curve, X=disp, Y=force, COND1=velocity, "
+              "COND2=pressure, SKIP=0.15, OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
+              "*FREE\n 3, 0.01, 1.\n 4, 1e-6, 0.1\n 13, 0.001, 1.\n 14, 0.1, 100.\n");
+    assert_int_equal(cli_plyform("fit %s/sledS.inp --json %s/st.json --quiet", err, sizeof err),
+                     0);
+    double fm = cli_json_number("st.json", NULL, "MU"), fe = cli_json_number("st.json", NULL, "ETA");
+    double fd = cli_json_number("st.json", NULL, "DMU"), fv = cli_json_number("st.json", NULL, "VS");
+    print_message("sled fit, Stribeck: mu %.9f, dmu %.9f, vs %.7f, eta %.10f (truth 0.15, 0.2, "
+                  "3, 0.001)\n", fm, fd, fv, fe);
+    PF_ASSERT_REL(fm, mu, 1e-5);
+    PF_ASSERT_REL(fd, dmu, 1e-5);
+    PF_ASSERT_REL(fv, vs, 1e-5);
+    PF_ASSERT_REL(fe, eta, 1e-5);
 }
 
 static void test_bad_fit_cases(void **state)
@@ -158,6 +198,7 @@ int main(void)
         cmocka_unit_test(test_recovers_generating_props),
         cmocka_unit_test(test_sled_fit_closed_form),
         cmocka_unit_test(test_sled_fit_temperature),
+        cmocka_unit_test(test_sled_fit_stribeck),
         cmocka_unit_test(test_bad_fit_cases),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);

@@ -18,6 +18,8 @@ const pf_prop_spec pf_fric_props[PF_FRIC_NPROPS] = {
     {"TREF", "temperature", -PF_BIG, PF_BIG, 1, 1, "reference temperature of MU, ETA, TAU0"},
     {"TZERO", "temperature", 0.0, PF_BIG, 0, 1,
      "absolute zero offset: T + TZERO is absolute (273.15 for Celsius)"},
+    {"DMU", "-", 0.0, 100.0, 0, 0, "Stribeck excess of the friction coefficient at rest (at TREF)"},
+    {"VS", "mm/s", 0.0, PF_BIG, 1, 1, "Stribeck velocity: mu(v) = MU + DMU exp(-v/VS)"},
 };
 
 const pf_sdv_spec pf_fric_sdvs[PF_FRIC_NSTATEV] = {
@@ -36,9 +38,13 @@ pf_status pf_fric_params_set(const double *props, int nprops, pf_fric_params *m)
     if (nprops < PF_FRIC_NPROPS_MIN)
         return pf_status_make(PF_ERR_NPROPS, PF_FRIC_NPROPS_MIN, (double)nprops,
                               "too few props");
-    if (nprops > PF_FRIC_NPROPS_MIN && nprops < PF_FRIC_NPROPS)
-        return pf_status_make(PF_ERR_NPROPS, PF_FRIC_NPROPS, (double)nprops,
-                              "7 props (isothermal) or 12 (with temperature) expected");
+    if ((nprops > PF_FRIC_NPROPS_MIN && nprops < PF_FRIC_NPROPS_T) ||
+        (nprops > PF_FRIC_NPROPS_T && nprops < PF_FRIC_NPROPS))
+        return pf_status_make(PF_ERR_NPROPS,
+                              nprops < PF_FRIC_NPROPS_T ? PF_FRIC_NPROPS_T : PF_FRIC_NPROPS,
+                              (double)nprops,
+                              "7 props (isothermal), 12 (with temperature) or 14 (with the "
+                              "Stribeck term) expected");
     int n = nprops < PF_FRIC_NPROPS ? nprops : PF_FRIC_NPROPS;
     pf_status st = pf_props_check(pf_fric_props, n, props, nprops);
     if (st.code != PF_OK)
@@ -46,10 +52,13 @@ pf_status pf_fric_params_set(const double *props, int nprops, pf_fric_params *m)
     m->kn = props[0], m->kt = props[1], m->mu = props[2], m->eta = props[3];
     m->tau0 = props[4], m->ka = props[5], m->dadh = props[6];
     m->q_mu = m->q_eta = m->q_tau0 = 0.0, m->t_ref = 0.0, m->t_zero = 0.0;
-    if (n == PF_FRIC_NPROPS) {
+    m->dmu = 0.0, m->vs = 1.0;
+    if (n >= PF_FRIC_NPROPS_T) {
         m->q_mu = props[7], m->q_eta = props[8], m->q_tau0 = props[9];
         m->t_ref = props[10], m->t_zero = props[11];
     }
+    if (n == PF_FRIC_NPROPS)
+        m->dmu = props[12], m->vs = props[13];
     m->thermal = (m->q_mu != 0.0 || m->q_eta != 0.0 || m->q_tau0 != 0.0);
     if (m->thermal && !(m->t_ref + m->t_zero > 0.0))
         return pf_status_make(PF_ERR_PROP, 11, m->t_ref,
@@ -103,6 +112,34 @@ static int normal_update(const pf_fric_params *m, pf_fric_point *pt, double *e_n
     return 0;
 }
 
+/* |tau| of a slipping increment: the root of |tau_tr| - KT lam = c + s
+ * exp(-lam / (dt vs)) + eta lam / dt (c = mu p+ + tau0, s = dmu p+; see the
+ * header).  s = 0 is linear, solved in closed form; dt = 0 is the limit of an
+ * infinite rate (no slip if eta > 0, else the kinetic c). */
+static double slip_traction(const pf_fric_params *m, double ntr, double c, double s, double eta,
+                            double dt)
+{
+    double ktdt = m->kt * dt;
+    if (s == 0.0 && eta == 0.0)
+        return c;
+    if (dt == 0.0)
+        return eta > 0.0 ? ntr : c;
+    if (s == 0.0)
+        return (ktdt * c + eta * ntr) / (ktdt + eta);
+    double a = dt * m->vs, k = m->kt + eta / dt, lam = ntr / m->kt;
+    for (int it = 0; it < 100; it++) {
+        double e = s * exp(-lam / a);
+        double g = ntr - k * lam - c - e, dg = -k + e / a;
+        double step = -g / dg;  /* g <= 0 and dg < 0 right of the root: step <= 0 */
+        if (!(step < 0.0))
+            break;
+        lam += step;
+        if (-step <= 1e-15 * lam)
+            break;
+    }
+    return ntr - m->kt * lam;
+}
+
 pf_status pf_fric_update(const pf_fric_params *m, pf_fric_point *pt)
 {
     pt->v = 0.0, pt->tau_crit = 0.0, pt->slipping = 0;
@@ -125,19 +162,16 @@ pf_status pf_fric_update(const pf_fric_params *m, pf_fric_point *pt)
         pt->tau[0] = pt->tau[1] = 0.0;
         return pf_status_ok();
     }
-    double mu = m->mu * f[0], eta = m->eta * f[1], tau0 = m->tau0 * f[2];
+    double eta = m->eta * f[1];
     double pp = pt->p > 0.0 ? pt->p : 0.0;
-    double c = mu * pp + tau0;                 /* the static limit (v = 0) */
+    double c = m->mu * f[0] * pp + m->tau0 * f[2];  /* the kinetic part, v -> infinity */
+    double s = m->dmu * f[0] * pp;                  /* the Stribeck excess at rest */
     double cap = pt->tau_max >= 0.0 ? pt->tau_max : 0.0;
     double tr[2] = {pt->tau[0] - m->kt * pt->ds[0], pt->tau[1] - m->kt * pt->ds[1]};
     double ntr = sqrt(tr[0] * tr[0] + tr[1] * tr[1]);
     double t = ntr;
-    if (ntr > (c < cap ? c : cap)) {
-        double ktdt = m->kt * pt->dt;
-        if (eta > 0.0)      /* dt = 0: infinite viscous resistance, no slip */
-            t = ktdt > 0.0 ? (ktdt * c + eta * ntr) / (ktdt + eta) : ntr;
-        else
-            t = c;
+    if (ntr > (c + s < cap ? c + s : cap)) {
+        t = ntr > c + s ? slip_traction(m, ntr, c, s, eta, pt->dt) : ntr;
         if (t > cap)
             t = cap;
         if (t < ntr) {
@@ -150,7 +184,10 @@ pf_status pf_fric_update(const pf_fric_params *m, pf_fric_point *pt)
         }
     }
     pt->tau[0] = tr[0], pt->tau[1] = tr[1];
-    pt->tau_crit = mu * pp + eta * pt->v + tau0;
+    if (pt->slipping && pt->dt == 0.0)
+        pt->tau_crit = c;
+    else
+        pt->tau_crit = c + s * exp(-pt->v / m->vs) + eta * pt->v;
     pt->e_el = e_n + 0.5 * (tr[0] * tr[0] + tr[1] * tr[1]) / m->kt;
     return pf_status_ok();
 }

@@ -23,7 +23,16 @@
  *           tau = tau_tr |tau| / |tau_tr|,  v = lam / dt
  * so |tau| never exceeds tau_crit(v), the slip opposes tau, and steady slip at
  * v is the fixed point |tau| = mu p+ + eta v + tau0 exactly.  Frictional
- * dissipation per increment: |tau| lam (= -tau . slip increment). */
+ * dissipation per increment: |tau| lam (= -tau . slip increment).
+ *
+ * Optional Stribeck term (props 13-14): mu(v) = mu + dmu exp(-v / vs), the
+ * boundary friction mu + dmu at rest falling to mu as the fluid film builds
+ * (with eta v the whole Stribeck curve).  The stick limit is then
+ * (mu + dmu) p+ + tau0 and the slip condition is no longer linear in |tau|:
+ * g(lam) = |tau_tr| - KT lam - tau_crit(lam / dt) is concave in lam, positive
+ * at 0 and negative at |tau_tr| / KT, so it has one root, which Newton's
+ * method from the right end approaches monotonically (the tangent of a
+ * concave function overestimates it). */
 #ifndef PF_VUINTERACTION_FRIC_H
 #define PF_VUINTERACTION_FRIC_H
 
@@ -31,7 +40,8 @@
 #include "../core/status.h"
 
 #define PF_FRIC_NPROPS_MIN 7    /* isothermal */
-#define PF_FRIC_NPROPS 12       /* with Arrhenius temperature dependence */
+#define PF_FRIC_NPROPS_T 12     /* with Arrhenius temperature dependence */
+#define PF_FRIC_NPROPS 14       /* with the Stribeck term */
 #define PF_FRIC_NSTATEV 8
 
 /* State-variable slots (0-based here, 1-based in docs/interface.md). */
@@ -52,11 +62,12 @@ extern const pf_sdv_spec pf_fric_sdvs[PF_FRIC_NSTATEV];
 typedef struct {
     double kn, kt, mu, eta, tau0, ka, dadh;
     double q_mu, q_eta, q_tau0, t_ref, t_zero;
+    double dmu, vs;         /* Stribeck term (dmu = 0: none) */
     int thermal;            /* 1 if any activation temperature is non-zero */
 } pf_fric_params;
 
-/* Checks the props (7 isothermal, or at least 12) against the table and
- * fills the parameters. */
+/* Checks the props (7 isothermal, 12 with temperature, at least 14 with the
+ * Stribeck term) against the table and fills the parameters. */
 pf_status pf_fric_params_set(const double *props, int nprops, pf_fric_params *m);
 
 typedef enum {
@@ -79,14 +90,15 @@ typedef struct {
     /* outputs */
     double p;               /* contact pressure (< 0: adhesive tension) */
     double v;               /* slip rate of this increment */
-    double tau_crit;        /* mu p+ + eta v + tau0 at this increment */
+    double tau_crit;        /* mu(v) p+ + eta v + tau0 at this increment */
     int slipping;
     double d_fric;          /* frictional dissipation of this increment, per area */
     double d_sep;           /* energy released on separation this increment, per area */
     double e_el;            /* elastic (penalty) energy at the end, per area */
 } pf_fric_point;
 
-/* Temperature factors exp(Q (1/(T + T0) - 1/(Tref + T0))) of mu, eta, tau0. */
+/* Temperature factors exp(Q (1/(T + T0) - 1/(Tref + T0))) of mu (and dmu),
+ * eta, tau0. */
 pf_status pf_fric_temperature(const pf_fric_params *m, double temp, double f[3]);
 
 pf_status pf_fric_update(const pf_fric_params *m, pf_fric_point *pt);
