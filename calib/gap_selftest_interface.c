@@ -1,19 +1,20 @@
 /* plyform gap --selftest --menu interface: twins of the interface diagnosis.
  *
  * Data: friction-sled pulls (pull-through, 100 x 50 mm, 2 mm) through PF_FRIC
- * at velocities 1, 10, 100 mm/s x pressures 0.05, 0.1, 0.2 MPa, NREP
+ * at velocities 1, 3, 10, 30, 100 mm/s x pressures 0.05, 0.1, 0.2 MPa, NREP
  * replicates each whose friction coefficient scatters normally (MU_SD,
  * surface variability), 0.5 % noise on the force.  Base: Coulomb (mu free).
- * Hold out one velocity at a time.  Scenarios, each hidden effect first on
- * its plan's menu:
- *   viscous   truth mu p + eta v (eta log-uniform), menu {viscous, adhesion}:
- *             recovered when viscous is accepted and is the ladder's top;
- *   adhesion  truth mu p + tau0 (tau0 log-uniform), menu {adhesion, viscous}:
+ * Hold out one velocity at a time.  The menu: viscous (eta free), adhesion
+ * (tau0 free), Stribeck (dmu and vs free: four velocities per fold pin the
+ * velocity scale).  Scenarios, each hidden effect first on its plan's menu:
+ *   viscous   truth mu p + eta v (eta log-uniform): recovered when viscous
+ *             is accepted and is the ladder's top;
+ *   adhesion  truth mu p + tau0 (tau0 log-uniform): recovered likewise;
+ *   stribeck  truth (mu + dmu exp(-v/vs)) p, dmu and vs log-uniform:
  *             recovered likewise;
- *   none      truth Coulomb, menu {viscous, adhesion}: a false positive when
- *             either is accepted;
- *   offmenu   truth mu p + tau0 (OFF_TAU0), menu {viscous}: detected when the
- *             report says the gap is not explained.
+ *   none      truth Coulomb: a false positive when any effect is accepted;
+ *   offmenu   truth mu p + tau0 (OFF_TAU0), menu {viscous, Stribeck}:
+ *             detected when the report says the gap is not explained.
  * Coverage: the hidden twins whose interval holds the shrink of the fitted
  * models (their held-out predictions) on the twin's population, computed
  * exactly: F is linear in mu, so E(b - F)^2 = (b - F(mu))^2 + (dF/dmu MU_SD
@@ -41,16 +42,23 @@
 #define TAU0_LO 1e-3      /* MPa: likewise */
 #define TAU0_HI 0.1
 #define OFF_TAU0 5e-3
+#define DMU_LO 0.005      /* likewise */
+#define DMU_HI 0.5
+#define VS_LO 3.0         /* mm/s: the truth's Stribeck velocity */
+#define VS_HI 30.0
 
-static const double VEL[3] = {1, 10, 100}, PRES[3] = {0.05, 0.1, 0.2};
+#define NVEL 5
+#define NPRES 3
+static const double VEL[NVEL] = {1, 3, 10, 30, 100}, PRES[NPRES] = {0.05, 0.1, 0.2};
 #define SLED_L 100.0      /* mm: the patch, as RIG below */
 #define SLED_W 50.0
 
-typedef enum { IT_VISCOUS, IT_ADHESION, IT_NONE, IT_OFFMENU, IT_KINDS } ikind;
+typedef enum { IT_VISCOUS, IT_ADHESION, IT_STRIBECK, IT_NONE, IT_OFFMENU, IT_KINDS } ikind;
+#define IT_HIDDEN 3       /* the kinds before IT_NONE hide an effect on the menu */
 
 typedef struct {
     ikind kind;
-    double eta, tau0;
+    double eta, tau0, dmu, vs;
     unsigned long long rng;
     double size;
 } itwin;
@@ -63,8 +71,9 @@ typedef struct {
 static int pull(const pf_entries *e, const itwin *tw, double mu, double v, double p,
                 double d[32], double F[32], int *n, char *err, size_t errlen)
 {
-    double props[7] = {1000, 100, mu, tw->eta, tw->tau0, 0, 0};
-    pf_interaction it = {.props = props, .nprops = 7, .nstatev = 8};
+    double props[14] = {1000, 100, mu, tw->eta, tw->tau0, 0, 0, 0, 0, 0, 20, 273.15, tw->dmu,
+                        tw->vs};
+    pf_interaction it = {.props = props, .nprops = 14, .nstatev = 8};
     snprintf(it.name, sizeof it.name, "PF_FRIC_TWIN");
     pf_sled_setup s;
     pf_sled_defaults(&s);
@@ -91,8 +100,8 @@ static int write_data(const pf_entries *e, itwin *tw, const char *dir, char *err
     double ff = 0, fm = 0, mm = 0, se = 0, d[32], F[32], dr[32], Fr[32];
     long np = 0;
     int rc = 0, n, nr;
-    for (int i = 0; rc == 0 && i < 3; i++)
-        for (int j = 0; rc == 0 && j < 3; j++) {
+    for (int i = 0; rc == 0 && i < NVEL; i++)
+        for (int j = 0; rc == 0 && j < NPRES; j++) {
             if ((rc = pull(e, tw, MU, VEL[i], PRES[j], d, F, &n, err, errlen)) != 0)
                 break;
             for (int q = 1; q < n; q++) {
@@ -117,34 +126,37 @@ static int write_data(const pf_entries *e, itwin *tw, const char *dir, char *err
 }
 
 
-/* A case: the law's start values (eta, tau0) and the props freed beyond mu. */
-static int write_case(const char *dir, const char *name, double eta, double tau0,
+/* A case: the law's start values (eta, tau0, dmu) and the props freed
+ * beyond mu. */
+static int write_case(const char *dir, const char *name, double eta, double tau0, double dmu,
                       const char *free_extra)
 {
     char text[1024];
     snprintf(text, sizeof text,
-             "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=7, DEPVAR=8\n"
-             " 1000., 100., 0.3, %g, %g, 0., 0.\n" RIG
-             "*FIT, DATA=twin.csv, CURVE=curve, X=disp_mm, Y=force_N, COND1=velocity, "
+             "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=14, DEPVAR=8\n"
+             " 1000., 100., 0.3, %g, %g, 0., 0., 0.\n 0., 0., 20., 273.15, %g, 10.\n"
+             RIG "*FIT, DATA=twin.csv, CURVE=curve, X=disp_mm, Y=force_N, COND1=velocity, "
              "COND2=pressure, SKIP=0.15, STARTS=1, SEED=1\n*FREE\n 3, 0.01, 1.\n%s",
-             eta, tau0, free_extra);
+             eta, tau0, dmu, free_extra);
     return pf_gap_twin_text(dir, name, text);
 }
+
+#define EFF_V "*EFFECT, NAME=viscous, CASE=viscous.inp\n"
+#define EFF_A "*EFFECT, NAME=adhesion, CASE=adhesion.inp\n"
+#define EFF_S "*EFFECT, NAME=stribeck, CASE=stribeck.inp\n"
 
 static int write_cases(const char *dir, ikind kind, int refit)
 {
     static const char *const menu[IT_KINDS] = {
-        "*EFFECT, NAME=viscous, CASE=viscous.inp\n*EFFECT, NAME=adhesion, CASE=adhesion.inp\n",
-        "*EFFECT, NAME=adhesion, CASE=adhesion.inp\n*EFFECT, NAME=viscous, CASE=viscous.inp\n",
-        "*EFFECT, NAME=viscous, CASE=viscous.inp\n*EFFECT, NAME=adhesion, CASE=adhesion.inp\n",
-        "*EFFECT, NAME=viscous, CASE=viscous.inp\n",
+        EFF_V EFF_A EFF_S, EFF_A EFF_V EFF_S, EFF_S EFF_V EFF_A, EFF_V EFF_A EFF_S, EFF_V EFF_S,
     };
     char plan[768];
     snprintf(plan, sizeof plan, "*GAP, NAME=interface_twin\n*BASE, CASE=coulomb.inp\n%s"
              "*REGIMES\n 0.15, 2.01\n*BOOTSTRAP, B=200, SEED=5, REFIT=%d\n", menu[kind], refit);
-    return write_case(dir, "coulomb.inp", 0, 0, "") |
-           write_case(dir, "viscous.inp", 1e-4, 0, " 4, 1e-7, 0.01\n") |
-           write_case(dir, "adhesion.inp", 0, 1e-3, " 5, 1e-6, 0.1\n") |
+    return write_case(dir, "coulomb.inp", 0, 0, 0, "") |
+           write_case(dir, "viscous.inp", 1e-4, 0, 0, " 4, 1e-7, 0.01\n") |
+           write_case(dir, "adhesion.inp", 0, 1e-3, 0, " 5, 1e-6, 0.1\n") |
+           write_case(dir, "stribeck.inp", 0, 0, 0.05, " 13, 1e-4, 1.\n 14, 0.3, 300.\n") |
            pf_gap_twin_text(dir, "plan.inp", plan);
 }
 
@@ -163,8 +175,8 @@ static int population_shrink(const pf_entries *e, const itwin *tw, const pf_gap_
 {
     double sb = 0, se = 0, d[32], F[32], d1[32], F1[32];
     int row = 0, n, n1;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
+    for (int i = 0; i < NVEL; i++)
+        for (int j = 0; j < NPRES; j++) {
             if (pull(e, tw, MU, VEL[i], PRES[j], d, F, &n, err, errlen) ||
                 pull(e, tw, MU * (1 + MU_SD), VEL[i], PRES[j], d1, F1, &n1, err, errlen))
                 return -1;
@@ -188,7 +200,7 @@ static int population_shrink(const pf_entries *e, const itwin *tw, const pf_gap_
 }
 
 typedef struct {
-    int n[IT_KINDS], hits[IT_KINDS], covered;
+    int n[IT_KINDS], hits[IT_KINDS], covered[IT_KINDS];
     int nsmall, small_hits;
     double size_lo, size_hi;
 } itally;
@@ -219,31 +231,61 @@ static int one_twin(const pf_entries *e, itwin *tw, int refit, itally *t, char *
         if ((rc = population_shrink(e, tw, &s, &truth, err, errlen)) != 0)
             return rc;
         t->n[k]++, t->hits[k] += best == 0;
-        t->covered += truth >= s.lo[0] && truth <= s.hi[0];
+        t->covered[k] += truth >= s.lo[0] && truth <= s.hi[0];
         t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
     }
     return 0;
 }
 
+static const char *const HIDDEN_NAME[IT_HIDDEN] = {"viscous", "adhesion", "stribeck"};
+
+static int hidden_total(const int *a)
+{
+    int n = 0;
+    for (int k = 0; k < IT_HIDDEN; k++)
+        n += a[k];
+    return n;
+}
+
 static void report(const itally *t, int ntwins, int refit)
 {
-    int nh = t->n[IT_VISCOUS] + t->n[IT_ADHESION];
+    int nh = hidden_total(t->n);
     printf("plyform gap self-test: %d twins per scenario (interface, friction sled, %s "
            "intervals)\n", ntwins, refit ? "refit" : "curve-bootstrap");
-    printf("  hidden viscous term recovered      %5.1f %%  (%d twins)\n",
-           100 * pf_gap_rate(t->hits[IT_VISCOUS], t->n[IT_VISCOUS]), t->n[IT_VISCOUS]);
-    printf("  hidden adhesion recovered          %5.1f %%  (%d twins)\n",
-           100 * pf_gap_rate(t->hits[IT_ADHESION], t->n[IT_ADHESION]), t->n[IT_ADHESION]);
-    printf("  both, sizes %.1f-%.1f x noise       %5.1f %%  (target >= 90)\n", t->size_lo,
-           t->size_hi, 100 * pf_gap_rate(t->hits[IT_VISCOUS] + t->hits[IT_ADHESION], nh));
+    for (int k = 0; k < IT_HIDDEN; k++)
+        printf("  hidden %-9s recovered          %5.1f %%  (%d twins)\n", HIDDEN_NAME[k],
+               100 * pf_gap_rate(t->hits[k], t->n[k]), t->n[k]);
+    printf("  all, sizes %.1f-%.1f x noise        %5.1f %%  (target >= 90)\n", t->size_lo,
+           t->size_hi, 100 * pf_gap_rate(hidden_total(t->hits), nh));
     printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
            100 * pf_gap_rate(t->small_hits, t->nsmall), t->nsmall);
     printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n",
            100 * pf_gap_rate(t->hits[IT_NONE], t->n[IT_NONE]));
-    printf("  shrink intervals holding the truth %5.1f %%  (target 90-98)\n",
-           100 * pf_gap_rate(t->covered, nh));
+    printf("  shrink intervals holding the truth %5.1f %%  (target 90-98; by effect",
+           100 * pf_gap_rate(hidden_total(t->covered), nh));
+    for (int k = 0; k < IT_HIDDEN; k++)
+        printf(" %.0f", 100 * pf_gap_rate(t->covered[k], t->n[k]));
+    printf(")\n");
     printf("  off-menu effect reported unexplained %5.1f %%\n",
            100 * pf_gap_rate(t->hits[IT_OFFMENU], t->n[IT_OFFMENU]));
+}
+
+/* Twin k of a kind: its seed and hidden effect. */
+static itwin draw_twin(int k, ikind kind)
+{
+    itwin tw = {kind, 0, 0, 0, 1.0,
+                0xBF58476D1CE4E5B9ULL * (unsigned long long)(k * IT_KINDS + kind + 1), NAN};
+    double u = pf_fit_uniform(&tw.rng);
+    if (kind == IT_VISCOUS)
+        tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, u);
+    else if (kind == IT_ADHESION)
+        tw.tau0 = TAU0_LO * pow(TAU0_HI / TAU0_LO, u);
+    else if (kind == IT_STRIBECK) {
+        tw.dmu = DMU_LO * pow(DMU_HI / DMU_LO, u);
+        tw.vs = VS_LO * pow(VS_HI / VS_LO, pf_fit_uniform(&tw.rng));
+    } else if (kind == IT_OFFMENU)
+        tw.tau0 = OFF_TAU0;
+    return tw;
 }
 
 int pf_gap_selftest_interface(const pf_entries *e, int ntwins, int refit, const char *json,
@@ -253,35 +295,35 @@ int pf_gap_selftest_interface(const pf_entries *e, int ntwins, int refit, const 
     int rc = 0;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < IT_KINDS; kind++) {
-            itwin tw = {(ikind)kind, 0, 0,
-                        0xBF58476D1CE4E5B9ULL * (unsigned long long)(k * IT_KINDS + kind + 1), NAN};
-            double u = pf_fit_uniform(&tw.rng);
-            if (kind == IT_VISCOUS)
-                tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, u);
-            else if (kind == IT_ADHESION)
-                tw.tau0 = TAU0_LO * pow(TAU0_HI / TAU0_LO, u);
-            else if (kind == IT_OFFMENU)
-                tw.tau0 = OFF_TAU0;
+            itwin tw = draw_twin(k, (ikind)kind);
             rc = one_twin(e, &tw, refit, &t, err, errlen);
         }
     if (rc)
         return rc;
     report(&t, ntwins, refit);
-    int nh = t.n[IT_VISCOUS] + t.n[IT_ADHESION];
+    int nh = hidden_total(t.n);
     pf_json j;
     pf_json_init(&j);
     pf_json_begin_object(&j, NULL);
     pf_json_string(&j, "menu", "interface");
     pf_json_number(&j, "twins_per_scenario", ntwins);
-    pf_json_number(&j, "recovery_rate", pf_gap_rate(t.hits[IT_VISCOUS] + t.hits[IT_ADHESION], nh));
-    pf_json_number(&j, "recovery_rate_viscous", pf_gap_rate(t.hits[IT_VISCOUS], t.n[IT_VISCOUS]));
-    pf_json_number(&j, "recovery_rate_adhesion", pf_gap_rate(t.hits[IT_ADHESION], t.n[IT_ADHESION]));
+    pf_json_number(&j, "recovery_rate", pf_gap_rate(hidden_total(t.hits), nh));
+    for (int k = 0; k < IT_HIDDEN; k++) {
+        char key[48];
+        snprintf(key, sizeof key, "recovery_rate_%s", HIDDEN_NAME[k]);
+        pf_json_number(&j, key, pf_gap_rate(t.hits[k], t.n[k]));
+        snprintf(key, sizeof key, "%s_scored", HIDDEN_NAME[k]);
+        pf_json_number(&j, key, t.n[k]);
+        snprintf(key, sizeof key, "coverage_%s", HIDDEN_NAME[k]);
+        pf_json_number(&j, key, pf_gap_rate(t.covered[k], t.n[k]));
+    }
     pf_json_number(&j, "hidden_scored", nh);
     pf_json_number(&j, "hidden_size_min", t.size_lo);
     pf_json_number(&j, "hidden_size_max", t.size_hi);
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
+    pf_json_number(&j, "recovery_rate_below_3x", pf_gap_rate(t.small_hits, t.nsmall));
     pf_json_number(&j, "false_positive_rate", pf_gap_rate(t.hits[IT_NONE], t.n[IT_NONE]));
-    pf_json_number(&j, "coverage", pf_gap_rate(t.covered, nh));
+    pf_json_number(&j, "coverage", pf_gap_rate(hidden_total(t.covered), nh));
     pf_json_number(&j, "refit", refit);
     pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[IT_OFFMENU], t.n[IT_OFFMENU]));
     pf_json_end_object(&j);

@@ -298,15 +298,19 @@ static void test_selftest_woven(void **state)
 }
 
 /* The interface twins (calib/gap_selftest_interface.c) in a small
- * configuration: a hidden viscous term or adhesion recovered as the ladder's
- * top, nothing accepted when nothing is hidden, adhesion off the menu
- * reported unexplained. */
+ * configuration: a hidden viscous term, adhesion or Stribeck transition
+ * recovered as the ladder's top (menu {viscous, adhesion, Stribeck}), nothing
+ * accepted when nothing is hidden, adhesion off the menu reported
+ * unexplained. */
 static void test_selftest_interface(void **state)
 {
     (void)state;
     char buf[4096];
     selftest_rates("--menu interface --twins 8", "i", 6, buf, sizeof buf);
     assert_true(key(buf, "hidden_size_min") >= 3.0);
+    double srec = key(buf, "recovery_rate_stribeck"), sscored = key(buf, "stribeck_scored");
+    print_message("  hidden Stribeck transition recovered %.2f of %g\n", srec, sscored);
+    assert_true(sscored >= 2 && srec >= 0.9);
 }
 
 /* A count the self-test cannot use is refused, naming the flag and value. */
