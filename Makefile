@@ -112,8 +112,9 @@ test-calculix: all
 demo: all
 	@scripts/demo.sh $(BUILD)
 
-bench: all $(BUILD)/tests/bench_vumat
+bench: all $(BUILD)/tests/bench_vumat $(BUILD)/tests/bench_vuinter
 	@$(BUILD)/tests/bench_vumat
+	@$(BUILD)/tests/bench_vuinter
 
 install: all
 	install -d $(PREFIX)/lib $(PREFIX)/include/plyform $(PREFIX)/bin \
