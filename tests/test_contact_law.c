@@ -634,6 +634,20 @@ static void test_stribeck_return(void **st)
     assert_true(worst <= 1e-13);
 }
 
+/* A Stribeck velocity so small that dt VS underflows: the term has died out
+ * at any slip, the return is the kinetic one, not a NaN or zero traction. */
+static void test_stribeck_tiny_vs(void **st)
+{
+    (void)st;
+    double pr[14];
+    memcpy(pr, P14, sizeof pr);
+    pr[3] = 0.0, pr[13] = 1e-322;
+    cfg_t c = cfg(pr, 14);
+    double state[NSV] = {0};
+    out_t o = run_steady(E_VUINTERACTION, &c, state, 1e-4, 1.0, 0.0, 1e-3, 200);
+    PF_ASSERT_REL(o.tau[0], -(0.15 * 0.1 + 0.005), 1e-12);
+}
+
 /* dmu = 0 with 14 props gives the bits of the 7-prop law. */
 static void test_stribeck_off(void **st)
 {
@@ -787,6 +801,7 @@ int main(void)
         cmocka_unit_test(test_arrhenius),
         cmocka_unit_test(test_stribeck_steady),
         cmocka_unit_test(test_stribeck_return),
+        cmocka_unit_test(test_stribeck_tiny_vs),
         cmocka_unit_test(test_stribeck_off),
         cmocka_unit_test(test_elastic_energy),
         cmocka_unit_test(test_zero_dt),

@@ -129,7 +129,7 @@ static double slip_traction(const pf_fric_params *m, double ntr, double c, doubl
     double a = dt * m->vs, k = m->kt + eta / dt, lam = ntr / m->kt;
     for (int it = 0; it < 100; it++) {
         double e = s * exp(-lam / a);
-        double g = ntr - k * lam - c - e, dg = -k + e / a;
+        double g = ntr - k * lam - c - e, dg = -k + (e > 0.0 ? e / a : 0.0);
         double step = -g / dg;  /* g <= 0 and dg < 0 right of the root: step <= 0 */
         if (!(step < 0.0))
             break;
