@@ -54,7 +54,7 @@ static const double VEL[NVEL] = {1, 3, 10, 30, 100}, PRES[NPRES] = {0.05, 0.1, 0
 #define SLED_W 50.0
 
 typedef enum { IT_VISCOUS, IT_ADHESION, IT_STRIBECK, IT_NONE, IT_OFFMENU, IT_KINDS } ikind;
-#define IT_HIDDEN 3       /* the kinds before IT_NONE hide an effect on the menu */
+#define IT_HIDDEN IT_NONE /* the kinds before it hide an effect on the menu */
 
 typedef struct {
     ikind kind;
