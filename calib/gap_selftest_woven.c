@@ -6,10 +6,11 @@
  * in TAUF_LO..TAUF_HI, or none; every curve scaled by a lab factor
  * 1 + 0.06 (2u - 1) and 0.5 % uniform noise from a seeded generator.  Plan:
  * the fixture plan's base (the seed's model, nothing free) and the menu
- * {friction, locking, misalignment}, fitted on the picture-frame twin,
- * judged on the bias-extension twin.  Recovered: friction accepted and the
- * ladder's top (misalignment, its rival at small angles on the real data,
- * not preferred); a false positive: any accepted when nothing is hidden.  Off-menu: tauf =
+ * {friction, locking, misalignment, and friction + misalignment as the rung
+ * on top of friction}, fitted on the picture-frame twin, judged on the
+ * bias-extension twin.  Recovered: friction accepted and the ladder's top
+ * (misalignment, its rival at small angles on the real data, not
+ * preferred); a false positive: any accepted when nothing is hidden.  Off-menu: tauf =
  * OFF_TAUF hidden and only locking on the menu, detected when the report
  * says the gap is not explained.  Coverage: the hidden twins whose interval
  * holds the fitted models' shrink on the twin's population (new labs and
@@ -105,16 +106,20 @@ static int write_case(const char *fixture, const char *data, const char *out)
 #define EFF_F "*EFFECT, NAME=friction, CASE=friction_pf.inp, VALIDATE=friction_be.inp\n"
 #define EFF_L "*EFFECT, NAME=locking, CASE=locking_pf.inp, VALIDATE=locking_be.inp\n"
 #define EFF_M "*EFFECT, NAME=misalignment, CASE=misalignment_pf.inp, " \
-              "VALIDATE=misalignment_be.inp\n"
+              "VALIDATE=misalignment_be.inp, SEPARATE=the fabric placed at known misalignments\n"
+#define EFF_FM "*EFFECT, NAME=friction + misalignment, CASE=friction_misalignment_pf.inp, " \
+               "VALIDATE=friction_misalignment_be.inp, AFTER=friction, ADDS=misalignment\n"
 
-static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M, EFF_F EFF_L EFF_M, EFF_L};
+static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM, EFF_F EFF_L EFF_M EFF_FM,
+                                            EFF_L};
 
 /* The twin's data, cases and plan in dir; zbe gets the size's sums and the
  * bias-extension truth. */
 static int write_twin(const pf_entries *e, const char *fx, const char *dir, wkind kind,
                       double tauf, unsigned long long *rng, sums *zbe, char *err, size_t errlen)
 {
-    static const char *const kinds[4] = {"seed", "friction", "locking", "misalignment"};
+    static const char *const kinds[5] = {"seed", "friction", "locking", "misalignment",
+                                         "friction_misalignment"};
     static const char *const tests[2] = {"pf", "be"};
     char in[1200], out[1200], data[1200];
     sums zpf = {0};
@@ -123,7 +128,7 @@ static int write_twin(const pf_entries *e, const char *fx, const char *dir, wkin
         snprintf(data, sizeof data, "%s/%s.csv", dir, tests[t]);
         if (write_curves(e, in, tauf, rng, data, t ? zbe : &zpf, err, errlen))
             return -1;
-        for (int k = 0; k < 4; k++) {
+        for (int k = 0; k < 5; k++) {
             snprintf(in, sizeof in, "%s/cases/gap_woven_%s_%s.inp", fx, kinds[k], tests[t]);
             snprintf(out, sizeof out, "%s/%s_%s.inp", dir, kinds[k], tests[t]);
             if (write_case(in, data, out)) {
@@ -161,7 +166,7 @@ static int population_shrink(const sums *z, const pf_gap_summary *s, double *shr
 
 typedef struct {
     int n[WT_KINDS], hits[WT_KINDS], nsmall, small_hits, covered;   /* hidden: size >= 3 */
-    int rival;                    /* hidden twins where misalignment is accepted too */
+    int rival, confounded;        /* hidden twins: misalignment accepted too, or confounded */
     double size_lo, size_hi;
 } wtally;
 
@@ -187,6 +192,7 @@ static int one_twin(const pf_entries *e, const char *fx, wkind kind, double tauf
     else if ((rc = population_shrink(&z, &s, &truth, err, errlen)) == 0) {
         t->n[kind]++, t->hits[kind] += top == 0;
         t->rival += s.neffects > 2 && strcmp(s.verdict[2], "accepted") == 0;
+        t->confounded += s.neffects > 2 && strcmp(s.verdict[2], "confounded") == 0;
         t->covered += truth >= s.lo[0] && truth <= s.hi[0];
         t->size_lo = fmin(t->size_lo, size), t->size_hi = fmax(t->size_hi, size);
     }
@@ -218,8 +224,8 @@ int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
            "%.1f-%.1f x noise)\n", 100 * rec, t.n[0], t.size_lo, t.size_hi);
     printf("  ... below three times the noise      %5.1f %%  (%d twins, not scored)\n",
            100 * small, t.nsmall);
-    printf("  ... misalignment accepted as well    %5.1f %%  (its rival at small angles)\n",
-           100 * pf_gap_rate(t.rival, t.n[0]));
+    printf("  ... misalignment accepted as well    %5.1f %%, confounded with friction %5.1f %%\n",
+           100 * pf_gap_rate(t.rival, t.n[0]), 100 * pf_gap_rate(t.confounded, t.n[0]));
     printf("  false positives, nothing hidden      %5.1f %%  (target <= 10)\n", 100 * fp);
     printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98)\n", 100 * cov);
     printf("  off-menu friction (menu: locking) reported unexplained %5.1f %%\n", 100 * off);
@@ -233,6 +239,7 @@ int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
     pf_json_number(&j, "recovery_rate_below_3x", small);
     pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t.rival, t.n[0]));
+    pf_json_number(&j, "misalignment_confounded_rate", pf_gap_rate(t.confounded, t.n[0]));
     pf_json_number(&j, "false_positive_rate", fp);
     pf_json_number(&j, "coverage", cov);
     pf_json_number(&j, "offmenu_detected", off);

@@ -288,13 +288,17 @@ static void test_selftest(void **state)
 }
 
 /* The woven twins (calib/gap_selftest_woven.c) in a small configuration:
- * hidden inter-yarn friction recovered, nothing accepted when nothing is
- * hidden, friction off the menu reported unexplained. */
+ * hidden inter-yarn friction recovered, its small-angle mimic (fibre
+ * tension from misalignment) reported confounded with it, nothing accepted
+ * when nothing is hidden, friction off the menu reported unexplained. */
 static void test_selftest_woven(void **state)
 {
     (void)state;
     char buf[4096];
     selftest_rates("--menu woven --twins 4", "w", 2, buf, sizeof buf);
+    double conf = key(buf, "misalignment_confounded_rate");
+    print_message("  misalignment confounded with the hidden friction: %.2f\n", conf);
+    assert_true(conf >= 0.9);
 }
 
 /* The interface twins (calib/gap_selftest_interface.c) in a small
