@@ -173,7 +173,8 @@ static void judge_regimes(pf_gap_state *g, int i, const pf_gap_fitted *ref)
 {
     for (int r = 0; r < g->nhreg; r++) {
         pf_gap_interval *v = &g->ge[i].regime[r];
-        pf_gap_shrink_in(ref, &g->eff[i], g->plan->bootstrap, g->plan->seed + 97u * (unsigned)r,
+        pf_gap_shrink_in(ref, &g->eff[i], g->plan->bootstrap, g->plan->boot_t,
+                         g->plan->seed + 97u * (unsigned)r,
                          &g->hreg[r], NULL, v);   /* one noise per regime: no weights */
         v->verdict = (v->lo > 1.0 && v->shrink > 1.2)         ? "accepted"
                      : (v->hi < 1.0 && v->shrink < 1.0 / 1.2) ? "worse"
@@ -193,7 +194,8 @@ static int rung(pf_gap_state *g, int level, int ref)
             continue;
         pf_gap_effect *e = &g->ge[i];
         e->rung = level, e->ref = ref;
-        pf_gap_shrink(model(g, ref), &g->eff[i], p->bootstrap, p->seed + (unsigned)i, g->w, e);
+        pf_gap_shrink(model(g, ref), &g->eff[i], p->bootstrap, p->boot_t, p->seed + (unsigned)i, g->w,
+                      e);
         if (p->refit && pf_gap_refit_interval(model(g, ref), &g->eff[i], &e->lo, &e->hi))
             e->lo = e->hi = NAN;
         judge_regimes(g, i, model(g, ref));

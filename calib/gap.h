@@ -63,6 +63,7 @@ typedef struct {
     unsigned long seed;
     double noise_floor;                    /* > 0: stated, else from replicates */
     int pool_noise;                        /* POOL=NOISE: pooled errors in noise units */
+    int boot_t;                            /* INTERVAL=T: bootstrap-t on log S, else percentile */
 } pf_gap_plan;
 
 int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errlen);

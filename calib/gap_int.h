@@ -93,11 +93,11 @@ int pf_gap_replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b)
 /* gap_interval.c: shrink of eff against ref on the held-out curves, 90 %
  * interval (the plan's method); w (per held-out curve and point) weights the squared
  * errors, NULL: none (errors in the data's units). */
-void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
+void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, int t_interval,
                    unsigned long seed, double *const *w, pf_gap_effect *g);
 /* The same inside one regime (cond NAN: every condition), bootstrapping the
  * curves that have points there; verdict left to the caller. */
-void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
+void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, int t_interval,
                       unsigned long seed, const pf_gap_regime *q, double *const *w,
                       pf_gap_interval *out);
 

@@ -100,6 +100,13 @@ int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errl
          pf_inp_param_double(kw, "SEED", 1, &seed, err, errlen)))
         goto done;
     plan->seed = (unsigned long)seed;
+    const char *iv = kw ? pf_inp_param(kw, "INTERVAL") : NULL;
+    if (iv && strcasecmp(iv, "T") != 0 && strcasecmp(iv, "PERCENTILE") != 0) {
+        pf_errbuf(err, errlen, "%s:%d: *BOOTSTRAP, INTERVAL=%s: expected PERCENTILE or T",
+                  pf_inp_file(kw), pf_inp_line(kw), iv);
+        goto done;
+    }
+    plan->boot_t = iv && strcasecmp(iv, "T") == 0;
     if ((kw = pf_inp_kw_at(inp, pf_inp_find(inp, "NOISE", -1))) &&
         pf_inp_param_double(kw, "FLOOR", 0, &plan->noise_floor, err, errlen))
         goto done;

@@ -140,7 +140,7 @@ static int write_twin(const pf_entries *e, const char *fx, const char *dir, wkin
     char plan[1024];
     snprintf(plan, sizeof plan, "*GAP, NAME=woven_twin\n*BASE, CASE=seed_pf.inp, "
              "VALIDATE=seed_be.inp\n%s*REGIMES\n 1., 10., 20., 30., 40., 45.\n"
-             "*BOOTSTRAP, B=200, SEED=1\n", menus[kind]);
+             "*BOOTSTRAP, B=200, SEED=1, INTERVAL=T\n", menus[kind]);
     return pf_gap_twin_text(dir, "plan.inp", plan);
 }
 

@@ -331,6 +331,18 @@ static void test_selftest_bad_counts(void **state)
     assert_non_null(strstr(err, "--refit 5: the woven twins have no refit option"));
 }
 
+/* An interval method the plan cannot use is refused, naming file:line. */
+static void test_bad_interval(void **state)
+{
+    (void)state;
+    char err[4096];
+    cli_write("badint.inp", "*GAP, NAME=bad\n*BASE, CASE=none.inp\n*REGIMES\n 0., 1.\n"
+                            "*BOOTSTRAP, B=10, INTERVAL=BCA\n");
+    assert_int_equal(cli_plyform("gap %s/badint.inp > %s/b.txt", err, sizeof err), 2);
+    print_message("  -> %s", err);
+    assert_non_null(strstr(err, "badint.inp:5: *BOOTSTRAP, INTERVAL=BCA: expected PERCENTILE or T"));
+}
+
 /* The woven plan of fixtures/plans/ runs and writes the contract's keys. */
 static void test_woven_plan(void **state)
 {
@@ -361,6 +373,7 @@ int main(void)
         cmocka_unit_test(test_pool_noise),
         cmocka_unit_test(test_refit),
         cmocka_unit_test(test_selftest),
+        cmocka_unit_test(test_bad_interval),
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
         cmocka_unit_test(test_selftest_interface),
