@@ -194,8 +194,8 @@ static int rung(pf_gap_state *g, int level, int ref)
             continue;
         pf_gap_effect *e = &g->ge[i];
         e->rung = level, e->ref = ref;
-        pf_gap_shrink(model(g, ref), &g->eff[i], p->bootstrap, p->boot_t, p->seed + (unsigned)i, g->w,
-                      e);
+        pf_gap_shrink(model(g, ref), &g->eff[i], p->bootstrap, p->boot_t, p->seed + (unsigned)i,
+                      g->w, e);
         if (p->refit && pf_gap_refit_interval(model(g, ref), &g->eff[i], &e->lo, &e->hi))
             e->lo = e->hi = NAN;
         judge_regimes(g, i, model(g, ref));

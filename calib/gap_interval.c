@@ -52,6 +52,20 @@ static double jackknife_se(const double *br, const double *be, int m, double *v)
     return m > 1 ? sqrt((m - 1.0) / m * ss) : 0.0;
 }
 
+/* One resample of the nc clusters' squared errors c (ref, then eff): their
+ * sums, and the drawn clusters' values in kr, ke when not NULL. */
+static void draw(const double *c, int nc, unsigned long long *st, double *kr, double *ke,
+                 double *sr, double *se)
+{
+    *sr = *se = 0;
+    for (int k = 0; k < nc; k++) {
+        int j = (int)(pf_fit_uniform(st) * nc);
+        if (kr)
+            kr[k] = c[j], ke[k] = c[nc + j];
+        *sr += c[j], *se += c[nc + j];
+    }
+}
+
 /* Bootstrap-t on log S: t* = (log S* - log S) / se*, the interval
  * exp(log S - t*_(95 %) se .. log S - t*_(5 %) se); c: the clusters' squared
  * errors (br then be, nc each), work: 3 nc + B doubles.  Leaves out the
@@ -67,11 +81,8 @@ static void boot_t(const double *c, int nc, int B, unsigned long long st, double
     double l0 = 0.5 * log(tr / te), se0 = jackknife_se(br, be, nc, v);
     int nt = 0;
     for (int b = 0; b < B; b++) {
-        double sr = 0, se = 0;
-        for (int k = 0; k < nc; k++) {
-            int j = (int)(pf_fit_uniform(&st) * nc);
-            kr[k] = br[j], ke[k] = be[j], sr += br[j], se += be[j];
-        }
+        double sr, se;
+        draw(c, nc, &st, kr, ke, &sr, &se);
         double sd = jackknife_se(kr, ke, nc, v);
         if (sr > 0 && se > 0 && sd > 0)
             t[nt++] = (0.5 * log(sr / se) - l0) / sd;
@@ -102,11 +113,8 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
     } else {
         double *s = c + 2 * nc;
         for (int b = 0; b < B; b++) {
-            double br = 0, be = 0;
-            for (int k = 0; k < nc; k++) {
-                int j = (int)(pf_fit_uniform(&st) * nc);
-                br += c[j], be += c[nc + j];
-            }
+            double br, be;
+            draw(c, nc, &st, NULL, NULL, &br, &be);
             s[b] = be > 0 ? sqrt(br / be) : HUGE_VAL;
         }
         pf_gap_percentiles(s, B, &out->lo, &out->hi);

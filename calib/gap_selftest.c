@@ -483,7 +483,8 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
     pf_json_number(&j, "hidden_below_3x", t.nsmall);
     if (t.nsmall)
         pf_json_number(&j, "recovery_rate_below_3x", pf_gap_rate(t.small_hits, t.nsmall));
-    pf_json_number(&j, "recovery_rate_friction", pf_gap_rate(t.hits[TWIN_FRICTION], t.n[TWIN_FRICTION]));
+    pf_json_number(&j, "recovery_rate_friction",
+                   pf_gap_rate(t.hits[TWIN_FRICTION], t.n[TWIN_FRICTION]));
     pf_json_number(&j, "friction_scored", t.n[TWIN_FRICTION]);
     pf_json_number(&j, "false_positive_rate", pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
     pf_json_number(&j, "coverage", pf_gap_rate(t.covered, t.n[0]));

@@ -273,6 +273,20 @@ static void selftest_rates(const char *args, const char *name, double min_scored
     assert_true(cov >= 0.0 && cov <= 1.0);
 }
 
+/* The twins of one hidden effect within a self-test's JSON in buf
+ * (recovery_rate_NAME, NAME_scored): at least min_scored scored, recovery
+ * >= 90 %. */
+static void family_recovered(const char *buf, const char *name, double min_scored,
+                             const char *what)
+{
+    char rk[64], sk[64];
+    snprintf(rk, sizeof rk, "recovery_rate_%s", name);
+    snprintf(sk, sizeof sk, "%s_scored", name);
+    double rec = key(buf, rk), scored = key(buf, sk);
+    print_message("  hidden %s recovered %.2f of %g\n", what, rec, scored);
+    assert_true(scored >= min_scored && rec >= 0.9);
+}
+
 /* The self-test in its small configuration (docs/gap.md has the large run);
  * the bending twins also hide a fixture friction (menu {friction, vk}). */
 static void test_selftest(void **state)
@@ -281,10 +295,7 @@ static void test_selftest(void **state)
     char buf[4096];
     selftest_rates("--twins 8 --refit 10", "self", 4, buf, sizeof buf);
     assert_true(key(buf, "hidden_size_min") >= 3.0);
-    double frec = key(buf, "recovery_rate_friction"), fscored = key(buf, "friction_scored");
-    print_message("  hidden fixture friction (menu {friction, vk}) recovered %.2f of %g\n", frec,
-                  fscored);
-    assert_true(fscored >= 4 && frec >= 0.9);
+    family_recovered(buf, "friction", 4, "fixture friction (menu {friction, vk})");
 }
 
 /* The woven twins (calib/gap_selftest_woven.c) in a small configuration:
@@ -312,9 +323,7 @@ static void test_selftest_interface(void **state)
     char buf[4096];
     selftest_rates("--menu interface --twins 8", "i", 6, buf, sizeof buf);
     assert_true(key(buf, "hidden_size_min") >= 3.0);
-    double srec = key(buf, "recovery_rate_stribeck"), sscored = key(buf, "stribeck_scored");
-    print_message("  hidden Stribeck transition recovered %.2f of %g\n", srec, sscored);
-    assert_true(sscored >= 2 && srec >= 0.9);
+    family_recovered(buf, "stribeck", 2, "Stribeck transition");
 }
 
 /* A count the self-test cannot use is refused, naming the flag and value. */
