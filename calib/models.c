@@ -1,7 +1,6 @@
 #include "fitmodel.h"
 
 #include "errbuf.h"
-#include "rigs/membrane_rigs.h"
 #include "rigs/rotation_bending.h"
 #include "rigs/sled.h"
 
@@ -24,115 +23,6 @@ double pf_fit_interp(const double *x, const double *y, int n, double a)
     }
     return y[lo] + (y[hi] - y[lo]) * (a - x[lo]) / (x[hi] - x[lo]);
 }
-
-/* ---- membrane rigs: picture frame (Fnorm) and bias extension (Fsh), both
- * against the shear angle in degrees --------------------------------------- */
-
-typedef struct {
-    int bias;               /* 0 picture frame, 1 bias extension */
-    pf_material m;          /* a copy whose props the trials overwrite */
-    pf_pframe_setup pf;
-    pf_bias_setup be;
-    pf_rig_opts opts;
-    double *last;           /* props of the cached curve */
-    pf_rig_table t;
-} membrane_model;
-
-static int membrane_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, char *err,
-                        size_t errlen)
-{
-    return pf_rig_material(inp, rig, m, err, errlen);
-}
-
-static void membrane_head(const void *ctx, const pf_material *m, char *buf, size_t n)
-{
-    (void)ctx;
-    snprintf(buf, n, "*MATERIAL, NAME=%s\n*USER MATERIAL, CONSTANTS=%d\n*DEPVAR\n %d,\n",
-             m->name, m->nprops, m->nstatev);
-}
-
-static int membrane_open(const pf_inp_kw *rig, const pf_material *m, const pf_entries *e,
-                         int bias, void **ctx, char *err, size_t errlen)
-{
-    membrane_model *mm = calloc(1, sizeof *mm);
-    if (!mm)
-        return -1;
-    *ctx = mm;
-    mm->bias = bias;
-    if (bias ? pf_bias_case(rig, &mm->be, err, errlen) : pf_pframe_case(rig, &mm->pf, err, errlen))
-        return -1;
-    mm->m = *m;
-    mm->m.props = calloc((size_t)m->nprops, sizeof(double));
-    mm->last = calloc((size_t)m->nprops, sizeof(double));
-    mm->opts.entries = e;
-    mm->pf.every = mm->be.every = 1;
-    return mm->m.props && mm->last ? 0 : -1;
-}
-
-static int pframe_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                       const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
-                       size_t errlen)
-{
-    (void)cs, (void)inp;
-    return membrane_open(rig, m, e, 0, ctx, err, errlen);
-}
-
-static int bias_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                     const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
-                     size_t errlen)
-{
-    (void)cs, (void)inp;
-    return membrane_open(rig, m, e, 1, ctx, err, errlen);
-}
-
-/* One rig run serves every curve (in the ideal kinematics the normalised
- * force does not depend on the lab or the specimen), cached for the props. */
-static int membrane_eval(void *ctx, const double *props, const pf_curve *c, double *y,
-                         char *err, size_t errlen)
-{
-    membrane_model *mm = ctx;
-    size_t bytes = (size_t)mm->m.nprops * sizeof(double);
-    if (!mm->t.v || memcmp(props, mm->last, bytes) != 0) {
-        pf_rig_table_free(&mm->t);
-        memcpy(mm->m.props, props, bytes);
-        if (mm->bias ? pf_bias_run(&mm->m, &mm->opts, &mm->be, &mm->t, err, errlen)
-                     : pf_pframe_run(&mm->m, &mm->opts, &mm->pf, &mm->t, err, errlen))
-            return -1;
-        memcpy(mm->last, props, bytes);
-    }
-    int n = mm->t.nrows, xc = mm->bias ? 3 : 2, yc = mm->bias ? 4 : 5;
-    double *g = malloc((size_t)n * sizeof *g), *f = malloc((size_t)n * sizeof *f);
-    if (!g || !f) {
-        free(g), free(f);
-        pf_errbuf(err, errlen, "out of memory");
-        return -1;
-    }
-    for (int r = 0; r < n; r++)
-        g[r] = mm->t.v[r * mm->t.ncols + xc], f[r] = mm->t.v[r * mm->t.ncols + yc];
-    for (int i = 0; i < c->n; i++)
-        y[i] = pf_fit_interp(g, f, n, c->x[i]);
-    free(g), free(f);
-    return 0;
-}
-
-static void membrane_close(void *ctx)
-{
-    membrane_model *mm = ctx;
-    pf_rig_table_free(&mm->t);
-    free(mm->m.props);
-    free(mm->last);
-    free(mm);
-}
-
-static const pf_fit_model pframe = {
-    "PICTURE FRAME", "shear angle (deg)", "Fnorm (N/mm)", membrane_law, pframe_open,
-    membrane_eval, membrane_close, NULL, NULL, membrane_head,
-};
-
-static const pf_fit_model bias = {
-    "BIAS EXTENSION", "shear angle (deg)", "Fsh (N/mm)", membrane_law, bias_open,
-    membrane_eval, membrane_close, NULL, NULL, membrane_head,
-};
 
 /* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */
 
@@ -516,8 +406,8 @@ static const pf_fit_model sled = {
 };
 
 const pf_fit_model *const pf_fit_models[] = {
-    &pframe,
-    &bias,
+    &pf_fit_model_picture_frame,
+    &pf_fit_model_bias_extension,
     &rotbend,
     &mcurv,
     &sled,

@@ -171,6 +171,106 @@ static void test_sled_fit_stribeck(void **state)
     PF_ASSERT_REL(fe, eta, 1e-5);
 }
 
+/* Two labs' picture frames (HKUST, 10 mm/min; UT, 1000 mm/min) of a law with
+ * matrix viscosity, into one data file with a series column. */
+#define VISCOUS                                                                            \
+    "*Material, name=PF_WOVEN_VISC\n*Density\n 2.53e-09,\n*User Material, constants=%d\n"  \
+    " 35400., 35400., 0., 1., 1., 0., 90., 0.051,\n -0.83, 6.1275, 0., 0., 0., 0., 10., 89.,\n" \
+    " 0., %s\n*Depvar\n 8,\n"
+
+static void write_two_labs(void)
+{
+    static const char *const labs[] = {"HKUST", "UT"};
+    char text[4096], err[4096], name[64];
+    FILE *f;
+    for (int l = 0; l < 2; l++) {
+        snprintf(text, sizeof text, VISCOUS "*RIG, TYPE=PICTURE FRAME, LAB=%s, THICKNESS=1.2, "
+                 "ANGLE=45, INC=300, FREQUENCY=1\n", 19, "0.02, 0.5", labs[l]);
+        snprintf(name, sizeof name, "lab%d.inp", l);
+        cli_write(name, text);
+        snprintf(text, sizeof text, "rig %%s/lab%d.inp -o %%s/lab%d.csv", l, l);
+        assert_int_equal(cli_plyform(text, err, sizeof err), 0);
+    }
+    snprintf(name, sizeof name, "%s/labs.csv", cli_dir());
+    assert_non_null(f = fopen(name, "w"));
+    fprintf(f, "series,gamma_deg,Fnorm\n");
+    for (int l = 0; l < 2; l++) {
+        pf_table t;
+        snprintf(name, sizeof name, "lab%d.csv", l);
+        cli_load(name, &t);
+        for (int r = 0; r < t.nrows; r++)
+            fprintf(f, "%s,%.17g,%.17g\n", labs[l], cli_cell(&t, r, "gamma_deg"),
+                    cli_cell(&t, r, "Fnorm"));
+        pf_table_free(&t);
+    }
+    fclose(f);
+}
+
+#define SETUPS_FIT                                                                        \
+    "*RIG, TYPE=PICTURE FRAME, LAB=HKUST, THICKNESS=1.2, ANGLE=45, INC=300\n"            \
+    "*FIT, DATA=labs.csv, CURVE=series, X=gamma_deg, Y=Fnorm, XMIN=3, XMAX=45, SEED=3\n"
+
+/* *CURVE SETUPS: each curve on its own lab.  The viscous props come back
+ * only with it (without, both curves get HKUST's speed); with a rate-
+ * independent law it changes nothing (the normalised force is the same for
+ * every frame, the increments the same sequence of angles). */
+static void test_curve_setups(void **state)
+{
+    (void)state;
+    char text[4096], err[4096];
+    write_two_labs();
+    cli_write("setups.csv", "# two labs of Cao Table 3\nseries,frame,fabric,speed\n"
+              "HKUST,180,140,10\nUT,250,180,1000\n");
+    snprintf(text, sizeof text, VISCOUS SETUPS_FIT "*FREE\n 18, 0., 0.1\n 19, 0.1, 1.\n"
+             "*CURVE SETUPS, DATA=setups.csv, KEY=series\n", 19, "0.005, 0.8");
+    cli_write("visc.inp", text);
+    assert_int_equal(cli_plyform("fit %s/visc.inp --json %s/v.json --quiet", err, sizeof err), 0);
+    double eta = cli_json_number("v.json", NULL, "eta"), nv = cli_json_number("v.json", NULL, "nv");
+    double rssn = cli_json_number("v.json", NULL, "rssn");
+    print_message("curve setups: eta %.8f, nv %.8f (truth 0.02, 0.5), RSSN %.2e\n", eta, nv,
+                  rssn);
+    PF_ASSERT_REL(eta, 0.02, 1e-4);
+    PF_ASSERT_REL(nv, 0.5, 1e-4);
+    /* One rig for both curves: the fit cannot make the two speeds' forces. */
+    snprintf(text, sizeof text, VISCOUS SETUPS_FIT "*FREE\n 18, 0., 0.1\n 19, 0.1, 1.\n", 19,
+             "0.005, 0.8");
+    cli_write("one.inp", text);
+    assert_int_equal(cli_plyform("fit %s/one.inp --json %s/o.json --quiet", err, sizeof err), 0);
+    double rssn1 = cli_json_number("o.json", NULL, "rssn");
+    print_message("one setup for both labs: RSSN %.3e\n", rssn1);
+    assert_true(rssn < 1e-6 && rssn1 > 1e3 * rssn);
+    /* Rate-independent: the same model curves with and without setups. */
+    const char *el = "0.051,\n -0.83, 6.1275, 0., 0., 0.";
+    snprintf(text, sizeof text, MATERIAL SETUPS_FIT, el);
+    cli_write("el.inp", text);
+    snprintf(text, sizeof text, MATERIAL SETUPS_FIT "*CURVE SETUPS, DATA=setups.csv, KEY=series\n",
+             el);
+    cli_write("el_setups.inp", text);
+    assert_int_equal(cli_plyform("fit %s/el.inp -o %s/e1.csv --quiet", err, sizeof err), 0);
+    assert_int_equal(cli_plyform("fit %s/el_setups.inp -o %s/e2.csv --quiet", err, sizeof err), 0);
+    pf_table a, b;
+    cli_load("e1.csv", &a), cli_load("e2.csv", &b);
+    assert_int_equal(a.nrows, b.nrows);
+    double worst = 0.0;
+    for (int r = 0; r < a.nrows; r++) {
+        double ma = cli_cell(&a, r, "model"), mb = cli_cell(&b, r, "model");
+        worst = fmax(worst, fabs(ma - mb) / fmax(fabs(ma), 1e-6));
+    }
+    print_message("rate-independent law, own setups vs one: max rel. difference %.2e\n", worst);
+    assert_true(worst < 1e-12);
+    pf_table_free(&a), pf_table_free(&b);
+    /* A curve without a row, a column the rig does not have. */
+    cli_write("setups_bad.csv", "series,frame,fabric,speed\nHKUST,180,140,10\n");
+    snprintf(text, sizeof text, MATERIAL SETUPS_FIT "*CURVE SETUPS, DATA=setups_bad.csv, "
+             "KEY=series\n", el);
+    cli_write("bad_setups.inp", text);
+    assert_int_equal(cli_plyform("fit %s/bad_setups.inp --quiet", err, sizeof err), 2);
+    assert_non_null(strstr(err, "setups_bad.csv: curve 'UT': no row"));
+    cli_write("setups_bad.csv", "series,frame,fabric,sped\nHKUST,180,140,10\nUT,250,180,1\n");
+    assert_int_equal(cli_plyform("fit %s/bad_setups.inp --quiet", err, sizeof err), 2);
+    assert_non_null(strstr(err, "column 'sped' is not a setting of this rig"));
+}
+
 static void test_bad_fit_cases(void **state)
 {
     (void)state;
@@ -199,6 +299,7 @@ int main(void)
         cmocka_unit_test(test_sled_fit_closed_form),
         cmocka_unit_test(test_sled_fit_temperature),
         cmocka_unit_test(test_sled_fit_stribeck),
+        cmocka_unit_test(test_curve_setups),
         cmocka_unit_test(test_bad_fit_cases),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);

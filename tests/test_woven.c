@@ -240,11 +240,68 @@ static void test_friction_and_locking(void **state)
     assert_non_null(strstr(err, "needs 7, got 6"));
 }
 
+/* Matrix viscosity (props 18-19) in the picture-frame rig, area-conserving
+ * thickness: under the trellis 2 e12 / dt = cos(gamma) gamma', and the
+ * frame's gamma' = v / (L sin theta), theta = 45 deg - gamma / 2, so the
+ * dashpot adds h0 eta (cos(gamma) gamma')^nv to Fnorm (the derivation in
+ * docs/models.md).  Returns the largest error of that difference over
+ * 5..45 deg, relative to its value, for one lab and n increments. */
+static double viscous_error(const char *lab, double nv, int n)
+{
+    double pe[19];
+    for (int i = 0; i < 13; i++)
+        pe[i] = props[i];
+    pe[PF_WOVEN_THICK] = 1;
+    pe[13] = 0.0, pe[14] = 1.0, pe[15] = 89.0, pe[16] = 0.0;
+    pe[PF_WOVEN_ETA] = 2e-3, pe[PF_WOVEN_NV] = nv;
+    pf_pframe_setup s;
+    assert_true(pf_pframe_lab(lab, &s));
+    s.h0 = H0, s.gamma_max = 45 * DEG, s.n = n, s.every = n / 9;
+    pf_entries e;
+    pf_entries_builtin(&e);
+    pf_rig_opts o = {NULL, NULL, NULL, &e};
+    pf_material m = {.props = pe, .nprops = 19, .nstatev = 8, .density = 2.53e-9};
+    snprintf(m.name, sizeof m.name, "PF_WOVEN_GLASS_PP");
+    pf_rig_table tv, t0;
+    char err[512];
+    assert_int_equal(pf_pframe_run(&m, &o, &s, &tv, err, sizeof err), 0);
+    m.nprops = 13, m.nstatev = 6;
+    assert_int_equal(pf_pframe_run(&m, &o, &s, &t0, err, sizeof err), 0);
+    assert_int_equal(tv.nrows, t0.nrows);
+    double worst = 0.0;
+    for (int r = 1; r < tv.nrows; r++) {
+        const double *a = tv.v + (size_t)r * tv.ncols, *b = t0.v + (size_t)r * t0.ncols;
+        double g = a[2] * DEG, rate = cos(g) * s.speed / (s.frame * sin(0.25 * M_PI - 0.5 * g));
+        double exact = H0 * 2e-3 * pow(rate, nv);
+        worst = fmax(worst, fabs(a[5] - b[5] - exact) / exact);
+    }
+    pf_rig_table_free(&tv), pf_rig_table_free(&t0);
+    return worst;
+}
+
+static void test_viscous_matrix(void **state)
+{
+    (void)state;
+    static const char *const labs[] = {"HKUST", "UT"};   /* 10 and 1000 mm/min */
+    static const double nvs[] = {1.0, 0.4};
+    for (int l = 0; l < 2; l++)
+        for (int k = 0; k < 2; k++) {
+            double e1 = viscous_error(labs[l], nvs[k], 900);
+            double e2 = viscous_error(labs[l], nvs[k], 1800);
+            double order = log2(e1 / e2);
+            print_message("viscous matrix, %s, nv %.1f: rel. error of the viscous Fnorm "
+                          "%.2e (900 inc) %.2e (1800): order %.2f\n",
+                          labs[l], nvs[k], e1, e2, order);
+            assert_true(e2 < 1e-3);
+            assert_true(order > 0.9);
+        }
+}
+
 /* Bad woven props name the culprit. */
 static void test_bad_props(void **state)
 {
     (void)state;
-    double bad[13];
+    double bad[18];
     for (int i = 0; i < 13; i++)
         bad[i] = props[i];
     bad[PF_WOVEN_THETA2] = 180.0;  /* same yarn line as theta1 = 0 */
@@ -266,6 +323,15 @@ static void test_bad_props(void **state)
     c.nstatev = 3;
     assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
     assert_non_null(strstr(err, "needs 6, got 3"));
+    /* A dashpot needs its state variable (SDV 8), and a viscosity >= 0. */
+    bad[13] = 0.0, bad[14] = 1.0, bad[15] = 89.0, bad[16] = 0.0, bad[17] = 1e-3;
+    c.nprops = 18, c.nstatev = 7;
+    assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "needs 8, got 7"));
+    c.nstatev = 8;
+    bad[17] = -1e-3;
+    assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "prop 18 (eta)"));
     pf_abqerr_set_quiet(0);
 }
 
@@ -277,6 +343,7 @@ int main(void)
         cmocka_unit_test(test_ortho_gn_spurious_fibre_stress),
         cmocka_unit_test(test_rig_matches_closed_form),
         cmocka_unit_test(test_friction_and_locking),
+        cmocka_unit_test(test_viscous_matrix),
         cmocka_unit_test(test_bad_props),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

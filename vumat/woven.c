@@ -27,9 +27,12 @@ static const pf_prop_spec woven_props[PF_WOVEN_NPROPS_ALL] = {
     {"glock", "deg", 0.0, 90.0, 1, 0, "optional: locking angle"},
     {"klock", "MPa", 0.0, PF_PROP_INF, 0, 0,
      "optional: locking stiffening, G12 + klock (gamma - glock)^2 (rad) beyond glock"},
+    {"eta", "MPa s^nv", 0.0, PF_PROP_INF, 0, 0,
+     "optional: matrix viscosity on the frame shear, s_v = eta abs(r)^(nv-1) r (0: off)"},
+    {"nv", "-", 0.0, 2.0, 1, 0, "optional: rate exponent of the viscous term (1 Newtonian)"},
 };
 
-static const pf_sdv_spec woven_sdvs[PF_WOVEN_NSTATEV + 1] = {
+static const pf_sdv_spec woven_sdvs[PF_WOVEN_NSTATEV + 2] = {
     {"S11F", "MPa", "stress component s^11 on the yarn frame"},
     {"S22F", "MPa", "stress component s^22 on the yarn frame"},
     {"S12F", "MPa", "stress component s^12 on the yarn frame"},
@@ -37,6 +40,7 @@ static const pf_sdv_spec woven_sdvs[PF_WOVEN_NSTATEV + 1] = {
     {"LAMBDA1", "-", "stretch of yarn 1"},
     {"LAMBDA2", "-", "stretch of yarn 2"},
     {"SFRIC", "MPa", "friction part of S12F (only with tauf > 0: DEPVAR 7)"},
+    {"SVISC", "MPa", "viscous part of S12F (only with eta > 0: DEPVAR 8)"},
 };
 
 double pf_woven_g12(const double *props, double gamma)
@@ -87,6 +91,7 @@ static double yarn_angle(const pf_frame *f)
 
 typedef struct {
     double tauf, gf, glock, klock;   /* glock in rad */
+    double eta, nv;
 } woven_effects;
 
 /* The optional props, when given (PF_WOVEN only: PF_ORTHO_GN's table stops
@@ -98,11 +103,28 @@ static pf_status effects(const double *props, const pf_xpoint *p, woven_effects 
     fx->gf = n > PF_WOVEN_GF ? props[PF_WOVEN_GF] : 1.0;
     fx->glock = n > PF_WOVEN_GLOCK ? props[PF_WOVEN_GLOCK] * DEG : 0.0;
     fx->klock = n > PF_WOVEN_KLOCK ? props[PF_WOVEN_KLOCK] : 0.0;
+    fx->eta = n > PF_WOVEN_ETA ? props[PF_WOVEN_ETA] : 0.0;
+    fx->nv = n > PF_WOVEN_NV ? props[PF_WOVEN_NV] : 1.0;
     if (fx->tauf > 0.0 && p->nstatev <= PF_WOVEN_SFRIC)
         return pf_status_make(PF_ERR_NSTATEV, PF_WOVEN_SFRIC + 1, p->nstatev,
                               "inter-yarn friction (tauf > 0) keeps SFRIC: too few state "
                               "variables");
+    if (fx->eta > 0.0 && p->nstatev <= PF_WOVEN_SVISC)
+        return pf_status_make(PF_ERR_NSTATEV, PF_WOVEN_SVISC + 1, p->nstatev,
+                              "matrix viscosity (eta > 0) keeps SVISC: too few state "
+                              "variables");
     return pf_status_ok();
+}
+
+/* The viscous frame shear of the increment: the rate r = 2 e12 / dt, exact
+ * for a constant rate over the increment.  No rate in the packaging call or
+ * at dt = 0, and none at r = 0 (pow(0, nv - 1) is inf for nv < 1). */
+static double viscous_shear(const woven_effects *fx, const pf_xpoint *p, double e12)
+{
+    if (fx->eta <= 0.0 || p->packaging || !(p->dt > 0.0) || e12 == 0.0)
+        return 0.0;
+    double r = 2.0 * e12 / p->dt;
+    return fx->nv == 1.0 ? fx->eta * r : fx->eta * pow(fabs(r), fx->nv - 1.0) * r;
 }
 
 static pf_status membrane_update(const double *props, pf_xpoint *p, int track)
@@ -139,7 +161,7 @@ static pf_status membrane_update(const double *props, pf_xpoint *p, int track)
         E2 *= kc;
     double nu21 = nu12 * E2 / E1, q = 1.0 / (1.0 - nu12 * nu21);
     const double *so = p->state_old;
-    woven_effects fx = {0.0, 1.0, 0.0, 0.0};
+    woven_effects fx = {0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
     pf_status se = track ? effects(props, p, &fx) : pf_status_ok();
     if (se.code != PF_OK)
         return se;
@@ -155,9 +177,12 @@ static pf_status membrane_update(const double *props, pf_xpoint *p, int track)
         /* dissipated: tauf times the slip, the frame shear not taken by the stick */
         p->e_inelas_inc = fx.tauf * fabs(2.0 * e[2] - (sf - sf_old) / fx.gf);
     }
+    /* The dashpot in parallel: S12F carries it, so the old one comes off. */
+    double sv_old = fx.eta > 0.0 ? so[PF_WOVEN_SVISC] : 0.0, sv = viscous_shear(&fx, p, e[2]);
+    p->e_inelas_inc += sv * 2.0 * e[2];
     double s[3] = {so[PF_WOVEN_S11] + q * E1 * (e[0] + nu21 * e[1]),
                    so[PF_WOVEN_S22] + q * E2 * (nu12 * e[0] + e[1]),
-                   so[PF_WOVEN_S12] - sf_old + g12 * 2.0 * e[2] + sf};
+                   so[PF_WOVEN_S12] - sf_old - sv_old + g12 * 2.0 * e[2] + sf + sv};
     double sig[9];
     pf_frame_stress(fe, s, sig);
     p->s_new[0] = sig[0], p->s_new[1] = sig[4], p->s_new[2] = 0.0, p->s_new[3] = sig[1];
@@ -169,6 +194,8 @@ static pf_status membrane_update(const double *props, pf_xpoint *p, int track)
     sn[PF_WOVEN_LAMBDA1] = end.stretch1, sn[PF_WOVEN_LAMBDA2] = end.stretch2;
     if (fx.tauf > 0.0)
         sn[PF_WOVEN_SFRIC] = sf;
+    if (fx.eta > 0.0)
+        sn[PF_WOVEN_SVISC] = sv;
     return pf_status_ok();
 }
 

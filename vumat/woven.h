@@ -26,23 +26,27 @@
 extern const pf_xlaw pf_woven_law;
 extern const pf_xlaw pf_ortho_gn_law;
 
-/* Props (1-based in docs/models.md).  Props 14-17 are optional (the two
+/* Props (1-based in docs/models.md).  Props 14-19 are optional (the
  * effects of the gap menu; absent = off):
  *   inter-yarn friction (initial shear resistance): an elastic-perfectly-
  *   plastic element in parallel with G12 on the frame shear, ds_f = GF 2 e12
  *   with |s_f| <= TAUF (return map; dissipation TAUF |slip|);
- *   shear locking: G12 + KLOCK ((gamma - GLOCK) / 1 rad)^2 beyond GLOCK. */
+ *   shear locking: G12 + KLOCK ((gamma - GLOCK) / 1 rad)^2 beyond GLOCK;
+ *   matrix viscosity (rate dependence): a power-law dashpot in parallel on
+ *   the frame shear, s_v = ETA |r|^(NV-1) r with r = 2 e12 / dt (1/s),
+ *   NV = 1 (Newtonian) when absent; not accumulated (SVISC keeps it to take
+ *   it off next increment). */
 enum {
     PF_WOVEN_E1, PF_WOVEN_E2, PF_WOVEN_NU12, PF_WOVEN_KC, PF_WOVEN_THICK, PF_WOVEN_THETA1,
     PF_WOVEN_THETA2, PF_WOVEN_C0, PF_WOVEN_NPROPS = PF_WOVEN_C0 + 6,
     PF_WOVEN_TAUF = PF_WOVEN_NPROPS, PF_WOVEN_GF, PF_WOVEN_GLOCK, PF_WOVEN_KLOCK,
-    PF_WOVEN_NPROPS_ALL
+    PF_WOVEN_ETA, PF_WOVEN_NV, PF_WOVEN_NPROPS_ALL
 };
 
-/* State variables (SFRIC only needed when TAUF > 0). */
+/* State variables (SFRIC only needed when TAUF > 0, SVISC when ETA > 0). */
 enum {
     PF_WOVEN_S11, PF_WOVEN_S22, PF_WOVEN_S12, PF_WOVEN_GAMMA, PF_WOVEN_LAMBDA1,
-    PF_WOVEN_LAMBDA2, PF_WOVEN_NSTATEV, PF_WOVEN_SFRIC = PF_WOVEN_NSTATEV
+    PF_WOVEN_LAMBDA2, PF_WOVEN_NSTATEV, PF_WOVEN_SFRIC = PF_WOVEN_NSTATEV, PF_WOVEN_SVISC
 };
 
 /* G12(gamma) of the props' polynomial (Horner), MPa. */

@@ -64,6 +64,13 @@ int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_set
     return rc;
 }
 
+int pf_bias_valid(const pf_bias_setup *s)
+{
+    double D = s->length - s->width;
+    return s->width > 0 && s->length >= 2 * s->width && s->speed > 0 && s->h0 > 0 &&
+           s->d_max > 0 && s->d_max < (sqrt(2.0) - 1.0) * D && s->n >= 1 && s->every >= 1;
+}
+
 int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen)
 {
     static const char *const allowed[] = {"TYPE", "MATERIAL", "WIDTH", "LENGTH", "SPEED",
@@ -85,8 +92,7 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
     /* The ideal kinematics lock at gamma = 90 deg: d = (sqrt(2) - 1) D. */
     if (s->d_max == 0.0)
         s->d_max = 0.3 * D;
-    if (!(s->width > 0) || !(s->length >= 2 * s->width) || !(s->speed > 0) || !(s->h0 > 0) ||
-        !(s->d_max > 0 && s->d_max < (sqrt(2.0) - 1.0) * D) || s->n < 1 || s->every < 1) {
+    if (!pf_bias_valid(s)) {
         snprintf(err, errlen, "%s:%d: bias extension needs WIDTH > 0, LENGTH >= 2 WIDTH, "
                  "SPEED > 0 (mm/min), THICKNESS > 0, 0 < DISPLACEMENT < (sqrt 2 - 1) "
                  "(LENGTH - WIDTH), INC >= 1", pf_inp_file(kw), pf_inp_line(kw));

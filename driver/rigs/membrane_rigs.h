@@ -25,6 +25,9 @@ typedef struct {
 /* Frame and fabric sizes and speeds of Cao Table 3 (HKUST, KUL, LMSP, UML, UT,
  * UN; LMSP's 75-450 mm/min is taken as 75).  0 if the lab is unknown. */
 int pf_pframe_lab(const char *lab, pf_pframe_setup *s);
+/* 1 if the setup can be run (FRAME >= FABRIC > 0, SPEED, THICKNESS > 0,
+ * 0 < ANGLE < 90 deg, n, every >= 1). */
+int pf_pframe_valid(const pf_pframe_setup *s);
 /* The setup of a *RIG, TYPE=PICTURE FRAME block (file:line messages). */
 int pf_pframe_case(const pf_inp_kw *kw, pf_pframe_setup *s, char *err, size_t errlen);
 /* Columns: time, displacement, gamma_deg, force, Fs, Fnorm, F33. */
@@ -44,6 +47,9 @@ typedef struct {
     int n, every;
 } pf_bias_setup;
 
+/* 1 if the setup can be run (LENGTH >= 2 WIDTH > 0, SPEED, THICKNESS > 0,
+ * 0 < d_max < (sqrt 2 - 1)(LENGTH - WIDTH), n, every >= 1). */
+int pf_bias_valid(const pf_bias_setup *s);
 /* The setup of a *RIG, TYPE=BIAS EXTENSION block (file:line messages). */
 int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen);
 /* Columns: time, displacement, force, gamma_deg, Fsh (= C_S(gamma) / cos gamma,

@@ -70,6 +70,13 @@ int pf_pframe_run(const pf_material *m, const pf_rig_opts *opts, const pf_pframe
     return rc;
 }
 
+int pf_pframe_valid(const pf_pframe_setup *s)
+{
+    return s->frame > 0 && s->fabric > 0 && s->fabric <= s->frame && s->speed > 0 &&
+           s->h0 > 0 && s->gamma_max > 0 && s->gamma_max < 0.5 * M_PI && s->n >= 1 &&
+           s->every >= 1;
+}
+
 int pf_pframe_case(const pf_inp_kw *kw, pf_pframe_setup *s, char *err, size_t errlen)
 {
     static const char *const allowed[] = {"TYPE", "MATERIAL", "LAB", "FRAME", "FABRIC",
@@ -95,8 +102,7 @@ int pf_pframe_case(const pf_inp_kw *kw, pf_pframe_setup *s, char *err, size_t er
         return -1;
     s->speed = speed_min / 60.0;
     s->gamma_max = angle * DEG;
-    if (!(s->frame > 0) || !(s->fabric > 0) || !(s->fabric <= s->frame) || !(s->speed > 0) ||
-        !(s->h0 > 0) || !(angle > 0 && angle < 90) || s->n < 1 || s->every < 1) {
+    if (!pf_pframe_valid(s)) {
         snprintf(err, errlen, "%s:%d: picture frame needs FRAME >= FABRIC > 0 (or LAB=), "
                  "SPEED > 0 (mm/min), THICKNESS > 0 (mm), 0 < ANGLE < 90 (deg), INC >= 1",
                  pf_inp_file(kw), pf_inp_line(kw));
