@@ -240,6 +240,24 @@ static void test_errors(void **state)
     expect(bad("PF_ISO", iso, 2, 0, 1, 1), "NTENS = NDI + NSHR");
 }
 
+/* PF_WOVEN's optional effects in the UMAT: the locking stiffening and a
+ * Newtonian dashpot keep the law affine in DSTRAN, so DDSDDE stays exact;
+ * the friction element and a power-law dashpot do not, and are refused
+ * naming their prop. */
+static void test_woven_effects_tangent(void **state)
+{
+    (void)state;
+    double p[19] = {35400., 35400., 0., 1., 1., 0., 90., 0.051, -0.83, 6.1275, -12.0972,
+                    8.48, 0., 0., 10., 5., 40., 50., 1.};
+    /* eta = 50 MPa s: 2 eta / DTIME = 1e4 MPa, the size of the yarn terms */
+    check_law("PF_WOVEN_LOCK_VISC", p, 19, 8, 2, 1);
+    p[18] = 0.5;
+    expect(bad("PF_WOVEN_VISC", p, 19, 8, 2, 1), "prop 19 (nv) = 0.5");
+    expect(bad("PF_WOVEN_VISC", p, 19, 8, 2, 1), "power-law dashpot (nv != 1) is not affine");
+    p[18] = 1.0, p[13] = 0.01;
+    expect(bad("PF_WOVEN_FRIC", p, 19, 8, 2, 1), "prop 14 (tauf) = 0.01");
+}
+
 /* det F <= 0 at the end of the increment (a Newton trial gone too far): the
  * woven law asks for a cut-back instead of ending the analysis. */
 static void test_cutback_request(void **state)
@@ -262,6 +280,7 @@ int main(void)
         cmocka_unit_test(test_iso_tangent),     cmocka_unit_test(test_woven_tangent),
         cmocka_unit_test(test_iso_values),      cmocka_unit_test(test_zero_increment),
         cmocka_unit_test(test_errors),          cmocka_unit_test(test_cutback_request),
+        cmocka_unit_test(test_woven_effects_tangent),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
