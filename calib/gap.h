@@ -95,19 +95,30 @@ typedef struct {
 int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output *out,
                char *err, size_t errlen);
 
+/* How a self-test runs: twins per scenario, and what its twins' plans say. */
+typedef struct {
+    int ntwins;
+    int pool_noise;          /* bending: POOL=NOISE */
+    int refit;               /* REFIT= (bending, interface) */
+    int interval;            /* -1 the menu's default, else 0 PERCENTILE, 1 T */
+    const char *fixtures;    /* woven: the folder of cases/gap_woven_*.inp */
+    const char *json;        /* the summary's file, or NULL */
+} pf_gap_selftest_opts;
+
 /* The self-test on twins (docs/gap.md): JSON keys recovery_rate,
- * false_positive_rate, coverage, offmenu_detected.  ntwins per scenario;
- * pool_noise: the twins' plans pool in noise units; refit: their REFIT=. */
-int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
-                    const char *json, char *err, size_t errlen);
-/* The woven twins (gap_selftest_woven.c), from the fixture cases under
- * fixtures (cases/gap_woven_*.inp): JSON keys recovery_rate,
- * false_positive_rate and the sizes. */
-int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
-                          const char *json, char *err, size_t errlen);
+ * false_positive_rate, coverage, offmenu_detected. */
+int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
+                    size_t errlen);
+/* The woven twins (gap_selftest_woven.c), from the fixture cases: the same
+ * keys, the recovery per hidden effect and the sizes. */
+int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
+                          size_t errlen);
 /* The interface twins (gap_selftest_interface.c, friction sled): the same
  * keys as the bending self-test and the recovery per hidden effect. */
-int pf_gap_selftest_interface(const pf_entries *e, int ntwins, int refit, const char *json,
-                              char *err, size_t errlen);
+int pf_gap_selftest_interface(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
+                              size_t errlen);
+/* The *BOOTSTRAP option a twin plan gets for o->interval (the menu's own
+ * default when it is -1): ", INTERVAL=T", or "" for the percentile one. */
+const char *pf_gap_selftest_interval(const pf_gap_selftest_opts *o, int default_t);
 
 #endif

@@ -125,6 +125,9 @@ int pf_gap_twin_dir(char *dir, size_t n, char *err, size_t errlen);
 int pf_gap_top(const pf_gap_summary *s);
 /* hits / n, NAN when n = 0: the self-tests' rates. */
 double pf_gap_rate(int hits, int n);
+/* A self-test's keys for one hidden effect: recovery_rate_NAME, NAME_scored,
+ * coverage_NAME. */
+void pf_gap_json_family(pf_json *j, const char *name, int hits, int n, int covered);
 /* DIR/twin.csv opened with its comment line and column names (NULL with a
  * message); closed with the close's failure folded into rc. */
 FILE *pf_gap_twin_csv(const char *dir, const char *columns, char *err, size_t errlen);

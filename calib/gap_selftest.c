@@ -60,6 +60,7 @@ typedef struct {
     double size;            /* of the hidden effect, in noise units (write_data) */
     int pool_noise;         /* the plans' POOL=NOISE */
     int refit;              /* the plans' REFIT= */
+    const char *interval;   /* the plans' INTERVAL= option (pf_gap_selftest_interval) */
 } twin;
 
 /* One truth curve through the rig. */
@@ -229,8 +230,8 @@ static int write_cases(const char *dir, const twin *tw, int B)
     char plan[512];
     snprintf(plan, sizeof plan,
              "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=elastic.inp\n%s"
-             "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d\n",
-             tw->pool_noise ? "NOISE" : "DATA", menus[tw->kind], B, tw->refit);
+             "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d%s\n",
+             tw->pool_noise ? "NOISE" : "DATA", menus[tw->kind], B, tw->refit, tw->interval);
     rc |= pf_gap_twin_text(dir, "plan.inp", plan);
     return rc;
 }
@@ -423,11 +424,29 @@ double pf_gap_rate(int hits, int n)
     return n ? (double)hits / n : NAN;
 }
 
-static void report(const tally *t, int ntwins, int pool_noise, int refit)
+void pf_gap_json_family(pf_json *j, const char *name, int hits, int n, int covered)
+{
+    char key[64];
+    snprintf(key, sizeof key, "recovery_rate_%s", name);
+    pf_json_number(j, key, pf_gap_rate(hits, n));
+    snprintf(key, sizeof key, "%s_scored", name);
+    pf_json_number(j, key, n);
+    snprintf(key, sizeof key, "coverage_%s", name);
+    pf_json_number(j, key, pf_gap_rate(covered, n));
+}
+
+const char *pf_gap_selftest_interval(const pf_gap_selftest_opts *o, int default_t)
+{
+    /* PERCENTILE is the plans' default: written as nothing, so a plan
+     * without the option reads as it always did */
+    return (o->interval < 0 ? default_t : o->interval) ? ", INTERVAL=T" : "";
+}
+
+static void report(const tally *t, const pf_gap_selftest_opts *o)
 {
     printf("plyform gap self-test: %d twins per scenario (bending, rotation-bending rig, "
-           "POOL=%s, %s intervals)\n", ntwins, pool_noise ? "NOISE" : "DATA",
-           refit ? "refit" : "curve-bootstrap");
+           "POOL=%s, %s intervals%s)\n", o->ntwins, o->pool_noise ? "NOISE" : "DATA",
+           o->refit ? "refit" : "curve-bootstrap", pf_gap_selftest_interval(o, 0));
     if (t->n[TWIN_HIDDEN])
         printf("  hidden rate dependence recovered   %5.1f %%  (target >= 90; %d twins, sizes "
                "%.1f-%.1f x noise)\n", 100 * pf_gap_rate(t->hits[0], t->n[0]), t->n[0], t->size_lo,
@@ -451,18 +470,19 @@ static void report(const tally *t, int ntwins, int pool_noise, int refit)
            100 * pf_gap_rate(t->hits[TWIN_OFFMENU], t->n[TWIN_OFFMENU]));
 }
 
-int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
-                    const char *json, char *err, size_t errlen)
+int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
+                    size_t errlen)
 {
     tally t = {.size_lo = INFINITY, .size_hi = 0};
-    int rc = 0;
+    int rc = 0, ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < TWIN_KINDS; kind++) {
             /* the first three kinds keep the seeds they had before the fourth */
             unsigned long long seed = kind < TWIN_FRICTION ? (unsigned long long)(k * 3 + kind + 1)
                                                            : 0x5851F42DULL + (unsigned long long)k;
             twin tw = {(twin_kind)kind, 125.0, 0.0, kind >= TWIN_OFFMENU, MF_OFF,
-                       0x9E3779B97F4A7C15ULL * seed, NAN, pool_noise, refit};
+                       0x9E3779B97F4A7C15ULL * seed, NAN, o->pool_noise, o->refit,
+                       pf_gap_selftest_interval(o, 0)};
             if (kind == TWIN_HIDDEN)
                 tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&tw.rng));
             if (kind == TWIN_FRICTION)
@@ -471,7 +491,7 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
         }
     if (rc)
         return rc;
-    report(&t, ntwins, pool_noise, refit);
+    report(&t, o);
     pf_json j;
     pf_json_init(&j);
     pf_json_begin_object(&j, NULL);
@@ -489,10 +509,10 @@ int pf_gap_selftest(const pf_entries *e, int ntwins, int pool_noise, int refit,
     pf_json_number(&j, "false_positive_rate", pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
     pf_json_number(&j, "coverage", pf_gap_rate(t.covered, t.n[0]));
     pf_json_number(&j, "coverage_procedure", pf_gap_rate(t.covered_proc, t.n[0]));
-    pf_json_number(&j, "refit", refit);
+    pf_json_number(&j, "refit", o->refit);
     pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[TWIN_OFFMENU], t.n[TWIN_OFFMENU]));
     pf_json_end_object(&j);
-    rc = json ? pf_json_write(&j, json, err, errlen) : 0;
+    rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
     pf_json_free(&j);
     return rc;
 }

@@ -2,27 +2,32 @@
  *
  * Data: the angle grids of the Cao 2008 fixture cases (picture frame,
  * Fig. 28; bias extension, Fig. 39) through the same rigs with the seed's
- * props and a hidden inter-yarn friction offset tauf (prop 14), log-uniform
- * in TAUF_LO..TAUF_HI, or none; every curve scaled by a lab factor
- * 1 + 0.06 (2u - 1) and 0.5 % uniform noise from a seeded generator.  Plan:
- * the fixture plan's base (the seed's model, nothing free) and the menu
- * {friction, locking, misalignment, and friction + misalignment as the rung
- * on top of friction}, fitted on the picture-frame twin, judged on the
- * bias-extension twin.  Recovered: friction accepted and the ladder's top
- * (misalignment, its rival at small angles on the real data, not
- * preferred); a false positive: any accepted when nothing is hidden.  Off-menu: tauf =
- * OFF_TAUF hidden and only locking on the menu, detected when the report
- * says the gap is not explained.  Coverage: the hidden twins whose interval
- * holds the fitted models' shrink on the twin's population (new labs and
- * noise, exactly; population_shrink).  The size of a hidden effect,
- * measured without the tool: the RMSE between the bias-extension truth with
- * and without tauf over the RMSE of the data about the truth. */
+ * props and a hidden effect, or none: an inter-yarn friction offset tauf
+ * (prop 14), log-uniform in TAUF_LO..TAUF_HI, or a matrix viscosity (props
+ * 18-19: eta log-uniform in ETA_LO..ETA_HI, nv uniform in NV_LO..NV_HI; every
+ * curve on its lab's frame and speed, the rate fixture cases' *CURVE
+ * SETUPS); every curve scaled by a lab factor 1 + 0.06 (2u - 1) and 0.5 %
+ * uniform noise from a seeded generator.  Plan: the fixture plan's base
+ * (the seed's model, nothing free) and the menu {friction, locking,
+ * misalignment, friction + misalignment as the rung on top of friction,
+ * rate}, the hidden effect's own first, fitted on the picture-frame twin,
+ * judged on the bias-extension twin.  Recovered: the hidden effect the
+ * ladder's top (for friction: misalignment, its rival at small angles on
+ * the real data, not preferred); a false positive: any accepted when
+ * nothing is hidden.  Off-menu: tauf = OFF_TAUF hidden and only locking on
+ * the menu, detected when the report says the gap is not explained.
+ * Coverage: the hidden twins whose interval holds the fitted models' shrink
+ * on the twin's population (new labs and noise, exactly;
+ * population_shrink).  The size of a hidden effect, measured without the
+ * tool: the RMSE between the bias-extension truth with and without it over
+ * the RMSE of the data about the truth. */
 #include "gap_int.h"
 
 #include "errbuf.h"
 #include "fit.h"
 #include "fitcase.h"
 #include "json.h"
+#include "../vumat/woven.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -35,8 +40,19 @@
 #define LAB 0.06        /* lab factor 1 + LAB (2u - 1) per curve */
 #define NOISE 0.005     /* relative noise, standard deviation */
 #define OFF_TAUF 0.01   /* the off-menu twins' friction (size about 10) */
+#define ETA_LO 0.03     /* MPa s^nv: the hidden matrix viscosity (docs/gap.md) */
+#define ETA_HI 0.3
+#define NV_LO 0.3       /* its rate exponent, uniform */
+#define NV_HI 0.7
 
-typedef enum { WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_KINDS } wkind;
+/* Hidden friction, nothing, friction off the menu, hidden matrix viscosity. */
+typedef enum { WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_KINDS } wkind;
+
+/* What a twin hides: props idx[0..n-1] = v; idx[0] sizes it (0 = without). */
+typedef struct {
+    int n, idx[2];
+    double v[2];
+} hidden;
 
 typedef struct {
     double se_effect, se_noise;   /* for the size, on the judged data */
@@ -44,8 +60,9 @@ typedef struct {
     double truth[PF_GAP_SUM_PRED];
 } sums;
 
-/* One case's curves through its rig at tauf, scaled and noised, to out. */
-static int write_curves(const pf_entries *e, const char *case_path, double tauf,
+/* One case's curves through its rig with the hidden props, scaled and
+ * noised, to out. */
+static int write_curves(const pf_entries *e, const char *case_path, const hidden *h,
                         unsigned long long *rng, const char *out, sums *z, char *err,
                         size_t errlen)
 {
@@ -55,16 +72,18 @@ static int write_curves(const pf_entries *e, const char *case_path, double tauf,
     FILE *f = fopen(out, "w");
     int rc = f ? 0 : -1;
     if (f)
-        fprintf(f, "# plyform gap woven twin of %s, tauf = %g\nseries,x,y\n", case_path, tauf);
+        fprintf(f, "# plyform gap woven twin of %s, prop %d = %g\nseries,x,y\n", case_path,
+                h->idx[0] + 1, h->v[0]);
     double props[256];
     for (int k = 0; rc == 0 && k < fc.curves.ncurves; k++) {
         const pf_curve *c = &fc.curves.c[k];
         double *y = malloc(2 * ((size_t)c->n + 1) * sizeof *y), *y0 = y ? y + c->n + 1 : NULL;
         double lab = 1 + LAB * (2 * pf_fit_uniform(rng) - 1);
         pf_fit_case_props(&fc, fc.start, c, props);
-        props[13] = tauf;
+        for (int i = 0; i < h->n; i++)
+            props[h->idx[i]] = h->v[i];
         rc = y ? fc.model->eval(fc.model_ctx, props, c, y, err, errlen) : -1;
-        props[13] = 0;
+        props[h->idx[0]] = 0;
         if (rc == 0)
             rc = fc.model->eval(fc.model_ctx, props, c, y0, err, errlen);
         for (int i = 0; rc == 0 && i < c->n; i++) {
@@ -84,9 +103,11 @@ static int write_curves(const pf_entries *e, const char *case_path, double tauf,
     return rc;
 }
 
-/* A fixture case with DATA= the twin's file and X=, Y= its columns. */
+/* A fixture case with DATA= the twin's file and X=, Y= its columns; a
+ * *CURVE SETUPS file stays the fixture's (its path made absolute). */
 static int write_case(const char *fixture, const char *data, const char *out)
 {
+    static const char su[] = "*CURVE SETUPS, DATA=";
     char text[16384], *p;
     FILE *f = fopen(fixture, "r");
     size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
@@ -97,9 +118,15 @@ static int write_case(const char *fixture, const char *data, const char *out)
         return -1;
     if (!(p = strstr(text, "*FIT, DATA=")) || !(f = fopen(out, "w")))
         return -1;
-    const char *rest = strstr(p, ", MEASURE=");
+    const char *rest = strstr(p, ", MEASURE="), *slash = strrchr(fixture, '/');
+    char *setups = strstr(p, su);
+    if (setups)
+        *setups = '\0';
     fprintf(f, "%.*s*FIT, DATA=%s, CURVE=series, X=x, Y=y%s", (int)(p - text), text, data,
             rest ? rest : "\n");
+    if (setups)
+        fprintf(f, "%s%.*s/%s", su, slash ? (int)(slash - fixture) : 1, slash ? fixture : ".",
+                setups + sizeof su - 1);
     return fclose(f);
 }
 
@@ -109,26 +136,32 @@ static int write_case(const char *fixture, const char *data, const char *out)
               "VALIDATE=misalignment_be.inp, SEPARATE=the fabric placed at known misalignments\n"
 #define EFF_FM "*EFFECT, NAME=friction + misalignment, CASE=friction_misalignment_pf.inp, " \
                "VALIDATE=friction_misalignment_be.inp, AFTER=friction, ADDS=misalignment\n"
+#define EFF_R "*EFFECT, NAME=rate, CASE=rate_pf.inp, VALIDATE=rate_be.inp\n"
 
-static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM, EFF_F EFF_L EFF_M EFF_FM,
-                                            EFF_L};
+/* The hidden effect's own first (the scores read effect 0). */
+static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
+                                            EFF_F EFF_L EFF_M EFF_FM EFF_R, EFF_L,
+                                            EFF_R EFF_F EFF_L EFF_M EFF_FM};
 
 /* The twin's data, cases and plan in dir; zbe gets the size's sums and the
  * bias-extension truth. */
-static int write_twin(const pf_entries *e, const char *fx, const char *dir, wkind kind,
-                      double tauf, unsigned long long *rng, sums *zbe, char *err, size_t errlen)
+static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const char *dir,
+                      wkind kind, const hidden *h, unsigned long long *rng, sums *zbe,
+                      char *err, size_t errlen)
 {
-    static const char *const kinds[5] = {"seed", "friction", "locking", "misalignment",
-                                         "friction_misalignment"};
+    const char *fx = o->fixtures;
+    static const char *const kinds[6] = {"seed", "friction", "locking", "misalignment",
+                                         "friction_misalignment", "rate"};
     static const char *const tests[2] = {"pf", "be"};
     char in[1200], out[1200], data[1200];
     sums zpf = {0};
     for (int t = 0; t < 2; t++) {
-        snprintf(in, sizeof in, "%s/cases/gap_woven_friction_%s.inp", fx, tests[t]);
+        snprintf(in, sizeof in, "%s/cases/gap_woven_%s_%s.inp", fx,
+                 kind == WT_RATE ? "rate" : "friction", tests[t]);
         snprintf(data, sizeof data, "%s/%s.csv", dir, tests[t]);
-        if (write_curves(e, in, tauf, rng, data, t ? zbe : &zpf, err, errlen))
+        if (write_curves(e, in, h, rng, data, t ? zbe : &zpf, err, errlen))
             return -1;
-        for (int k = 0; k < 5; k++) {
+        for (int k = 0; k < 6; k++) {
             snprintf(in, sizeof in, "%s/cases/gap_woven_%s_%s.inp", fx, kinds[k], tests[t]);
             snprintf(out, sizeof out, "%s/%s_%s.inp", dir, kinds[k], tests[t]);
             if (write_case(in, data, out)) {
@@ -140,7 +173,7 @@ static int write_twin(const pf_entries *e, const char *fx, const char *dir, wkin
     char plan[1024];
     snprintf(plan, sizeof plan, "*GAP, NAME=woven_twin\n*BASE, CASE=seed_pf.inp, "
              "VALIDATE=seed_be.inp\n%s*REGIMES\n 1., 10., 20., 30., 40., 45.\n"
-             "*BOOTSTRAP, B=200, SEED=1, INTERVAL=T\n", menus[kind]);
+             "*BOOTSTRAP, B=200, SEED=1%s\n", menus[kind], pf_gap_selftest_interval(o, 1));
     return pf_gap_twin_text(dir, "plan.inp", plan);
 }
 
@@ -165,12 +198,14 @@ static int population_shrink(const sums *z, const pf_gap_summary *s, double *shr
 }
 
 typedef struct {
-    int n[WT_KINDS], hits[WT_KINDS], nsmall, small_hits, covered;   /* hidden: size >= 3 */
-    int rival, confounded;        /* hidden twins: misalignment accepted too, or confounded */
+    int n[WT_KINDS], hits[WT_KINDS];        /* hidden kinds: size >= 3 */
+    int nsmall[WT_KINDS], small_hits[WT_KINDS], covered[WT_KINDS];
+    int rival, confounded;        /* hidden friction: misalignment accepted too, or confounded */
     double size_lo, size_hi;
 } wtally;
 
-static int one_twin(const pf_entries *e, const char *fx, wkind kind, double tauf,
+static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind kind,
+                    const hidden *h,
                     unsigned long long *rng, wtally *t, char *err, size_t errlen)
 {
     char dir[64];
@@ -178,7 +213,7 @@ static int one_twin(const pf_entries *e, const char *fx, wkind kind, double tauf
         return -1;
     sums z = {0};
     pf_gap_summary s;
-    int rc = write_twin(e, fx, dir, kind, tauf, rng, &z, err, errlen);
+    int rc = write_twin(e, o, dir, kind, h, rng, &z, err, errlen);
     if ((rc = pf_gap_twin_finish(e, dir, rc, &s, err, errlen)) != 0)
         return rc;
     double size = sqrt(z.se_effect / z.se_noise), truth = NAN;
@@ -188,44 +223,63 @@ static int one_twin(const pf_entries *e, const char *fx, wkind kind, double tauf
     else if (kind == WT_OFFMENU)
         t->n[kind]++, t->hits[kind] += s.unexplained;
     else if (size < 3)
-        t->nsmall++, t->small_hits += top == 0;
+        t->nsmall[kind]++, t->small_hits[kind] += top == 0;
     else if ((rc = population_shrink(&z, &s, &truth, err, errlen)) == 0) {
         t->n[kind]++, t->hits[kind] += top == 0;
-        t->rival += s.neffects > 2 && strcmp(s.verdict[2], "accepted") == 0;
-        t->confounded += s.neffects > 2 && strcmp(s.verdict[2], "confounded") == 0;
-        t->covered += truth >= s.lo[0] && truth <= s.hi[0];
+        if (kind == WT_HIDDEN) {
+            t->rival += strcmp(s.verdict[2], "accepted") == 0;
+            t->confounded += strcmp(s.verdict[2], "confounded") == 0;
+        }
+        t->covered[kind] += truth >= s.lo[0] && truth <= s.hi[0];
         t->size_lo = fmin(t->size_lo, size), t->size_hi = fmax(t->size_hi, size);
     }
     return rc;
 }
 
-int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
-                          const char *json, char *err, size_t errlen)
+int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
+                          size_t errlen)
 {
     wtally t = {.size_lo = INFINITY};
-    int rc = 0;
+    int rc = 0, ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < WT_KINDS; kind++) {
             /* the first two kinds keep the seeds of the two-scenario version */
             unsigned long long rng = 0x9E3779B97F4A7C15ULL *
-                (unsigned long long)(kind < 2 ? 2 * k + kind + 1 : 2 * ntwins + k + 1);
-            double tauf = kind == WT_NONE      ? 0.0
-                          : kind == WT_OFFMENU ? OFF_TAUF
-                                               : TAUF_LO * pow(TAUF_HI / TAUF_LO, pf_fit_uniform(&rng));
-            rc = one_twin(e, fixtures, (wkind)kind, tauf, &rng, &t, err, errlen);
+                (unsigned long long)(kind < 2 ? 2 * k + kind + 1 : kind * ntwins + k + 1);
+            hidden h = {1, {PF_WOVEN_TAUF}, {0.0}};
+            if (kind == WT_OFFMENU)
+                h.v[0] = OFF_TAUF;
+            else if (kind == WT_HIDDEN)
+                h.v[0] = TAUF_LO * pow(TAUF_HI / TAUF_LO, pf_fit_uniform(&rng));
+            else if (kind == WT_RATE) {
+                h.n = 2, h.idx[0] = PF_WOVEN_ETA, h.idx[1] = PF_WOVEN_NV;
+                h.v[0] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&rng));
+                h.v[1] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(&rng);
+            }
+            rc = one_twin(e, o, (wkind)kind, &h, &rng, &t, err, errlen);
         }
     if (rc)
         return rc;
-    double rec = pf_gap_rate(t.hits[0], t.n[0]), fp = pf_gap_rate(t.hits[1], t.n[1]);
-    double small = pf_gap_rate(t.small_hits, t.nsmall), cov = pf_gap_rate(t.covered, t.n[0]);
+    int nh = t.n[WT_HIDDEN] + t.n[WT_RATE], ns = t.nsmall[WT_HIDDEN] + t.nsmall[WT_RATE];
+    double rec = pf_gap_rate(t.hits[WT_HIDDEN] + t.hits[WT_RATE], nh);
+    double fp = pf_gap_rate(t.hits[WT_NONE], t.n[WT_NONE]);
+    double small = pf_gap_rate(t.small_hits[WT_HIDDEN] + t.small_hits[WT_RATE], ns);
+    double cov = pf_gap_rate(t.covered[WT_HIDDEN] + t.covered[WT_RATE], nh);
     double off = pf_gap_rate(t.hits[WT_OFFMENU], t.n[WT_OFFMENU]);
-    printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs)\n", ntwins);
-    printf("  hidden inter-yarn friction recovered %5.1f %%  (target >= 90; %d twins, sizes "
-           "%.1f-%.1f x noise)\n", 100 * rec, t.n[0], t.size_lo, t.size_hi);
-    printf("  ... below three times the noise      %5.1f %%  (%d twins, not scored)\n",
-           100 * small, t.nsmall);
-    printf("  ... misalignment accepted as well    %5.1f %%, confounded with friction %5.1f %%\n",
-           100 * pf_gap_rate(t.rival, t.n[0]), 100 * pf_gap_rate(t.confounded, t.n[0]));
+    static const wkind fam[2] = {WT_HIDDEN, WT_RATE};
+    static const char *const fname[2] = {"friction", "rate"};
+    printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs%s)\n", ntwins,
+           pf_gap_selftest_interval(o, 1));
+    printf("  hidden effect recovered              %5.1f %%  (target >= 90; %d twins, sizes "
+           "%.1f-%.1f x noise)\n", 100 * rec, nh, t.size_lo, t.size_hi);
+    for (int f = 0; f < 2; f++)
+        printf("    %-8s recovered %5.1f %% of %d, below three times the noise %5.1f %% of %d, "
+               "coverage %5.1f %%\n", fname[f], 100 * pf_gap_rate(t.hits[fam[f]], t.n[fam[f]]),
+               t.n[fam[f]], 100 * pf_gap_rate(t.small_hits[fam[f]], t.nsmall[fam[f]]),
+               t.nsmall[fam[f]], 100 * pf_gap_rate(t.covered[fam[f]], t.n[fam[f]]));
+    printf("  ... misalignment accepted beside friction %5.1f %%, confounded with it %5.1f %%\n",
+           100 * pf_gap_rate(t.rival, t.n[WT_HIDDEN]),
+           100 * pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
     printf("  false positives, nothing hidden      %5.1f %%  (target <= 10)\n", 100 * fp);
     printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98)\n", 100 * cov);
     printf("  off-menu friction (menu: locking) reported unexplained %5.1f %%\n", 100 * off);
@@ -235,16 +289,18 @@ int pf_gap_selftest_woven(const pf_entries *e, int ntwins, const char *fixtures,
     pf_json_string(&j, "menu", "woven");
     pf_json_number(&j, "twins_per_scenario", ntwins);
     pf_json_number(&j, "recovery_rate", rec);
-    pf_json_number(&j, "hidden_scored", t.n[0]);
-    pf_json_number(&j, "hidden_below_3x", t.nsmall);
+    pf_json_number(&j, "hidden_scored", nh);
+    pf_json_number(&j, "hidden_below_3x", ns);
     pf_json_number(&j, "recovery_rate_below_3x", small);
-    pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t.rival, t.n[0]));
-    pf_json_number(&j, "misalignment_confounded_rate", pf_gap_rate(t.confounded, t.n[0]));
+    for (int f = 0; f < 2; f++)
+        pf_gap_json_family(&j, fname[f], t.hits[fam[f]], t.n[fam[f]], t.covered[fam[f]]);
+    pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t.rival, t.n[WT_HIDDEN]));
+    pf_json_number(&j, "misalignment_confounded_rate", pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
     pf_json_number(&j, "false_positive_rate", fp);
     pf_json_number(&j, "coverage", cov);
     pf_json_number(&j, "offmenu_detected", off);
     pf_json_end_object(&j);
-    rc = json ? pf_json_write(&j, json, err, errlen) : 0;
+    rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
     pf_json_free(&j);
     return rc;
 }

@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "../calib/gap.h"
 #include "cmds.h"
@@ -23,7 +24,7 @@ int pf_cmd_gap(int argc, char **argv)
 {
     const char *plan_path = NULL, *json = NULL, *lib = NULL, *dir = NULL, *menu = "bending";
     const char *fixtures = "fixtures";
-    int quiet = 0, selftest = 0, twins = 10, pool_noise = 0, refit = -1;
+    int quiet = 0, selftest = 0, twins = 10, pool_noise = 0, refit = -1, interval = -1;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--selftest") == 0)
             selftest = 1, plan_path = plan_path ? plan_path : "";
@@ -33,6 +34,14 @@ int pf_cmd_gap(int argc, char **argv)
             fixtures = argv[++i];
         else if (strcmp(argv[i], "--pool-noise") == 0)
             pool_noise = 1;
+        else if (strcmp(argv[i], "--interval") == 0 && i + 1 < argc) {
+            const char *v = argv[++i];
+            interval = strcasecmp(v, "T") == 0 ? 1 : strcasecmp(v, "PERCENTILE") == 0 ? 0 : -2;
+            if (interval == -2) {
+                fprintf(stderr, "plyform: --interval '%s': expected percentile or t\n", v);
+                return 2;
+            }
+        }
         else if (strcmp(argv[i], "--refit") == 0 && i + 1 < argc) {
             if (count_arg("--refit", argv[++i], 0, &refit))
                 return 2;
@@ -56,7 +65,8 @@ int pf_cmd_gap(int argc, char **argv)
     if (!plan_path) {
         fprintf(stderr, "usage: plyform gap PLAN.inp [--json OUT.json] [--out DIR] [--lib PATH] [--quiet]\n"
                         "       plyform gap --selftest [--menu bending|woven|interface] [--twins N] [--pool-noise]\n"
-                        "                      [--refit N] [--fixtures DIR] [--json OUT.json]\n");
+                        "                      [--refit N] [--interval percentile|t] [--fixtures DIR]\n"
+                        "                      [--json OUT.json]\n");
         return 2;
     }
     char err[2048] = "";
@@ -69,16 +79,17 @@ int pf_cmd_gap(int argc, char **argv)
         return 2;
     }
     /* bending twins refit by default: their intervals then hold (docs/gap.md) */
-    int bending = strcmp(menu, "bending") == 0;
-    refit = refit >= 0 ? refit : bending ? 40 : 0;
-    if (selftest && strcmp(menu, "woven") == 0 && refit)
-        snprintf(err, sizeof err, "--refit %d: the woven twins have no refit option", refit);
-    else if (selftest && strcmp(menu, "woven") == 0)
-        rc = pf_gap_selftest_woven(&e, twins, fixtures, json, err, sizeof err) == 0 ? 0 : 2;
+    int bending = strcmp(menu, "bending") == 0, woven = strcmp(menu, "woven") == 0;
+    pf_gap_selftest_opts so = {twins, pool_noise, refit >= 0 ? refit : bending ? 40 : 0,
+                               interval, fixtures, json};
+    if (selftest && woven && so.refit)
+        snprintf(err, sizeof err, "--refit %d: the woven twins have no refit option", so.refit);
+    else if (selftest && woven)
+        rc = pf_gap_selftest_woven(&e, &so, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest && bending)
-        rc = pf_gap_selftest(&e, twins, pool_noise, refit, json, err, sizeof err) == 0 ? 0 : 2;
+        rc = pf_gap_selftest(&e, &so, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest && strcmp(menu, "interface") == 0)
-        rc = pf_gap_selftest_interface(&e, twins, refit, json, err, sizeof err) == 0 ? 0 : 2;
+        rc = pf_gap_selftest_interface(&e, &so, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest)
         snprintf(err, sizeof err, "--menu %s: expected bending, woven or interface", menu);
     else if (pf_gap_plan_read(plan_path, &plan, err, sizeof err) == 0 &&

@@ -299,14 +299,17 @@ static void test_selftest(void **state)
 }
 
 /* The woven twins (calib/gap_selftest_woven.c) in a small configuration:
- * hidden inter-yarn friction recovered, its small-angle mimic (fibre
- * tension from misalignment) reported confounded with it, nothing accepted
- * when nothing is hidden, friction off the menu reported unexplained. */
+ * hidden inter-yarn friction and hidden matrix viscosity each recovered,
+ * friction's small-angle mimic (fibre tension from misalignment) reported
+ * confounded with it, nothing accepted when nothing is hidden, friction off
+ * the menu reported unexplained. */
 static void test_selftest_woven(void **state)
 {
     (void)state;
     char buf[4096];
-    selftest_rates("--menu woven --twins 4", "w", 2, buf, sizeof buf);
+    selftest_rates("--menu woven --twins 4", "w", 6, buf, sizeof buf);
+    family_recovered(buf, "friction", 2, "inter-yarn friction");
+    family_recovered(buf, "rate", 4, "matrix viscosity");
     double conf = key(buf, "misalignment_confounded_rate");
     print_message("  misalignment confounded with the hidden friction: %.2f\n", conf);
     assert_true(conf >= 0.9);
@@ -314,9 +317,11 @@ static void test_selftest_woven(void **state)
 
 /* The interface twins (calib/gap_selftest_interface.c) in a small
  * configuration: a hidden viscous term, adhesion or Stribeck transition
- * recovered as the ladder's top (menu {viscous, adhesion, Stribeck}), nothing
- * accepted when nothing is hidden, adhesion off the menu reported
- * unexplained. */
+ * recovered as the ladder's top (menu {viscous, adhesion, Stribeck}), and a
+ * hidden temperature dependence in pulls at three temperatures (menu
+ * {temperature, viscous, adhesion, Stribeck}); nothing accepted when nothing
+ * is hidden (at one temperature and at three), adhesion off the menu
+ * reported unexplained. */
 static void test_selftest_interface(void **state)
 {
     (void)state;
@@ -324,6 +329,7 @@ static void test_selftest_interface(void **state)
     selftest_rates("--menu interface --twins 8", "i", 6, buf, sizeof buf);
     assert_true(key(buf, "hidden_size_min") >= 3.0);
     family_recovered(buf, "stribeck", 2, "Stribeck transition");
+    family_recovered(buf, "temperature", 2, "Arrhenius temperature dependence of mu");
 }
 
 /* A count the self-test cannot use is refused, naming the flag and value. */
@@ -335,6 +341,8 @@ static void test_selftest_bad_counts(void **state)
     assert_non_null(strstr(err, "--twins '0': expected a whole number >= 1"));
     assert_int_equal(cli_plyform("gap --selftest --refit x2 > %s/b.txt", err, sizeof err), 2);
     assert_non_null(strstr(err, "--refit 'x2': expected a whole number >= 0"));
+    assert_int_equal(cli_plyform("gap --selftest --interval bca > %s/b.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "--interval 'bca': expected percentile or t"));
     assert_int_equal(cli_plyform("gap --selftest --menu woven --refit 5 > %s/b.txt", err,
                                  sizeof err), 2);
     assert_non_null(strstr(err, "--refit 5: the woven twins have no refit option"));
