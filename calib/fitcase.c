@@ -155,6 +155,21 @@ void pf_fit_case_resolve(const char *case_path, const char *data, char *out, siz
         snprintf(out, n, "%.*s/%s", (int)(slash - case_path), case_path, data);
 }
 
+/* RSSN divides by the data: a zero inside the window is refused. */
+static int nonzero_data(const pf_inp_kw *kw, const pf_fit_case *fc, char *err, size_t errlen)
+{
+    for (int k = 0; k < fc->curves.ncurves; k++)
+        for (int i = 0; i < fc->curves.c[k].n; i++)
+            if (fc->curves.c[k].y[i] == 0.0) {
+                pf_errbuf(err, errlen, "%s:%d: MEASURE=RSSN divides by the data, and curve '%s' "
+                          "of %s is 0 at x = %g (leave it out with SKIP= or XMIN=, or use "
+                          "MEASURE=RMSE)", pf_inp_file(kw), pf_inp_line(kw), fc->curves.c[k].id,
+                          fc->data_path, fc->curves.c[k].x[i]);
+                return -1;
+            }
+    return 0;
+}
+
 static int read_fit(const pf_inp_kw *kw, const char *case_path, pf_fit_case *fc, char *err,
                     size_t errlen)
 {
@@ -197,8 +212,10 @@ static int read_fit(const pf_inp_kw *kw, const char *case_path, pf_fit_case *fc,
             cond[ncond++] = pf_inp_param(kw, key);
     }
     pf_fit_case_resolve(case_path, data, fc->data_path, sizeof fc->data_path);
-    return pf_curves_load(fc->data_path, pf_inp_param(kw, "CURVE"), x, y, cond, ncond, &w,
-                          &fc->curves, err, errlen);
+    if (pf_curves_load(fc->data_path, pf_inp_param(kw, "CURVE"), x, y, cond, ncond, &w,
+                       &fc->curves, err, errlen))
+        return -1;
+    return fc->measure == PF_MEASURE_RSSN ? nonzero_data(kw, fc, err, errlen) : 0;
 }
 
 int pf_fit_case_read(const char *path, const pf_entries *e, pf_fit_case *fc, char *err,

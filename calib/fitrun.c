@@ -59,9 +59,17 @@ static void progress(void *ctx, const char *method, int iter, double f, const do
     (void)p;
 }
 
+/* The reported RSSN, over the points whose data are not 0 (a record that
+ * starts at rest, e.g. a rotation at t = 0, has no relative error there);
+ * NaN if none is. */
 static double rssn_of(const double *m, const double *d, int n)
 {
-    return pf_measure_value(PF_MEASURE_RSSN, m, d, NULL, n);
+    double s = 0.0;
+    int k = 0;
+    for (int i = 0; i < n; i++)
+        if (d[i] != 0.0)
+            s += ((m[i] - d[i]) / d[i]) * ((m[i] - d[i]) / d[i]), k++;
+    return k ? s / k : NAN;
 }
 
 int pf_fit_case_run(pf_fit_case *fc, int quiet, pf_fit_outcome *out, char *err, size_t errlen)

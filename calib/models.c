@@ -38,6 +38,7 @@ typedef struct {
     double rig[RB_CACHE][6];     /* the free-able rig parameters of each run */
     double *props[RB_CACHE];
     pf_rig_table t[RB_CACHE];
+    int xc, yc;                  /* the rig table's columns the data are */
 } rotbend_model;
 
 /* The section is the law: its props are what is fitted. */
@@ -73,21 +74,38 @@ static void rotbend_head(const void *ctx, const pf_material *m, char *buf, size_
     section_head(&((const rotbend_model *)ctx)->sec, m, buf, n);
 }
 
-static int rotbend_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                        const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
-                        size_t errlen)
+static int rotbend_open_cols(const pf_inp *inp, const pf_inp_kw *rig, const pf_entries *e,
+                             int xc, int yc, void **ctx, char *err, size_t errlen)
 {
-    (void)m, (void)cs;
     rotbend_model *rm = calloc(1, sizeof *rm);
     if (!rm)
         return -1;
     *ctx = rm;
-    rm->e = e;
+    rm->e = e, rm->xc = xc, rm->yc = yc;
     if (pf_rotbend_case(rig, &rm->s, err, errlen) ||
         pf_section_read(inp, pf_inp_param(rig, "ELSET"), &rm->sec, err, errlen))
         return -1;
     rm->s.every = 1;
     return 0;
+}
+
+/* The moment at the measured rotation (rig columns rotation, moment). */
+static int rotbend_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                        const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
+                        size_t errlen)
+{
+    (void)m, (void)cs;
+    return rotbend_open_cols(inp, rig, e, 1, 3, ctx, err, errlen);
+}
+
+/* The rotation at the measured time (columns time, rotation): the drive
+ * alone, for the servo's WN and ZETA from the records' time column. */
+static int drive_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                      const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
+                      size_t errlen)
+{
+    (void)m, (void)cs;
+    return rotbend_open_cols(inp, rig, e, 0, 1, ctx, err, errlen);
 }
 
 /* The run at the curve's speed (its first condition, when there is one)
@@ -139,7 +157,7 @@ static int rotbend_eval(void *ctx, const double *props, const pf_curve *c, doubl
     double *phi = malloc((size_t)t->nrows * sizeof *phi), *M = malloc((size_t)t->nrows * sizeof *M);
     int rc = phi && M ? 0 : -1;
     for (int r = 0; rc == 0 && r < t->nrows; r++)
-        phi[r] = t->v[r * t->ncols + 1], M[r] = t->v[r * t->ncols + 3];
+        phi[r] = t->v[r * t->ncols + rm->xc], M[r] = t->v[r * t->ncols + rm->yc];
     for (int i = 0; rc == 0 && i < c->n; i++)
         y[i] = pf_fit_interp(phi, M, t->nrows, c->x[i]);
     free(phi), free(M);
@@ -187,6 +205,11 @@ static void rotbend_close(void *ctx)
 
 static const pf_fit_model rotbend = {
     "ROTATION BENDING", "rotation (rad)", "moment (N mm)", rotbend_law, rotbend_open,
+    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, rotbend_head,
+};
+
+static const pf_fit_model rotbend_drive = {
+    "ROTATION BENDING DRIVE", "time (s)", "rotation (rad)", rotbend_law, drive_open,
     rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, rotbend_head,
 };
 
@@ -409,6 +432,7 @@ const pf_fit_model *const pf_fit_models[] = {
     &pf_fit_model_picture_frame,
     &pf_fit_model_bias_extension,
     &rotbend,
+    &rotbend_drive,
     &mcurv,
     &sled,
     NULL,

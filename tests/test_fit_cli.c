@@ -281,7 +281,7 @@ static void test_bad_fit_cases(void **state)
     assert_int_equal(cli_plyform("fit %s/bad1.inp --json %s/x.json", err, sizeof err), 2);
     assert_non_null(strstr(err, "nothere.csv: cannot open"));
     snprintf(text, sizeof text, MATERIAL RIG
-             "*FIT, DATA=truth.csv, X=gamma_deg, Y=Fnorm\n*FREE\n 14, 0, 1\n",
+             "*FIT, DATA=truth.csv, X=gamma_deg, Y=Fnorm, XMIN=1\n*FREE\n 14, 0, 1\n",
              "0.05,\n 0., 0., 0., 0., 0.");
     cli_write("bad2.inp", text);
     assert_int_equal(cli_plyform("fit %s/bad2.inp --json %s/x.json", err, sizeof err), 2);
@@ -290,6 +290,14 @@ static void test_bad_fit_cases(void **state)
         fail();
     }
     assert_false(cli_exists("x.json"));
+    /* RSSN divides by the data: a zero inside the window names the curve. */
+    cli_write("zero.csv", "gamma_deg,Fnorm\n0,0\n10,0.01\n20,0.03\n");
+    snprintf(text, sizeof text, MATERIAL RIG "*FIT, DATA=zero.csv, X=gamma_deg, Y=Fnorm\n"
+             "*FREE\n 8, 0, 1\n", "0.05,\n 0., 0., 0., 0., 0.");
+    cli_write("bad3.inp", text);
+    assert_int_equal(cli_plyform("fit %s/bad3.inp --json %s/x.json", err, sizeof err), 2);
+    assert_non_null(strstr(err, "MEASURE=RSSN divides by the data, and curve 'data'"));
+    assert_non_null(strstr(err, "is 0 at x = 0"));
 }
 
 int main(void)

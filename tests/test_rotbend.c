@@ -64,6 +64,96 @@ static void test_closed_forms(void **state)
         }
 }
 
+/* The drive (INERTIA): phi'' + 2 zeta wn phi' + wn^2 phi = wn^2 wc t from
+ * rest has the ramp response wc (t - 2 zeta/wn + exp(-zeta wn t) ((2 zeta/wn)
+ * cos(wd t) + ((2 zeta^2 - 1)/wd) sin(wd t))), wd = wn sqrt(1 - zeta^2). */
+static double ramp_response(double t, double wc, double wn, double z)
+{
+    double wd = wn * sqrt(1 - z * z);
+    return wc * (t - 2 * z / wn + exp(-z * wn * t) * ((2 * z / wn) * cos(wd * t) +
+                                                      ((2 * z * z - 1) / wd) * sin(wd * t)));
+}
+
+static pf_rotbend_setup drive_setup(double rpm, int n)
+{
+    pf_rotbend_setup s = {.rpm = rpm, .length = LB, .width = W, .phi_max = 0.3, .n = n,
+                          .every = 1, .entry = PF_SENTRY_UGENS, .inertia = 1, .wn = 60,
+                          .zeta = 0.3};
+    return s;
+}
+
+/* Largest |phi - closed form| over the run, relative to the final rotation. */
+static double drive_error(int n)
+{
+    pf_entries e;
+    pf_entries_builtin(&e);
+    pf_section_case sec = vk_section(125.0, 250.0);
+    pf_rotbend_setup s = drive_setup(10, n);
+    pf_rig_table t;
+    char err[512];
+    assert_int_equal(pf_rotbend_run(&sec, &e, &s, &t, err, sizeof err), 0);
+    double worst = 0, wc = 10 * 2 * M_PI / 60;
+    for (int r = 0; r < t.nrows; r++)
+        worst = fmax(worst, fabs(t.v[r * t.ncols + 1] -
+                                 ramp_response(t.v[r * t.ncols], wc, s.wn, s.zeta)));
+    pf_rig_table_free(&t);
+    pf_section_case_free(&sec);
+    return worst / 0.3;
+}
+
+static void test_drive_closed_form(void **state)
+{
+    (void)state;
+    double e1 = drive_error(30), e2 = drive_error(60);
+    print_message("drive (wn 60 rad/s, zeta 0.3, 10 rpm): max rotation error / 0.3 rad %.2e "
+                  "(30 inc), %.2e (60): order %.2f\n", e1, e2, log2(e1 / e2));
+    assert_true(e2 < 1e-8);
+    assert_true(log2(e1 / e2) > 3.5);   /* the rig's fourth-order integration */
+}
+
+/* The servo identified from rotation-time records (fit model ROTATION
+ * BENDING DRIVE): the rig's own records at 1 and 10 rpm, WN and ZETA fitted
+ * back from other starts. */
+static void test_drive_identification(void **state)
+{
+    (void)state;
+    pf_entries e;
+    pf_entries_builtin(&e);
+    char path[512], err[4096];
+    snprintf(path, sizeof path, "%s/drive.csv", cli_dir());
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "curve,rate_rpm,time_s,angle_rad\n");
+    for (int i = 0; i < 2; i++) {
+        double rpm = i ? 10 : 1;
+        pf_section_case sec = vk_section(125.0, 250.0);
+        pf_rotbend_setup s = drive_setup(rpm, 600);
+        pf_rig_table t;
+        assert_int_equal(pf_rotbend_run(&sec, &e, &s, &t, err, sizeof err), 0);
+        for (int r = 1; r < t.nrows; r += 3)
+            fprintf(f, "v%g,%g,%.17g,%.17g\n", rpm, rpm, t.v[r * t.ncols], t.v[r * t.ncols + 1]);
+        pf_rig_table_free(&t);
+        pf_section_case_free(&sec);
+    }
+    fclose(f);
+    cli_write("drive.inp",
+              "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=12, VARIABLES=7\n"
+              " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 125.\n 250., 0., 0., 1.\n"
+              "*RIG, TYPE=ROTATION BENDING DRIVE, LENGTH=20, WIDTH=25, ROTATION=0.3, INC=600, "
+              "INERTIA, WN=30, ZETA=0.6, J=0.\n"
+              "*FIT, DATA=drive.csv, CURVE=curve, X=time_s, Y=angle_rad, COND1=rate_rpm, "
+              "MEASURE=RMSE, OPTIMIZER=LEVENBERG MARQUARDT\n"
+              "*FREE, RIG\n WN, 5., 500.\n ZETA, 0.01, 2.\n");
+    assert_int_equal(cli_plyform("fit %s/drive.inp --json %s/drive.json --quiet", err,
+                                 sizeof err), 0);
+    double wn = cli_json_number("drive.json", NULL, "WN");
+    double z = cli_json_number("drive.json", NULL, "ZETA");
+    print_message("drive identified from rotation-time records: WN %.6f (60), ZETA %.6f (0.3)\n",
+                  wn, z);
+    PF_ASSERT_REL(wn, 60, 1e-6);
+    PF_ASSERT_REL(z, 0.3, 1e-6);
+}
+
 /* Writes the rig's curves at 0.1 / 1 / 10 rpm, one section per speed (freed
  * here), with 1 % deterministic noise: lab-like data with known props. */
 static void write_curves(const char *name, pf_section_case sec[3])
@@ -215,6 +305,8 @@ static void test_recovers_each_law(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_drive_closed_form),
+        cmocka_unit_test(test_drive_identification),
         cmocka_unit_test(test_closed_forms),
         cmocka_unit_test(test_identification_recovers),
         cmocka_unit_test(test_recovers_each_law),
