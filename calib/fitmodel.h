@@ -10,6 +10,7 @@
 #include "entry.h"
 #include "inp.h"
 #include "material.h"
+#include "rigs/rigrun.h"
 
 typedef struct {
     const char *rig;            /* *RIG, TYPE= */
@@ -42,5 +43,8 @@ extern const pf_fit_model pf_fit_model_picture_frame, pf_fit_model_bias_extensio
 
 /* Linear interpolation of (x, y), x ascending, at a; the end values outside. */
 double pf_fit_interp(const double *x, const double *y, int n, double a);
+/* The same on columns xc (ascending) and yc of a rig table, at each of the
+ * curve's x: y[0..c->n-1]. */
+void pf_fit_table_interp(const pf_rig_table *t, int xc, int yc, const pf_curve *c, double *y);
 
 #endif

@@ -231,18 +231,8 @@ static int membrane_eval(void *ctx, const double *props, const pf_curve *c, doub
             return -1;
         memcpy(s->last, props, bytes);
     }
-    int n = s->t.nrows, xc = mm->bias ? 3 : 2, yc = mm->bias ? 4 : 5;
-    double *g = malloc((size_t)n * sizeof *g), *f = malloc((size_t)n * sizeof *f);
-    if (!g || !f) {
-        free(g), free(f);
-        pf_errbuf(err, errlen, "out of memory");
-        return -1;
-    }
-    for (int r = 0; r < n; r++)
-        g[r] = s->t.v[r * s->t.ncols + xc], f[r] = s->t.v[r * s->t.ncols + yc];
-    for (int i = 0; i < c->n; i++)
-        y[i] = pf_fit_interp(g, f, n, c->x[i]);
-    free(g), free(f);
+    /* gamma_deg and Fsh (bias extension) or Fnorm (picture frame) */
+    pf_fit_table_interp(&s->t, mm->bias ? 3 : 2, mm->bias ? 4 : 5, c, y);
     return 0;
 }
 

@@ -10,18 +10,33 @@
 #include <string.h>
 #include <strings.h>
 
-double pf_fit_interp(const double *x, const double *y, int n, double a)
+/* x[k s], y[k s], k < n: the two columns of a row-major table read in
+ * place (s = 1: plain arrays). */
+static double interp_strided(const double *x, const double *y, size_t s, int n, double a)
 {
     if (a <= x[0])
         return y[0];
-    if (a >= x[n - 1])
-        return y[n - 1];
+    if (a >= x[(size_t)(n - 1) * s])
+        return y[(size_t)(n - 1) * s];
     int lo = 0, hi = n - 1;
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
-        *(x[mid] <= a ? &lo : &hi) = mid;
+        *(x[(size_t)mid * s] <= a ? &lo : &hi) = mid;
     }
-    return y[lo] + (y[hi] - y[lo]) * (a - x[lo]) / (x[hi] - x[lo]);
+    double xl = x[(size_t)lo * s], xh = x[(size_t)hi * s];
+    double yl = y[(size_t)lo * s], yh = y[(size_t)hi * s];
+    return yl + (yh - yl) * (a - xl) / (xh - xl);
+}
+
+double pf_fit_interp(const double *x, const double *y, int n, double a)
+{
+    return interp_strided(x, y, 1, n, a);
+}
+
+void pf_fit_table_interp(const pf_rig_table *t, int xc, int yc, const pf_curve *c, double *y)
+{
+    for (int i = 0; i < c->n; i++)
+        y[i] = interp_strided(t->v + xc, t->v + yc, (size_t)t->ncols, t->nrows, c->x[i]);
 }
 
 /* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */
@@ -154,14 +169,8 @@ static int rotbend_eval(void *ctx, const double *props, const pf_curve *c, doubl
                                           err, errlen);
     if (!t)
         return -1;
-    double *phi = malloc((size_t)t->nrows * sizeof *phi), *M = malloc((size_t)t->nrows * sizeof *M);
-    int rc = phi && M ? 0 : -1;
-    for (int r = 0; rc == 0 && r < t->nrows; r++)
-        phi[r] = t->v[r * t->ncols + rm->xc], M[r] = t->v[r * t->ncols + rm->yc];
-    for (int i = 0; rc == 0 && i < c->n; i++)
-        y[i] = pf_fit_interp(phi, M, t->nrows, c->x[i]);
-    free(phi), free(M);
-    return rc;
+    pf_fit_table_interp(t, rm->xc, rm->yc, c, y);
+    return 0;
 }
 
 /* The fixture-effect parameters (docs/rotation-bending.md). */
@@ -406,14 +415,9 @@ static int sled_eval(void *ctx, const double *props, const pf_curve *c, double *
         pf_rig_table_free(&t);
         return -1;
     }
-    double *d = malloc(2 * (size_t)t.nrows * sizeof *d), *F = d ? d + t.nrows : NULL;
-    for (int r = 0; d && r < t.nrows; r++)
-        d[r] = t.v[r * t.ncols + PF_SLED_DISP], F[r] = t.v[r * t.ncols + PF_SLED_F];
-    for (int i = 0; d && i < c->n; i++)
-        y[i] = pf_fit_interp(d, F, t.nrows, c->x[i]);
+    pf_fit_table_interp(&t, PF_SLED_DISP, PF_SLED_F, c, y);
     pf_rig_table_free(&t);
-    free(d);
-    return d ? 0 : -1;
+    return 0;
 }
 
 static void sled_close(void *ctx)
