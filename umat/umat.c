@@ -75,23 +75,6 @@ static void report(const char *cmname, size_t len, const pf_xlaw *law, pf_status
     pf_report_fatal(PF_SOLVER_STANDARD, &m, iv, n, rv, nr);
 }
 
-/* DDSDDE by linearity (tangent) needs a law affine in DSTRAN: PF_WOVEN's
- * friction element (a return map) and a non-Newtonian dashpot are not, so
- * the UMAT refuses them rather than return a wrong tangent (the VUMAT needs
- * none and takes them). */
-static pf_status woven_affine(const double *props, int nprops)
-{
-    if (nprops > PF_WOVEN_TAUF && props[PF_WOVEN_TAUF] > 0.0)
-        return pf_status_make(PF_ERR_PROP, PF_WOVEN_TAUF + 1, props[PF_WOVEN_TAUF],
-                              "UMAT: the friction element is not affine in DSTRAN, so "
-                              "DDSDDE cannot be exact (use tauf = 0, or the VUMAT)");
-    if (nprops > PF_WOVEN_NV && props[PF_WOVEN_ETA] > 0.0 && props[PF_WOVEN_NV] != 1.0)
-        return pf_status_make(PF_ERR_PROP, PF_WOVEN_NV + 1, props[PF_WOVEN_NV],
-                              "UMAT: a power-law dashpot (nv != 1) is not affine in DSTRAN, "
-                              "so DDSDDE cannot be exact (use nv = 1, or the VUMAT)");
-    return pf_status_ok();
-}
-
 static pf_status check_call(int li, int ndi, int nshr, int ntens, const double *props,
                             int nprops, int nstatv)
 {
@@ -107,7 +90,8 @@ static pf_status check_call(int li, int ndi, int nshr, int ntens, const double *
     if (nprops > PF_UMAT_MAX_PROPS)
         return pf_status_make(PF_ERR_PROP, 0, nprops, "more than 256 props");
     pf_status st = pf_xlaw_check(law, props, nprops, nstatv);
-    return st.code == PF_OK && law == &pf_woven_law ? woven_affine(props, nprops) : st;
+    /* DDSDDE by linearity (tangent) needs a law affine in DSTRAN */
+    return st.code == PF_OK && law == &pf_woven_law ? pf_woven_affine(props, nprops) : st;
 }
 
 /* Slot of (i, j) in the kernels' order 11, 22, 33, 12, 23, 31. */

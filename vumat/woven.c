@@ -52,6 +52,19 @@ double pf_woven_g12(const double *props, double gamma)
     return g;
 }
 
+pf_status pf_woven_affine(const double *props, int nprops)
+{
+    if (nprops > PF_WOVEN_TAUF && props[PF_WOVEN_TAUF] > 0.0)
+        return pf_status_make(PF_ERR_PROP, PF_WOVEN_TAUF + 1, props[PF_WOVEN_TAUF],
+                              "UMAT: the friction element is not affine in DSTRAN, so "
+                              "DDSDDE cannot be exact (use tauf = 0, or the VUMAT)");
+    if (nprops > PF_WOVEN_NV && props[PF_WOVEN_ETA] > 0.0 && props[PF_WOVEN_NV] != 1.0)
+        return pf_status_make(PF_ERR_PROP, PF_WOVEN_NV + 1, props[PF_WOVEN_NV],
+                              "UMAT: a power-law dashpot (nv != 1) is not affine in DSTRAN, "
+                              "so DDSDDE cannot be exact (use nv = 1, or the VUMAT)");
+    return pf_status_ok();
+}
+
 static pf_status woven_check(const double *props, int nprops)
 {
     (void)nprops;

@@ -49,6 +49,12 @@ enum {
     PF_WOVEN_LAMBDA2, PF_WOVEN_NSTATEV, PF_WOVEN_SFRIC = PF_WOVEN_NSTATEV, PF_WOVEN_SVISC
 };
 
+/* OK if the update is affine in the strain increment at fixed kinematics
+ * (what a tangent by linearity needs, umat/umat.c); else the prop that
+ * breaks it: the friction element (tauf > 0, a return map) or a power-law
+ * dashpot (eta > 0, nv != 1). */
+pf_status pf_woven_affine(const double *props, int nprops);
+
 /* G12(gamma) of the props' polynomial (Horner), MPa. */
 double pf_woven_g12(const double *props, double gamma);
 
