@@ -67,8 +67,10 @@ static double rssn_of(const double *m, const double *d, int n)
     double s = 0.0;
     int k = 0;
     for (int i = 0; i < n; i++)
-        if (d[i] != 0.0)
-            s += ((m[i] - d[i]) / d[i]) * ((m[i] - d[i]) / d[i]), k++;
+        if (d[i] != 0.0) {
+            double r = pf_measure_residual(PF_MEASURE_RSSN, m[i], d[i], 1.0);
+            s += r * r, k++;
+        }
     return k ? s / k : NAN;
 }
 
