@@ -55,6 +55,7 @@
 #define QMU_LO 500.0      /* K: mu's activation temperature, sizes about 1 to 30 */
 #define QMU_HI 12000.0
 #define TREF 200.0        /* C: the temperature twins' reference */
+#define TREF_ONE 20.0     /* C: the one-temperature twins' (no temperature passed) */
 
 #define NVEL 5
 #define NPRES 3
@@ -98,7 +99,7 @@ static int pull(const pf_entries *e, const itwin *tw, double mu, double v, doubl
                 double d[32], double F[32], int *n, char *err, size_t errlen)
 {
     double props[14] = {1000, 100, mu, tw->eta, tw->tau0, 0, 0, tw->qmu, 0, 0,
-                        isnan(T) ? 20 : TREF, 273.15, tw->dmu, tw->vs};
+                        isnan(T) ? TREF_ONE : TREF, 273.15, tw->dmu, tw->vs};
     pf_interaction it = {.props = props, .nprops = 14, .nstatev = 8};
     snprintf(it.name, sizeof it.name, "PF_FRIC_TWIN");
     pf_sled_setup s;
@@ -142,6 +143,9 @@ static int write_data(const pf_entries *e, itwin *tw, const char *dir, char *err
     for (int i = 0; rc == 0 && i < NVEL; i++)
         for (int j = 0; rc == 0 && j < NPRES; j++)
             for (int m = 0; rc == 0 && m < nt; m++) {
+                char tn[32] = "", tc[32] = "";   /* the temperature in the id, its column */
+                if (th)
+                    snprintf(tn, sizeof tn, "_T%g", T[m]), snprintf(tc, sizeof tc, ",%g", T[m]);
                 if ((rc = pull(e, tw, MU, VEL[i], PRES[j], T[m], d, F, &n, err, errlen)) != 0)
                     break;
                 for (int q = 1; q < n; q++) {
@@ -154,12 +158,8 @@ static int write_data(const pf_entries *e, itwin *tw, const char *dir, char *err
                     for (int q = 1; rc == 0 && q < nr; q++) {
                         double y = Fr[q] * (1 + NOISE * sqrt(3.0) *
                                                     (2 * pf_fit_uniform(&tw->rng) - 1));
-                        if (th)
-                            fprintf(f, "v%g_p%g_T%g_%d,%g,%g,%g,%.17g,%.17g\n", VEL[i], PRES[j],
-                                    T[m], r, VEL[i], PRES[j], T[m], dr[q], y);
-                        else
-                            fprintf(f, "v%g_p%g_%d,%g,%g,%.17g,%.17g\n", VEL[i], PRES[j], r,
-                                    VEL[i], PRES[j], dr[q], y);
+                        fprintf(f, "v%g_p%g%s_%d,%g,%g%s,%.17g,%.17g\n", VEL[i], PRES[j], tn,
+                                r, VEL[i], PRES[j], tc, dr[q], y);
                         se += (F[q] - y) * (F[q] - y), np++;
                     }
                 }
@@ -178,10 +178,10 @@ static int write_case(const char *dir, int thermal, const char *name, double eta
     char text[1024];
     snprintf(text, sizeof text,
              "*SURFACE INTERACTION, NAME=PF_FRIC_T, USER, PROPERTIES=14, DEPVAR=8\n"
-             " 1000., 100., 0.3, %g, %g, 0., 0., 0.\n 0., 0., %s, 273.15, %g, 10.\n"
+             " 1000., 100., 0.3, %g, %g, 0., 0., 0.\n 0., 0., %g., 273.15, %g, 10.\n"
              RIG "*FIT, DATA=twin.csv, CURVE=curve, X=disp_mm, Y=force_N, COND1=velocity, "
              "COND2=pressure%s, SKIP=0.15, STARTS=1, SEED=1\n*FREE\n 3, 0.01, 1.\n%s",
-             eta, tau0, thermal ? "200." : "20.", dmu, thermal ? ", COND3=temperature" : "",
+             eta, tau0, thermal ? TREF : TREF_ONE, dmu, thermal ? ", COND3=temperature" : "",
              free_extra);
     return pf_gap_twin_text(dir, name, text);
 }
