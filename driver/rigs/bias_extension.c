@@ -3,25 +3,38 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define DEG (M_PI / 180.0)
 
+/* Zone A's angle history: the kinematic one, or tabulated at the
+ * increments (uniform in time) once slip has moved it off the kinematics. */
+typedef struct {
+    const pf_bias_setup *s;
+    const double *g;        /* n + 1 angles, or NULL */
+    double T;
+} bias_angle;
+
 static double bias_gamma(const void *ctx, double t)
 {
-    const pf_bias_setup *s = ctx;
-    double D = s->length - s->width, d = s->speed * t;
-    return 0.5 * M_PI - 2.0 * acos((D + d) / (sqrt(2.0) * D));
+    const bias_angle *a = ctx;
+    if (!a->g)
+        return pf_bias_kinematic_gamma(a->s, a->s->speed * t);
+    double u = t / a->T * a->s->n;
+    int i = u < 0 ? 0 : u >= a->s->n ? a->s->n - 1 : (int)u;
+    return a->g[i] + (a->g[i + 1] - a->g[i]) * (u - i);
 }
 
-/* Cao Eq. 18 applied to a rig's own force: the labs' reduction.  The zone-B
- * term needs Fsh at gamma/2, found in the rows already written. */
+/* Cao Eq. 18 applied to a rig's own force at the kinematic angle g: the
+ * labs' reduction.  The zone-B term needs Fsh at g/2, found in the rows
+ * already written (gamma_kin_deg, Fsh_eq18). */
 static double eq18(const pf_rig_table *t, const pf_bias_setup *s, double F, double g)
 {
     double W = s->width, H = s->length, h = 0.5 * g, fh = 0.0;
     for (int r = 1; r < t->nrows; r++) {
         const double *a = t->v + (size_t)(r - 1) * t->ncols, *b = t->v + (size_t)r * t->ncols;
-        double ga = a[3] * DEG, gb = b[3] * DEG;
+        double ga = a[7] * DEG, gb = b[7] * DEG;
         if (h >= ga && h <= gb && gb > ga) {
             fh = a[5] + (b[5] - a[5]) * (h - ga) / (gb - ga);
             break;
@@ -30,35 +43,101 @@ static double eq18(const pf_rig_table *t, const pf_bias_setup *s, double F, doub
     return ((H / W - 1.0) * F * (cos(h) - sin(h)) - W * fh * cos(h)) / ((2 * H - 3 * W) * cos(g));
 }
 
+/* Per increment of one run along the angle history: n + 1 rows of the
+ * crosshead displacement, zone A's angle, the rig force and Fsh. */
+typedef struct {
+    double *d, *g, *F, *fsh;
+} bias_rows;
+
+static int bias_forces(const pf_material *m, const pf_rig_opts *opts, const bias_angle *a,
+                       bias_rows *r, double *time, char *err, size_t errlen)
+{
+    const pf_bias_setup *s = a->s;
+    double W = s->width, D = s->length - s->width;
+    double AA = W * (s->length - 1.5 * W), AB = W * W;
+    pf_trellis tr[2] = {{bias_gamma, a, 1.0}, {bias_gamma, a, 0.5}};
+    pf_path paths[2];
+    pf_trellis_path(&paths[0], &tr[0], a->T);
+    pf_trellis_path(&paths[1], &tr[1], a->T);
+    pf_xhist h;
+    if (pf_rig_host(m, opts, paths, 2, a->T, s->n, &h, err, errlen))
+        return -1;
+    for (int o = 0; o <= s->n; o++) {
+        double g = bias_gamma(a, h.time[o]);
+        double cA = pf_trellis_torque(pf_xhist_at(&h, o, 0), g, s->h0);
+        double cB = pf_trellis_torque(pf_xhist_at(&h, o, 1), 0.5 * g, s->h0);
+        /* d_kin'/gamma' = D (cos(g/2) - sin(g/2)) / 2; the slip carries F. */
+        time[o] = h.time[o], r->d[o] = s->speed * h.time[o], r->g[o] = g;
+        r->F[o] = (cA * AA + 0.5 * cB * AB) / (0.5 * D * (cos(0.5 * g) - sin(0.5 * g)));
+        r->fsh[o] = cA / cos(g);
+    }
+    pf_xhist_free(&h);
+    return 0;
+}
+
+#define SLIP_RUNS 50
+#define SLIP_TOL 1e-12     /* rad */
+
+/* The runs until the slip and the force agree (one without slip). */
+static int bias_converge(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
+                         bias_rows *r, double *time, double *work, char *err, size_t errlen)
+{
+    size_t n1 = (size_t)s->n + 1;
+    double *gpath = work, *gnew = work + n1, *fmax = work + 2 * n1;
+    bias_angle a = {s, NULL, s->d_max / s->speed};
+    for (int run = 1;; run++) {
+        if (bias_forces(m, opts, &a, r, time, err, errlen))
+            return -1;
+        if (s->eslip == 0.0)
+            return 0;
+        double change = pf_bias_slip_update(s, r->d, r->g, r->F, fmax, (int)n1, gnew);
+        if (change <= SLIP_TOL)
+            return 0;
+        if (run == SLIP_RUNS) {
+            snprintf(err, errlen, "bias extension with slip (ESLIP %g, FSLIP %g, DFSLIP %g): "
+                     "material %s's angle history still moved by %.3g rad after %d runs "
+                     "(the slip is found by re-running the material, which converges for "
+                     "rate-independent laws only)", s->eslip, s->fslip, s->dfslip, m->name,
+                     change, run);
+            return -1;
+        }
+        memcpy(gpath, gnew, n1 * sizeof *gnew);
+        a.g = gpath;
+    }
+}
+
 int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
                 pf_rig_table *out, char *err, size_t errlen)
 {
     static const char *const cols[] = {"time", "displacement", "force", "gamma_deg", "Fsh",
-                                       "Fsh_eq18"};
-    double W = s->width, D = s->length - s->width, T = s->d_max / s->speed;
-    double AA = W * (s->length - 1.5 * W), AB = W * W;
-    pf_trellis tr[2] = {{bias_gamma, s, 1.0}, {bias_gamma, s, 0.5}};
-    pf_path paths[2];
-    pf_trellis_path(&paths[0], &tr[0], T);
-    pf_trellis_path(&paths[1], &tr[1], T);
-    pf_xhist h;
-    if (pf_rig_host(m, opts, paths, 2, T, s->n, &h, err, errlen))
+                                       "Fsh_eq18", "slip", "gamma_kin_deg"};
+    size_t n1 = (size_t)s->n + 1;
+    double *buf = malloc(8 * n1 * sizeof *buf);
+    if (!buf) {
+        snprintf(err, errlen, "out of memory");
         return -1;
-    pf_rig_table_init(out, 6, cols);
+    }
+    bias_rows r = {buf, buf + n1, buf + 2 * n1, buf + 3 * n1};
+    double *time = buf + 4 * n1;
+    if (bias_converge(m, opts, s, &r, time, buf + 5 * n1, err, errlen)) {
+        free(buf);
+        return -1;
+    }
+    pf_rig_table_init(out, 8, cols);
     int rc = 0;
-    for (int o = 0; o < h.nout && rc == 0; o++) {
-        if (o % s->every != 0 && o != h.nout - 1)
+    double Fmax = 0.0;
+    for (int o = 0; o <= s->n && rc == 0; o++) {
+        Fmax = fmax(Fmax, r.F[o]);
+        if (o % s->every != 0 && o != s->n)
             continue;
-        double t = h.time[o], g = bias_gamma(s, t);
-        double cA = pf_trellis_torque(pf_xhist_at(&h, o, 0), g, s->h0);
-        double cB = pf_trellis_torque(pf_xhist_at(&h, o, 1), 0.5 * g, s->h0);
-        /* d'/gamma' = D (cos(g/2) - sin(g/2)) / 2 */
-        double F = (cA * AA + 0.5 * cB * AB) / (0.5 * D * (cos(0.5 * g) - sin(0.5 * g)));
-        double row[6] = {t, s->speed * t, F, g / DEG, cA / cos(g), 0.0};
-        row[5] = o == 0 ? 0.0 : eq18(out, s, F, g);
+        double gk = pf_bias_kinematic_gamma(s, r.d[o]);
+        double row[8] = {time[o], r.d[o], r.F[o], r.g[o] / DEG, r.fsh[o], 0.0,
+                         (s->length - s->width) * pf_bias_slip_strain(s, Fmax / s->width),
+                         gk / DEG};
+        row[5] = o == 0 ? 0.0 : eq18(out, s, r.F[o], gk);
         rc = pf_rig_table_add(out, row);
     }
-    pf_xhist_free(&h);
+    free(buf);
     if (rc)
         snprintf(err, errlen, "out of memory");
     return rc;
@@ -68,14 +147,15 @@ int pf_bias_valid(const pf_bias_setup *s)
 {
     double D = s->length - s->width;
     return s->width > 0 && s->length >= 2 * s->width && s->speed > 0 && s->h0 > 0 &&
-           s->d_max > 0 && s->d_max < (sqrt(2.0) - 1.0) * D && s->n >= 1 && s->every >= 1;
+           s->d_max > 0 && s->d_max < (sqrt(2.0) - 1.0) * D && s->n >= 1 && s->every >= 1 &&
+           s->eslip >= 0 && s->eslip < 1 && s->fslip >= 0 && (s->eslip == 0 || s->dfslip > 0);
 }
 
 int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen)
 {
     static const char *const allowed[] = {"TYPE", "MATERIAL", "WIDTH", "LENGTH", "SPEED",
                                           "THICKNESS", "DISPLACEMENT", "INC", "FREQUENCY",
-                                          NULL};
+                                          "ESLIP", "FSLIP", "DFSLIP", NULL};
     double speed_min;
     memset(s, 0, sizeof *s);
     if (pf_inp_check_params(kw, allowed, err, errlen) ||
@@ -85,7 +165,10 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
         pf_inp_param_double(kw, "THICKNESS", 0.0, &s->h0, err, errlen) ||
         pf_inp_param_double(kw, "DISPLACEMENT", 0.0, &s->d_max, err, errlen) ||
         pf_inp_param_int(kw, "INC", 1000, &s->n, err, errlen) ||
-        pf_inp_param_int(kw, "FREQUENCY", 10, &s->every, err, errlen))
+        pf_inp_param_int(kw, "FREQUENCY", 10, &s->every, err, errlen) ||
+        pf_inp_param_double(kw, "ESLIP", 0.0, &s->eslip, err, errlen) ||
+        pf_inp_param_double(kw, "FSLIP", 0.0, &s->fslip, err, errlen) ||
+        pf_inp_param_double(kw, "DFSLIP", 0.0, &s->dfslip, err, errlen))
         return -1;
     s->speed = speed_min / 60.0;
     double D = s->length - s->width;
@@ -95,7 +178,8 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
     if (!pf_bias_valid(s)) {
         snprintf(err, errlen, "%s:%d: bias extension needs WIDTH > 0, LENGTH >= 2 WIDTH, "
                  "SPEED > 0 (mm/min), THICKNESS > 0, 0 < DISPLACEMENT < (sqrt 2 - 1) "
-                 "(LENGTH - WIDTH), INC >= 1", pf_inp_file(kw), pf_inp_line(kw));
+                 "(LENGTH - WIDTH), INC >= 1; slip 0 <= ESLIP < 1, FSLIP >= 0 (N/mm), "
+                 "DFSLIP > 0 (N/mm) with ESLIP > 0", pf_inp_file(kw), pf_inp_line(kw));
         return -1;
     }
     return 0;
@@ -113,8 +197,9 @@ static int bias_rig(const pf_inp *inp, const pf_inp_kw *kw, const pf_rig_opts *o
     if (rc == 0) {
         char note[512];
         snprintf(note, sizeof note, "plyform rig bias-extension: material %s, %g x %g mm, "
-                 "%g mm/min, h0 %g mm (Cao et al. 2008 Eqs. 12-18, three-zone kinematics)",
-                 m.name, s.width, s.length, s.speed * 60.0, s.h0);
+                 "%g mm/min, h0 %g mm (Cao et al. 2008 Eqs. 12-18, three-zone kinematics); "
+                 "intra-ply slip ESLIP %g, FSLIP %g N/mm, DFSLIP %g N/mm",
+                 m.name, s.width, s.length, s.speed * 60.0, s.h0, s.eslip, s.fslip, s.dfslip);
         rc = pf_rig_table_write(&t, opts->out, note, err, errlen);
         /* Force-displacement data (two columns) or Fsh-angle data (series). */
         int fd = opts->data && strstr(opts->data, "force_displacement") != NULL;

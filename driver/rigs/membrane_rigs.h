@@ -45,17 +45,40 @@ typedef struct {
     double h0;                /* mm */
     double d_max;             /* final crosshead displacement, mm */
     int n, every;
+    /* Intra-ply slip (bias_slip.c; ESLIP = 0: none): the largest slip strain,
+     * the force per unit width where slip starts and its scale, N/mm. */
+    double eslip, fslip, dfslip;
 } pf_bias_setup;
 
 /* 1 if the setup can be run (LENGTH >= 2 WIDTH > 0, SPEED, THICKNESS > 0,
- * 0 < d_max < (sqrt 2 - 1)(LENGTH - WIDTH), n, every >= 1). */
+ * 0 < d_max < (sqrt 2 - 1)(LENGTH - WIDTH), n, every >= 1; 0 <= ESLIP < 1,
+ * FSLIP >= 0, DFSLIP > 0 with slip). */
 int pf_bias_valid(const pf_bias_setup *s);
 /* The setup of a *RIG, TYPE=BIAS EXTENSION block (file:line messages). */
 int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen);
-/* Columns: time, displacement, force, gamma_deg, Fsh (= C_S(gamma) / cos gamma,
- * the picture-frame equivalent), Fsh_eq18 (the rig force reduced by Cao
- * Eq. 18, as the labs reduce theirs). */
+/* Columns: time, displacement, force, gamma_deg (zone A's angle), Fsh (=
+ * C_S(gamma) / cos gamma, the picture-frame equivalent), Fsh_eq18 (the rig
+ * force reduced by Cao Eq. 18 at the kinematic angle, as the labs reduce
+ * theirs), slip (mm), gamma_kin_deg (the kinematic angle of the crosshead
+ * displacement; gamma_deg without slip).  With slip the material runs
+ * along the angle history that makes the slip consistent with its force, a
+ * fixed point found by re-running it.  That converges when the force
+ * depends on the angle reached (a rate-independent law: a few runs); with a
+ * viscous law the force follows the angle's rate, the iteration amplifies
+ * increment-to-increment changes and stops with an error after 50 runs. */
 int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
                 pf_rig_table *out, char *err, size_t errlen);
+
+/* Intra-ply slip (bias_slip.c).  The ideal kinematics both ways: the
+ * crosshead displacement of zone-A angle g, and the angle of displacement d. */
+double pf_bias_kinematic_d(const pf_bias_setup *s, double g);
+double pf_bias_kinematic_gamma(const pf_bias_setup *s, double d);
+/* The slip strain (slip / (LENGTH - WIDTH)) at largest force per width f. */
+double pf_bias_slip_strain(const pf_bias_setup *s, double f);
+/* One fixed-point step: a run's angles g[] (ascending) and forces F[] at the
+ * crosshead displacements d[] (n rows; Fmax[] scratch) give the angles that
+ * make d = d_kin(g) + slip(F(g)) in gnew[]; returns max |gnew - g| (rad). */
+double pf_bias_slip_update(const pf_bias_setup *s, const double *d, const double *g,
+                           const double *F, double *Fmax, int n, double *gnew);
 
 #endif

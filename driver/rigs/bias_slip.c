@@ -1,0 +1,78 @@
+/* Intra-ply slip in the bias extension: a slip element in series with the
+ * three-zone trellis.  The crosshead displacement is d = d_kin(gamma) + s,
+ * d_kin(gamma) = sqrt(2) D cos(45 deg - gamma/2) - D the ideal kinematics of
+ * the zone-A angle gamma, and the slip s = D e_s(f) grows with the largest
+ * force per unit width f = max F / W reached so far (slip does not reverse):
+ *     e_s(f) = ESLIP (1 - exp(-(f - FSLIP) / DFSLIP))  for f > FSLIP, else 0.
+ * The ideal analysis assumes inextensible yarns rotating at their
+ * crossovers without slippage; yarns sliding past each other make the
+ * kinematic angle overestimate the real one (the phenomenon: Boisse et al.,
+ * "The bias-extension test for the analysis of in-plane shear properties of
+ * textile composite reinforcements and prepregs: a review", Int. J. Mater.
+ * Form. 10 (2017) 473).  The lumped law and its three parameters are ours,
+ * read off Cao 2008's Fig. 38 (docs/gap.md).  The slip carries the crosshead force,
+ * so the power balance of the ideal rig holds with the real angle:
+ * F (d' - s') = [C_S(gamma) A_A + C_S(gamma/2) A_B / 2] gamma'. */
+#include "membrane_rigs.h"
+
+#include <math.h>
+
+double pf_bias_kinematic_d(const pf_bias_setup *s, double g)
+{
+    double D = s->length - s->width;
+    return sqrt(2.0) * D * cos(0.25 * M_PI - 0.5 * g) - D;
+}
+
+double pf_bias_kinematic_gamma(const pf_bias_setup *s, double d)
+{
+    double D = s->length - s->width;
+    return 0.5 * M_PI - 2.0 * acos((D + d) / (sqrt(2.0) * D));
+}
+
+double pf_bias_slip_strain(const pf_bias_setup *s, double f)
+{
+    return s->eslip > 0 && f > s->fslip ? s->eslip * -expm1(-(f - s->fslip) / s->dfslip) : 0.0;
+}
+
+/* The run's largest force up to angle a: the running maximum Fmax[] of the
+ * rows below a, and F at a on its segment (the last one extended). */
+static double force_max(const double *g, const double *F, const double *Fmax, int n, double a)
+{
+    int lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (g[mid] <= a)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double Fa = F[lo] + (F[hi] - F[lo]) * (a - g[lo]) / (g[hi] - g[lo]);
+    return fmax(Fmax[lo], Fa);
+}
+
+double pf_bias_slip_update(const pf_bias_setup *s, const double *d, const double *g,
+                           const double *F, double *Fmax, int n, double *gnew)
+{
+    double D = s->length - s->width, change = 0.0, lo = 0.0;
+    Fmax[0] = F[0];
+    for (int i = 1; i < n; i++)
+        Fmax[i] = fmax(Fmax[i - 1], F[i]);
+    for (int i = 0; i < n; i++) {
+        /* d_kin + D e_s rises with the angle: bisect between the previous
+         * root and the kinematic angle, where the slip is >= 0. */
+        double hi = pf_bias_kinematic_gamma(s, d[i]);
+        lo = fmin(lo, hi);
+        for (int k = 0; k < 200 && hi - lo > 1e-15; k++) {
+            double a = 0.5 * (lo + hi);
+            double r = pf_bias_kinematic_d(s, a) +
+                       D * pf_bias_slip_strain(s, force_max(g, F, Fmax, n, a) / s->width) - d[i];
+            if (r > 0)
+                hi = a;
+            else
+                lo = a;
+        }
+        gnew[i] = 0.5 * (lo + hi);
+        change = fmax(change, fabs(gnew[i] - g[i]));
+    }
+    return change;
+}
