@@ -39,7 +39,8 @@ typedef struct {
 
 extern const pf_fit_model *const pf_fit_models[];
 /* The membrane rigs (model_membrane.c), in the registry. */
-extern const pf_fit_model pf_fit_model_picture_frame, pf_fit_model_bias_extension;
+extern const pf_fit_model pf_fit_model_picture_frame, pf_fit_model_bias_extension,
+    pf_fit_model_bias_force;
 
 /* Linear interpolation of (x, y), x ascending, at a; the end values outside. */
 double pf_fit_interp(const double *x, const double *y, int n, double a);

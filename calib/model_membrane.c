@@ -1,5 +1,7 @@
 /* The membrane rigs as fit models: picture frame (Fnorm) and bias extension
- * (Fsh), both against the shear angle in degrees.  In the ideal kinematics a
+ * (Fsh), both against the shear angle in degrees, and the bias extension's
+ * force against the crosshead displacement, the one that can see intra-ply
+ * slip (its ESLIP, FSLIP, DFSLIP free as *FREE, RIG).  In the ideal kinematics a
  * rate-independent law gives one normalised curve for every lab and specimen,
  * so one rig run serves all curves.  A rate-dependent one does not: with
  * *CURVE SETUPS each curve runs on its own lab's frame, specimen and speed. */
@@ -27,6 +29,7 @@ typedef struct {
 
 typedef struct {
     int bias;               /* 0 picture frame, 1 bias extension */
+    int xc, yc;             /* the rig table's abscissa and response */
     pf_material m;          /* a copy whose props the trials overwrite */
     pf_rig_opts opts;
     int nsetups, ncurves;
@@ -162,18 +165,26 @@ static int curve_setups(membrane_model *mm, const pf_inp_kw *kw, const pf_curves
 }
 
 static int membrane_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                         const pf_entries *e, const pf_curves *cs, int bias, void **ctx,
-                         char *err, size_t errlen)
+                         const pf_entries *e, const pf_curves *cs, int bias, int xc, int yc,
+                         void **ctx, char *err, size_t errlen)
 {
     membrane_model *mm = calloc(1, sizeof *mm);
     if (!mm)
         return -1;
     *ctx = mm;
-    mm->bias = bias;
+    mm->bias = bias, mm->xc = xc, mm->yc = yc;
     membrane_setup *s0 = &mm->setup[0];
     mm->nsetups = 1;
     if (bias ? pf_bias_case(rig, &s0->be, err, errlen) : pf_pframe_case(rig, &s0->pf, err, errlen))
         return -1;
+    /* Fsh (column 4) is the material's at zone A's angle; with slip a lab's
+     * Fsh-angle record depends on how it measured the angle. */
+    if (bias && yc == 4 && s0->be.eslip > 0) {
+        pf_errbuf(err, errlen, "%s:%d: intra-ply slip (ESLIP > 0) is fitted on force against "
+                  "displacement: *RIG, TYPE=BIAS EXTENSION FORCE", pf_inp_file(rig),
+                  pf_inp_line(rig));
+        return -1;
+    }
     s0->pf.every = s0->be.every = 1;
     const pf_inp_kw *su = pf_inp_kw_at(inp, pf_inp_find(inp, "CURVE SETUPS", -1));
     if (su && curve_setups(mm, su, cs, err, errlen))
@@ -191,14 +202,21 @@ static int pframe_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_materia
                        const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
                        size_t errlen)
 {
-    return membrane_open(inp, rig, m, e, cs, 0, ctx, err, errlen);
+    return membrane_open(inp, rig, m, e, cs, 0, 2, 5, ctx, err, errlen);   /* gamma_deg, Fnorm */
 }
 
 static int bias_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
                      const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
                      size_t errlen)
 {
-    return membrane_open(inp, rig, m, e, cs, 1, ctx, err, errlen);
+    return membrane_open(inp, rig, m, e, cs, 1, 3, 4, ctx, err, errlen);   /* gamma_deg, Fsh */
+}
+
+static int force_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                      const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
+                      size_t errlen)
+{
+    return membrane_open(inp, rig, m, e, cs, 1, 1, 2, ctx, err, errlen);   /* d, force */
 }
 
 /* The setup a curve runs on: its own with *CURVE SETUPS, else the rig's. */
@@ -231,8 +249,43 @@ static int membrane_eval(void *ctx, const double *props, const pf_curve *c, doub
             return -1;
         memcpy(s->last, props, bytes);
     }
-    /* gamma_deg and Fsh (bias extension) or Fnorm (picture frame) */
-    pf_fit_table_interp(&s->t, mm->bias ? 3 : 2, mm->bias ? 4 : 5, c, y);
+    pf_fit_table_interp(&s->t, mm->xc, mm->yc, c, y);
+    return 0;
+}
+
+/* The slip parameters, alike on every curve's setup (a changed one drops
+ * the cached runs). */
+static double *slip_param(pf_bias_setup *be, const char *name)
+{
+    static const char *const names[3] = {"ESLIP", "FSLIP", "DFSLIP"};
+    double *slots[3] = {&be->eslip, &be->fslip, &be->dfslip};
+    for (int i = 0; i < 3; i++)
+        if (strcasecmp(name, names[i]) == 0)
+            return slots[i];
+    return NULL;
+}
+
+static int force_rig_get(void *ctx, const char *name, double *v)
+{
+    membrane_model *mm = ctx;
+    double *p = slip_param(&mm->setup[0].be, name);
+    if (p)
+        *v = *p;
+    return p ? 0 : -1;
+}
+
+static int force_rig_set(void *ctx, const char *name, double v)
+{
+    membrane_model *mm = ctx;
+    for (int k = 0; k < mm->nsetups; k++) {
+        double *p = slip_param(&mm->setup[k].be, name);
+        if (!p)
+            return -1;
+        if (*p != v) {
+            *p = v;
+            pf_rig_table_free(&mm->setup[k].t);
+        }
+    }
     return 0;
 }
 
@@ -257,4 +310,9 @@ const pf_fit_model pf_fit_model_picture_frame = {
 const pf_fit_model pf_fit_model_bias_extension = {
     "BIAS EXTENSION", "shear angle (deg)", "Fsh (N/mm)", membrane_law, bias_open,
     membrane_eval, membrane_close, NULL, NULL, membrane_head,
+};
+
+const pf_fit_model pf_fit_model_bias_force = {
+    "BIAS EXTENSION FORCE", "displacement (mm)", "force (N)", membrane_law, force_open,
+    membrane_eval, membrane_close, force_rig_get, force_rig_set, membrane_head,
 };

@@ -435,6 +435,7 @@ static const pf_fit_model sled = {
 const pf_fit_model *const pf_fit_models[] = {
     &pf_fit_model_picture_frame,
     &pf_fit_model_bias_extension,
+    &pf_fit_model_bias_force,
     &rotbend,
     &rotbend_drive,
     &mcurv,

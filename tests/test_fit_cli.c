@@ -271,6 +271,64 @@ static void test_curve_setups(void **state)
     assert_non_null(strstr(err, "column 'sped' is not a setting of this rig"));
 }
 
+/* Intra-ply slip on force against displacement: two specimens the rig made
+ * with known slip (the seed's law, every curve on its own specimen) give
+ * ESLIP, FSLIP, DFSLIP back; the Fsh-angle model refuses a rig with slip. */
+#define SEED_LAW                                                                         \
+    "*Material, name=PF_WOVEN_TRUTH\n*Density\n 2.53e-09,\n*User Material, constants=13\n" \
+    " 35400., 35400., 0., 1., 1., 0., 90., 0.051,\n -0.83, 6.1275, -12.0972, 8.48, 0.\n"    \
+    "*Depvar\n 6,\n"
+
+static void test_bias_slip_fit(void **state)
+{
+    (void)state;
+    static const int size[2][2] = {{115, 230}, {150, 450}};
+    char text[4096], err[4096], name[256];
+    FILE *f;
+    snprintf(name, sizeof name, "%s/fd.csv", cli_dir());
+    assert_non_null(f = fopen(name, "w"));
+    fprintf(f, "series,displacement,force\n");
+    for (int k = 0; k < 2; k++) {
+        double D = size[k][1] - size[k][0];
+        snprintf(text, sizeof text, SEED_LAW "*RIG, TYPE=BIAS EXTENSION, WIDTH=%d, LENGTH=%d, "
+                 "THICKNESS=1.2, DISPLACEMENT=%.6f, INC=400, FREQUENCY=8, ESLIP=0.12, "
+                 "FSLIP=0.005, DFSLIP=0.03\n", size[k][0], size[k][1], 0.4 * D);
+        cli_write("slip.inp", text);
+        assert_int_equal(cli_plyform("rig %s/slip.inp -o %s/slip.csv", err, sizeof err), 0);
+        pf_table t;
+        cli_load("slip.csv", &t);
+        for (int r = 1; r < t.nrows; r++)
+            fprintf(f, "%dx%d,%.17g,%.17g\n", size[k][0], size[k][1],
+                    cli_cell(&t, r, "displacement"), cli_cell(&t, r, "force"));
+        pf_table_free(&t);
+    }
+    fclose(f);
+    cli_write("fd_setups.csv", "series,width,length\n115x230,115,230\n150x450,150,450\n");
+    snprintf(text, sizeof text, SEED_LAW "*RIG, TYPE=BIAS EXTENSION FORCE, WIDTH=115, "
+             "LENGTH=230, THICKNESS=1.2, DISPLACEMENT=%.6f, INC=400, ESLIP=0.08, FSLIP=0.01, "
+             "DFSLIP=0.05\n*FIT, DATA=fd.csv, CURVE=series, X=displacement, Y=force, "
+             "MEASURE=RMSE, SEED=1\n*CURVE SETUPS, DATA=fd_setups.csv, KEY=series\n"
+             "*FREE, RIG\n ESLIP, 0., 0.5\n FSLIP, 0., 0.1\n DFSLIP, 0.001, 0.2\n", 0.4 * 115);
+    cli_write("fd.inp", text);
+    assert_int_equal(cli_plyform("fit %s/fd.inp --json %s/fd.json --quiet", err, sizeof err), 0);
+    double e = cli_json_number("fd.json", NULL, "ESLIP"), f0 = cli_json_number("fd.json", NULL, "FSLIP");
+    double df = cli_json_number("fd.json", NULL, "DFSLIP");
+    print_message("bias-extension slip fitted back: ESLIP %.8f FSLIP %.8f DFSLIP %.8f (truth "
+                  "0.12, 0.005, 0.03)\n", e, f0, df);
+    PF_ASSERT_REL(e, 0.12, 1e-4);
+    PF_ASSERT_REL(f0, 0.005, 1e-3);
+    PF_ASSERT_REL(df, 0.03, 1e-3);
+    snprintf(text, sizeof text, SEED_LAW "*RIG, TYPE=BIAS EXTENSION, WIDTH=115, LENGTH=230, "
+             "THICKNESS=1.2, ESLIP=0.1, FSLIP=0.01, DFSLIP=0.05\n*FIT, DATA=fd.csv, "
+             "CURVE=series, X=displacement, Y=force\n*FREE\n 8, 0., 1.\n");
+    cli_write("fsh_slip.inp", text);
+    assert_int_equal(cli_plyform("fit %s/fsh_slip.inp --quiet", err, sizeof err), 2);
+    if (!strstr(err, "fsh_slip.inp:9: intra-ply slip (ESLIP > 0) is fitted on force")) {
+        print_error("message: %s\n", err);
+        fail();
+    }
+}
+
 static void test_bad_fit_cases(void **state)
 {
     (void)state;
@@ -308,6 +366,7 @@ int main(void)
         cmocka_unit_test(test_sled_fit_temperature),
         cmocka_unit_test(test_sled_fit_stribeck),
         cmocka_unit_test(test_curve_setups),
+        cmocka_unit_test(test_bias_slip_fit),
         cmocka_unit_test(test_bad_fit_cases),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);

@@ -77,6 +77,9 @@ static int bias_forces(const pf_material *m, const pf_rig_opts *opts, const bias
 
 #define SLIP_RUNS 50
 #define SLIP_TOL 1e-12     /* rad */
+/* A friction element whose stick ends in one increment or the next can keep
+ * a cycle of about 1e-8 rad alive; far below the increments' own error. */
+#define SLIP_FLOOR 1e-7
 
 /* The runs until the slip and the force agree (one without slip). */
 static int bias_converge(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
@@ -91,7 +94,7 @@ static int bias_converge(const pf_material *m, const pf_rig_opts *opts, const pf
         if (s->eslip == 0.0)
             return 0;
         double change = pf_bias_slip_update(s, r->d, r->g, r->F, fmax, (int)n1, gnew);
-        if (change <= SLIP_TOL)
+        if (change <= SLIP_TOL || (run == SLIP_RUNS && change <= SLIP_FLOOR))
             return 0;
         if (run == SLIP_RUNS) {
             snprintf(err, errlen, "bias extension with slip (ESLIP %g, FSLIP %g, DFSLIP %g): "

@@ -63,7 +63,9 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
  * displacement; gamma_deg without slip).  With slip the material runs
  * along the angle history that makes the slip consistent with its force, a
  * fixed point found by re-running it.  That converges when the force
- * depends on the angle reached (a rate-independent law: a few runs); with a
+ * depends on the angle reached (a rate-independent law: 4-30 runs to 1e-12
+ * rad, or a last change below 1e-7 rad at run 50, where a friction
+ * element's stick-slip switch can keep a small cycle alive); with a
  * viscous law the force follows the angle's rate, the iteration amplifies
  * increment-to-increment changes and stops with an error after 50 runs. */
 int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
