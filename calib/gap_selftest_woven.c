@@ -20,7 +20,13 @@
  * on the twin's population (new labs and noise, exactly;
  * population_shrink).  The size of a hidden effect, measured without the
  * tool: the RMSE between the bias-extension truth with and without it over
- * the RMSE of the data about the truth. */
+ * the RMSE of the data about the truth.
+ *
+ * A second design, force against displacement on the two Fig. 38 specimens
+ * (the fixture's gap_woven_fd_*.inp, one specimen held out at a time): a
+ * hidden intra-ply slip (the rig's ESLIP, FSLIP, DFSLIP, drawn in the
+ * ranges below) or none, the same lab factor and noise, menu {slip,
+ * friction}; its false positives are reported apart and pooled. */
 #include "gap_int.h"
 
 #include "errbuf.h"
@@ -44,15 +50,37 @@
 #define ETA_HI 0.3
 #define NV_LO 0.3       /* its rate exponent, uniform */
 #define NV_HI 0.7
+#define ESLIP_LO 0.02   /* the hidden intra-ply slip: ESLIP log-uniform, */
+#define ESLIP_HI 0.2
+#define FSLIP_LO 0.002  /* FSLIP uniform (N/mm), */
+#define FSLIP_HI 0.02
+#define DFSLIP_LO 0.01  /* DFSLIP log-uniform (N/mm) */
+#define DFSLIP_HI 0.05
 
-/* Hidden friction, nothing, friction off the menu, hidden matrix viscosity. */
-typedef enum { WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_KINDS } wkind;
+/* Hidden friction, nothing, friction off the menu, hidden matrix viscosity;
+ * on the force-displacement design: hidden intra-ply slip, nothing. */
+typedef enum { WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_SLIP, WT_NONE_FD, WT_KINDS } wkind;
 
-/* What a twin hides: props idx[0..n-1] = v; idx[0] sizes it (0 = without). */
+#define WT_FD(kind) ((kind) >= WT_SLIP)
+
+/* What a twin hides: props idx[0..n-1] = v, or rig parameters rig[0..nrig-1]
+ * = rv; idx[0] (or rig[0]) sizes it (0 = without). */
 typedef struct {
     int n, idx[2];
     double v[2];
+    int nrig;
+    const char *rig[3];
+    double rv[3];
 } hidden;
+
+/* The hidden rig parameters on the case's model (ESLIP as given, or 0). */
+static int set_rig(const pf_fit_case *fc, const hidden *h, int with)
+{
+    int rc = 0;
+    for (int i = 0; i < h->nrig && rc == 0; i++)
+        rc = fc->model->rig_set(fc->model_ctx, h->rig[i], with || i ? h->rv[i] : 0.0);
+    return rc;
+}
 
 typedef struct {
     double se_effect, se_noise;   /* for the size, on the judged data */
@@ -70,10 +98,19 @@ static int write_curves(const pf_entries *e, const char *case_path, const hidden
     if (pf_fit_case_read(case_path, e, &fc, err, errlen))
         return -1;
     FILE *f = fopen(out, "w");
-    int rc = f ? 0 : -1;
-    if (f)
-        fprintf(f, "# plyform gap woven twin of %s, prop %d = %g\nseries,x,y\n", case_path,
-                h->idx[0] + 1, h->v[0]);
+    int rc = f && (h->nrig == 0 || fc.model->rig_set) ? 0 : -1;
+    if (f) {
+        if (h->nrig)
+            fprintf(f, "# plyform gap woven twin of %s, %s = %g, %s = %g, %s = %g\n",
+                    case_path, h->rig[0], h->rv[0], h->rig[1], h->rv[1], h->rig[2], h->rv[2]);
+        else
+            fprintf(f, "# plyform gap woven twin of %s, prop %d = %g\n", case_path,
+                    h->idx[0] + 1, h->v[0]);
+        fprintf(f, "series,x,y");
+        for (int j = 0; j < fc.curves.ncond; j++)
+            fprintf(f, ",c%d", j + 1);
+        fprintf(f, "\n");
+    }
     double props[256];
     for (int k = 0; rc == 0 && k < fc.curves.ncurves; k++) {
         const pf_curve *c = &fc.curves.c[k];
@@ -82,13 +119,21 @@ static int write_curves(const pf_entries *e, const char *case_path, const hidden
         pf_fit_case_props(&fc, fc.start, c, props);
         for (int i = 0; i < h->n; i++)
             props[h->idx[i]] = h->v[i];
-        rc = y ? fc.model->eval(fc.model_ctx, props, c, y, err, errlen) : -1;
-        props[h->idx[0]] = 0;
+        rc = y ? set_rig(&fc, h, 1) : -1;
+        if (rc == 0)
+            rc = fc.model->eval(fc.model_ctx, props, c, y, err, errlen);
+        if (h->n)
+            props[h->idx[0]] = 0;
+        if (rc == 0)
+            rc = set_rig(&fc, h, 0);
         if (rc == 0)
             rc = fc.model->eval(fc.model_ctx, props, c, y0, err, errlen);
         for (int i = 0; rc == 0 && i < c->n; i++) {
             double d = y[i] * (lab + NOISE * (2 * pf_fit_uniform(rng) - 1) * sqrt(3.0));
-            fprintf(f, "%s,%.17g,%.17g\n", c->id, c->x[i], d);
+            fprintf(f, "%s,%.17g,%.17g", c->id, c->x[i], d);
+            for (int j = 0; j < fc.curves.ncond; j++)
+                fprintf(f, ",%.17g", c->cond[j]);
+            fprintf(f, "\n");
             z->se_effect += (y[i] - y0[i]) * (y[i] - y0[i]), z->se_noise += (d - y[i]) * (d - y[i]);
             if (z->ntruth < PF_GAP_SUM_PRED)
                 z->truth[z->ntruth++] = y[i];
@@ -103,8 +148,9 @@ static int write_curves(const pf_entries *e, const char *case_path, const hidden
     return rc;
 }
 
-/* A fixture case with DATA= the twin's file and X=, Y= its columns; a
- * *CURVE SETUPS file stays the fixture's (its path made absolute). */
+/* A fixture case with DATA= the twin's file and X=, Y=, COND1.. its
+ * columns; a *CURVE SETUPS file stays the fixture's (its path made
+ * absolute). */
 static int write_case(const char *fixture, const char *data, const char *out)
 {
     static const char su[] = "*CURVE SETUPS, DATA=";
@@ -119,11 +165,18 @@ static int write_case(const char *fixture, const char *data, const char *out)
     if (!(p = strstr(text, "*FIT, DATA=")) || !(f = fopen(out, "w")))
         return -1;
     const char *rest = strstr(p, ", MEASURE="), *slash = strrchr(fixture, '/');
-    char *setups = strstr(p, su);
+    const char *eol = strchr(p, '\n');
+    char *setups = strstr(p, su), conds[64] = "", key[16];
+    for (int j = 1; j < 4; j++) {
+        snprintf(key, sizeof key, "COND%d=", j);
+        const char *c = strstr(p, key);
+        if (c && (!eol || c < eol))
+            snprintf(conds + strlen(conds), sizeof conds - strlen(conds), ", COND%d=c%d", j, j);
+    }
     if (setups)
         *setups = '\0';
-    fprintf(f, "%.*s*FIT, DATA=%s, CURVE=series, X=x, Y=y%s", (int)(p - text), text, data,
-            rest ? rest : "\n");
+    fprintf(f, "%.*s*FIT, DATA=%s, CURVE=series, X=x, Y=y%s%s", (int)(p - text), text, data,
+            conds, rest ? rest : "\n");
     if (setups)
         fprintf(f, "%s%.*s/%s", su, slash ? (int)(slash - fixture) : 1, slash ? fixture : ".",
                 setups + sizeof su - 1);
@@ -138,42 +191,71 @@ static int write_case(const char *fixture, const char *data, const char *out)
                "VALIDATE=friction_misalignment_be.inp, AFTER=friction, ADDS=misalignment\n"
 #define EFF_R "*EFFECT, NAME=rate, CASE=rate_pf.inp, VALIDATE=rate_be.inp\n"
 
+#define EFF_S "*EFFECT, NAME=slip, CASE=fd_slip.inp, RIG\n"
+#define EFF_SF "*EFFECT, NAME=friction, CASE=fd_friction.inp\n"
+
 /* The hidden effect's own first (the scores read effect 0). */
 static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
                                             EFF_F EFF_L EFF_M EFF_FM EFF_R, EFF_L,
-                                            EFF_R EFF_F EFF_L EFF_M EFF_FM};
+                                            EFF_R EFF_F EFF_L EFF_M EFF_FM,
+                                            EFF_S EFF_SF, EFF_S EFF_SF};
+
+/* One test's twin: dir/NAME.csv generated through the fixture case
+ * gap_woven_PRE GEN SUF.inp, and the fixture cases gap_woven_PRE KIND
+ * SUF.inp copied to dir/PRE KIND SUF.inp reading it. */
+static int write_test(const pf_entries *e, const char *fx, const char *dir, const char *pre,
+                      const char *suf, const char *name, const char *gen,
+                      const char *const *kinds, int nk, const hidden *h,
+                      unsigned long long *rng, sums *z, char *err, size_t errlen)
+{
+    char in[1200], out[1200], data[1200];
+    snprintf(in, sizeof in, "%s/cases/gap_woven_%s%s%s.inp", fx, pre, gen, suf);
+    snprintf(data, sizeof data, "%s/%s.csv", dir, name);
+    if (write_curves(e, in, h, rng, data, z, err, errlen))
+        return -1;
+    for (int k = 0; k < nk; k++) {
+        snprintf(in, sizeof in, "%s/cases/gap_woven_%s%s%s.inp", fx, pre, kinds[k], suf);
+        snprintf(out, sizeof out, "%s/%s%s%s.inp", dir, pre, kinds[k], suf);
+        if (write_case(in, data, out)) {
+            pf_errbuf(err, errlen, "cannot copy %s to %s", in, out);
+            return -1;
+        }
+    }
+    return 0;
+}
 
 /* The twin's data, cases and plan in dir; zbe gets the size's sums and the
- * bias-extension truth. */
+ * judged truth (the bias extension's; both specimens' on the
+ * force-displacement design, the Fig. 38 cases: one specimen held out at a
+ * time, the real plan's stated noise floor). */
 static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const char *dir,
                       wkind kind, const hidden *h, unsigned long long *rng, sums *zbe,
                       char *err, size_t errlen)
 {
-    const char *fx = o->fixtures;
     static const char *const kinds[6] = {"seed", "friction", "locking", "misalignment",
                                          "friction_misalignment", "rate"};
+    static const char *const fd[3] = {"seed", "slip", "friction"};
     static const char *const tests[2] = {"pf", "be"};
-    char in[1200], out[1200], data[1200];
+    const char *fx = o->fixtures, *iv = pf_gap_selftest_interval(o, 1);
+    char plan[1024], suf[4];
+    if (WT_FD(kind)) {
+        if (write_test(e, fx, dir, "fd_", "", "fd", "slip", fd, 3, h, rng, zbe, err, errlen))
+            return -1;
+        snprintf(plan, sizeof plan, "*GAP, NAME=woven_fd_twin\n*BASE, CASE=fd_seed.inp\n%s"
+                 "*REGIMES\n 0., 10., 20., 30., 50., 105.\n*NOISE, FLOOR=0.1\n"
+                 "*BOOTSTRAP, B=200, SEED=1%s\n", menus[kind], iv);
+        return pf_gap_twin_text(dir, "plan.inp", plan);
+    }
     sums zpf = {0};
     for (int t = 0; t < 2; t++) {
-        snprintf(in, sizeof in, "%s/cases/gap_woven_%s_%s.inp", fx,
-                 kind == WT_RATE ? "rate" : "friction", tests[t]);
-        snprintf(data, sizeof data, "%s/%s.csv", dir, tests[t]);
-        if (write_curves(e, in, h, rng, data, t ? zbe : &zpf, err, errlen))
+        snprintf(suf, sizeof suf, "_%s", tests[t]);
+        if (write_test(e, fx, dir, "", suf, tests[t], kind == WT_RATE ? "rate" : "friction",
+                       kinds, 6, h, rng, t ? zbe : &zpf, err, errlen))
             return -1;
-        for (int k = 0; k < 6; k++) {
-            snprintf(in, sizeof in, "%s/cases/gap_woven_%s_%s.inp", fx, kinds[k], tests[t]);
-            snprintf(out, sizeof out, "%s/%s_%s.inp", dir, kinds[k], tests[t]);
-            if (write_case(in, data, out)) {
-                pf_errbuf(err, errlen, "cannot copy %s to %s", in, out);
-                return -1;
-            }
-        }
     }
-    char plan[1024];
     snprintf(plan, sizeof plan, "*GAP, NAME=woven_twin\n*BASE, CASE=seed_pf.inp, "
              "VALIDATE=seed_be.inp\n%s*REGIMES\n 1., 10., 20., 30., 40., 45.\n"
-             "*BOOTSTRAP, B=200, SEED=1%s\n", menus[kind], pf_gap_selftest_interval(o, 1));
+             "*BOOTSTRAP, B=200, SEED=1%s\n", menus[kind], iv);
     return pf_gap_twin_text(dir, "plan.inp", plan);
 }
 
@@ -218,7 +300,7 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind ki
         return rc;
     double size = sqrt(z.se_effect / z.se_noise), truth = NAN;
     int top = pf_gap_top(&s);
-    if (kind == WT_NONE)
+    if (kind == WT_NONE || kind == WT_NONE_FD)
         t->n[kind]++, t->hits[kind] += top >= 0;
     else if (kind == WT_OFFMENU)
         t->n[kind]++, t->hits[kind] += s.unexplained;
@@ -246,7 +328,7 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
             /* the first two kinds keep the seeds of the two-scenario version */
             unsigned long long rng = 0x9E3779B97F4A7C15ULL *
                 (unsigned long long)(kind < 2 ? 2 * k + kind + 1 : kind * ntwins + k + 1);
-            hidden h = {1, {PF_WOVEN_TAUF}, {0.0}};
+            hidden h = {.n = 1, .idx = {PF_WOVEN_TAUF}};
             if (kind == WT_OFFMENU)
                 h.v[0] = OFF_TAUF;
             else if (kind == WT_HIDDEN)
@@ -255,24 +337,36 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
                 h.n = 2, h.idx[0] = PF_WOVEN_ETA, h.idx[1] = PF_WOVEN_NV;
                 h.v[0] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&rng));
                 h.v[1] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(&rng);
+            } else if (WT_FD(kind)) {
+                hidden fd = {.nrig = 3, .rig = {"ESLIP", "FSLIP", "DFSLIP"}};
+                h = fd;
+                if (kind == WT_SLIP) {
+                    h.rv[0] = ESLIP_LO * pow(ESLIP_HI / ESLIP_LO, pf_fit_uniform(&rng));
+                    h.rv[1] = FSLIP_LO + (FSLIP_HI - FSLIP_LO) * pf_fit_uniform(&rng);
+                    h.rv[2] = DFSLIP_LO * pow(DFSLIP_HI / DFSLIP_LO, pf_fit_uniform(&rng));
+                } else
+                    h.rv[2] = DFSLIP_LO;   /* ESLIP 0: nothing hidden */
             }
             rc = one_twin(e, o, (wkind)kind, &h, &rng, &t, err, errlen);
         }
     if (rc)
         return rc;
-    int nh = t.n[WT_HIDDEN] + t.n[WT_RATE], ns = t.nsmall[WT_HIDDEN] + t.nsmall[WT_RATE];
-    double rec = pf_gap_rate(t.hits[WT_HIDDEN] + t.hits[WT_RATE], nh);
-    double fp = pf_gap_rate(t.hits[WT_NONE], t.n[WT_NONE]);
-    double small = pf_gap_rate(t.small_hits[WT_HIDDEN] + t.small_hits[WT_RATE], ns);
-    double cov = pf_gap_rate(t.covered[WT_HIDDEN] + t.covered[WT_RATE], nh);
+    static const wkind fam[3] = {WT_HIDDEN, WT_RATE, WT_SLIP};
+    static const char *const fname[3] = {"friction", "rate", "slip"};
+    int nh = 0, ns = 0, hits = 0, small_hits = 0, covered = 0;
+    for (int f = 0; f < 3; f++)
+        nh += t.n[fam[f]], ns += t.nsmall[fam[f]], hits += t.hits[fam[f]],
+        small_hits += t.small_hits[fam[f]], covered += t.covered[fam[f]];
+    double rec = pf_gap_rate(hits, nh), small = pf_gap_rate(small_hits, ns);
+    double cov = pf_gap_rate(covered, nh);
+    double fp = pf_gap_rate(t.hits[WT_NONE] + t.hits[WT_NONE_FD], t.n[WT_NONE] + t.n[WT_NONE_FD]);
+    double fp_fd = pf_gap_rate(t.hits[WT_NONE_FD], t.n[WT_NONE_FD]);
     double off = pf_gap_rate(t.hits[WT_OFFMENU], t.n[WT_OFFMENU]);
-    static const wkind fam[2] = {WT_HIDDEN, WT_RATE};
-    static const char *const fname[2] = {"friction", "rate"};
     printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs%s)\n", ntwins,
            pf_gap_selftest_interval(o, 1));
     printf("  hidden effect recovered              %5.1f %%  (target >= 90; %d twins, sizes "
            "%.1f-%.1f x noise)\n", 100 * rec, nh, t.size_lo, t.size_hi);
-    for (int f = 0; f < 2; f++)
+    for (int f = 0; f < 3; f++)
         printf("    %-8s recovered %5.1f %% of %d, below three times the noise %5.1f %% of %d, "
                "coverage %5.1f %%\n", fname[f], 100 * pf_gap_rate(t.hits[fam[f]], t.n[fam[f]]),
                t.n[fam[f]], 100 * pf_gap_rate(t.small_hits[fam[f]], t.nsmall[fam[f]]),
@@ -280,7 +374,8 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
     printf("  ... misalignment accepted beside friction %5.1f %%, confounded with it %5.1f %%\n",
            100 * pf_gap_rate(t.rival, t.n[WT_HIDDEN]),
            100 * pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
-    printf("  false positives, nothing hidden      %5.1f %%  (target <= 10)\n", 100 * fp);
+    printf("  false positives, nothing hidden      %5.1f %%  (target <= 10; force-displacement "
+           "design %5.1f %%)\n", 100 * fp, 100 * fp_fd);
     printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98)\n", 100 * cov);
     printf("  off-menu friction (menu: locking) reported unexplained %5.1f %%\n", 100 * off);
     pf_json j;
@@ -292,11 +387,12 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
     pf_json_number(&j, "hidden_scored", nh);
     pf_json_number(&j, "hidden_below_3x", ns);
     pf_json_number(&j, "recovery_rate_below_3x", small);
-    for (int f = 0; f < 2; f++)
+    for (int f = 0; f < 3; f++)
         pf_gap_json_family(&j, fname[f], t.hits[fam[f]], t.n[fam[f]], t.covered[fam[f]]);
     pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t.rival, t.n[WT_HIDDEN]));
     pf_json_number(&j, "misalignment_confounded_rate", pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
     pf_json_number(&j, "false_positive_rate", fp);
+    pf_json_number(&j, "false_positive_rate_force_displacement", fp_fd);
     pf_json_number(&j, "coverage", cov);
     pf_json_number(&j, "offmenu_detected", off);
     pf_json_end_object(&j);
