@@ -3,7 +3,10 @@
  * shrinks or (INTERVAL=T) as a bootstrap-t on log S with a jackknife
  * standard error, which holds when a few curves carry the pooled error.  It
  * holds the test-data sampling of the shrink only, not the refits'
- * (docs/gap.md, "Intervals"). */
+ * (docs/gap.md, "Intervals").  One curve gives no interval (NaN: nothing
+ * is accepted on it); the bootstrap-t needs three (with two, every resample
+ * of distinct curves is the data itself, t* = 0 and the interval a point),
+ * so below three it is the percentile interval. */
 #include "gap_int.h"
 
 #include <math.h>
@@ -108,7 +111,9 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         c[k] = sse_in(ref->pred[idx[k]], &ref->hc->c[idx[k]], wk, q->lo, q->hi, &n);
         c[nc + k] = sse_in(eff->pred[idx[k]], &eff->hc->c[idx[k]], wk, q->lo, q->hi, &n);
     }
-    if (t_interval) {
+    if (nc < 2) {
+        out->lo = out->hi = NAN;
+    } else if (t_interval && nc >= 3) {
         boot_t(c, nc, B, st, c + 2 * nc, out);
     } else {
         double *s = c + 2 * nc;
