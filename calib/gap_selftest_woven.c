@@ -97,8 +97,14 @@ static int write_curves(const pf_entries *e, const char *case_path, const hidden
     pf_fit_case fc;
     if (pf_fit_case_read(case_path, e, &fc, err, errlen))
         return -1;
+    if (h->nrig && !fc.model->rig_set) {
+        pf_errbuf(err, errlen, "%s: rig %s has no parameter %s to hide", case_path,
+                  fc.model->rig, h->rig[0]);
+        pf_fit_case_free(&fc);
+        return -1;
+    }
     FILE *f = fopen(out, "w");
-    int rc = f && (h->nrig == 0 || fc.model->rig_set) ? 0 : -1;
+    int rc = f ? 0 : -1;
     if (f) {
         if (h->nrig)
             fprintf(f, "# plyform gap woven twin of %s, %s = %g, %s = %g, %s = %g\n",
@@ -167,7 +173,7 @@ static int write_case(const char *fixture, const char *data, const char *out)
     const char *rest = strstr(p, ", MEASURE="), *slash = strrchr(fixture, '/');
     const char *eol = strchr(p, '\n');
     char *setups = strstr(p, su), conds[64] = "", key[16];
-    for (int j = 1; j < 4; j++) {
+    for (int j = 1; j <= PF_CURVE_MAX_COND; j++) {
         snprintf(key, sizeof key, "COND%d=", j);
         const char *c = strstr(p, key);
         if (c && (!eol || c < eol))

@@ -177,9 +177,9 @@ static int membrane_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_mater
     mm->nsetups = 1;
     if (bias ? pf_bias_case(rig, &s0->be, err, errlen) : pf_pframe_case(rig, &s0->pf, err, errlen))
         return -1;
-    /* Fsh (column 4) is the material's at zone A's angle; with slip a lab's
-     * Fsh-angle record depends on how it measured the angle. */
-    if (bias && yc == 4 && s0->be.eslip > 0) {
+    /* Fsh is the material's at zone A's angle; with slip a lab's Fsh-angle
+     * record depends on how it measured the angle. */
+    if (bias && yc == PF_BIAS_FSH && s0->be.eslip > 0) {
         pf_errbuf(err, errlen, "%s:%d: intra-ply slip (ESLIP > 0) is fitted on force against "
                   "displacement: *RIG, TYPE=BIAS EXTENSION FORCE", pf_inp_file(rig),
                   pf_inp_line(rig));
@@ -202,21 +202,22 @@ static int pframe_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_materia
                        const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
                        size_t errlen)
 {
-    return membrane_open(inp, rig, m, e, cs, 0, 2, 5, ctx, err, errlen);   /* gamma_deg, Fnorm */
+    return membrane_open(inp, rig, m, e, cs, 0, PF_PFRAME_GAMMA, PF_PFRAME_FNORM, ctx, err,
+                         errlen);
 }
 
 static int bias_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
                      const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
                      size_t errlen)
 {
-    return membrane_open(inp, rig, m, e, cs, 1, 3, 4, ctx, err, errlen);   /* gamma_deg, Fsh */
+    return membrane_open(inp, rig, m, e, cs, 1, PF_BIAS_GAMMA, PF_BIAS_FSH, ctx, err, errlen);
 }
 
 static int force_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
                       const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
                       size_t errlen)
 {
-    return membrane_open(inp, rig, m, e, cs, 1, 1, 2, ctx, err, errlen);   /* d, force */
+    return membrane_open(inp, rig, m, e, cs, 1, PF_BIAS_DISP, PF_BIAS_FORCE, ctx, err, errlen);
 }
 
 /* The setup a curve runs on: its own with *CURVE SETUPS, else the rig's. */

@@ -367,19 +367,21 @@ static double bias_error(double eslip, int n)
     double worst = 0.0, fprev = 0.0, D = s.length - s.width;
     for (int r = 1; r < t.nrows; r++) {
         const double *row = t.v + (size_t)r * t.ncols;
-        double g = bias_angle_exact(&s, row[1]), F = bias_force_exact(&s, g);
+        double d = row[PF_BIAS_DISP], force = row[PF_BIAS_FORCE], slip = row[PF_BIAS_SLIP];
+        double g = bias_angle_exact(&s, d), F = bias_force_exact(&s, g);
         assert_true(F > fprev);
         fprev = F;
-        PF_ASSERT_REL(row[7], pf_bias_kinematic_gamma(&s, row[1]) / DEG, 1e-14);
-        PF_ASSERT_NEAR(row[6], D * pf_bias_slip_strain(&s, row[2] / s.width), 1e-6);
+        PF_ASSERT_REL(row[PF_BIAS_GAMMA_KIN], pf_bias_kinematic_gamma(&s, d) / DEG, 1e-14);
+        PF_ASSERT_NEAR(slip, D * pf_bias_slip_strain(&s, force / s.width), 1e-6);
         /* With slip, the rows where it has started: its own error. */
-        if (row[3] >= 2.0 && (eslip == 0.0 || row[6] > 0.0))
-            worst = fmax(worst, fabs(row[2] - F) / F);
+        if (row[PF_BIAS_GAMMA] >= 2.0 && (eslip == 0.0 || slip > 0.0))
+            worst = fmax(worst, fabs(force - F) / F);
     }
     const double *last = t.v + (size_t)(t.nrows - 1) * t.ncols;
     print_message("bias extension, ESLIP %.2f, %4d increments: max rel. force error %.3e; "
                   "at 47 mm angle %.2f deg (kinematic %.2f), slip %.2f mm, force %.3f N\n",
-                  eslip, n, worst, last[3], last[7], last[6], last[2]);
+                  eslip, n, worst, last[PF_BIAS_GAMMA], last[PF_BIAS_GAMMA_KIN],
+                  last[PF_BIAS_SLIP], last[PF_BIAS_FORCE]);
     pf_rig_table_free(&t);
     return worst;
 }

@@ -34,9 +34,10 @@ static double eq18(const pf_rig_table *t, const pf_bias_setup *s, double F, doub
     double W = s->width, H = s->length, h = 0.5 * g, fh = 0.0;
     for (int r = 1; r < t->nrows; r++) {
         const double *a = t->v + (size_t)(r - 1) * t->ncols, *b = t->v + (size_t)r * t->ncols;
-        double ga = a[7] * DEG, gb = b[7] * DEG;
+        double ga = a[PF_BIAS_GAMMA_KIN] * DEG, gb = b[PF_BIAS_GAMMA_KIN] * DEG;
         if (h >= ga && h <= gb && gb > ga) {
-            fh = a[5] + (b[5] - a[5]) * (h - ga) / (gb - ga);
+            double fa = a[PF_BIAS_FSH_EQ18], fb = b[PF_BIAS_FSH_EQ18];
+            fh = fa + (fb - fa) * (h - ga) / (gb - ga);
             break;
         }
     }
@@ -112,8 +113,9 @@ static int bias_converge(const pf_material *m, const pf_rig_opts *opts, const pf
 int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
                 pf_rig_table *out, char *err, size_t errlen)
 {
-    static const char *const cols[] = {"time", "displacement", "force", "gamma_deg", "Fsh",
-                                       "Fsh_eq18", "slip", "gamma_kin_deg"};
+    static const char *const cols[PF_BIAS_NCOLS] = {"time", "displacement", "force",
+                                                    "gamma_deg", "Fsh", "Fsh_eq18", "slip",
+                                                    "gamma_kin_deg"};
     size_t n1 = (size_t)s->n + 1;
     double *buf = malloc(8 * n1 * sizeof *buf);
     if (!buf) {
@@ -126,7 +128,7 @@ int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_set
         free(buf);
         return -1;
     }
-    pf_rig_table_init(out, 8, cols);
+    pf_rig_table_init(out, PF_BIAS_NCOLS, cols);
     int rc = 0;
     double Fmax = 0.0;
     for (int o = 0; o <= s->n && rc == 0; o++) {
@@ -134,10 +136,10 @@ int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_set
         if (o % s->every != 0 && o != s->n)
             continue;
         double gk = pf_bias_kinematic_gamma(s, r.d[o]);
-        double row[8] = {time[o], r.d[o], r.F[o], r.g[o] / DEG, r.fsh[o], 0.0,
-                         (s->length - s->width) * pf_bias_slip_strain(s, Fmax / s->width),
-                         gk / DEG};
-        row[5] = o == 0 ? 0.0 : eq18(out, s, r.F[o], gk);
+        double row[PF_BIAS_NCOLS] = {
+            time[o], r.d[o], r.F[o], r.g[o] / DEG, r.fsh[o], 0.0,
+            (s->length - s->width) * pf_bias_slip_strain(s, Fmax / s->width), gk / DEG};
+        row[PF_BIAS_FSH_EQ18] = o == 0 ? 0.0 : eq18(out, s, r.F[o], gk);
         rc = pf_rig_table_add(out, row);
     }
     free(buf);

@@ -31,6 +31,8 @@ int pf_pframe_valid(const pf_pframe_setup *s);
 /* The setup of a *RIG, TYPE=PICTURE FRAME block (file:line messages). */
 int pf_pframe_case(const pf_inp_kw *kw, pf_pframe_setup *s, char *err, size_t errlen);
 /* Columns: time, displacement, gamma_deg, force, Fs, Fnorm, F33. */
+enum { PF_PFRAME_TIME, PF_PFRAME_DISP, PF_PFRAME_GAMMA, PF_PFRAME_FORCE, PF_PFRAME_FS,
+       PF_PFRAME_FNORM, PF_PFRAME_F33, PF_PFRAME_NCOLS };
 int pf_pframe_run(const pf_material *m, const pf_rig_opts *opts, const pf_pframe_setup *s,
                   pf_rig_table *out, char *err, size_t errlen);
 
@@ -68,6 +70,8 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
  * element's stick-slip switch can keep a small cycle alive); with a
  * viscous law the force follows the angle's rate, the iteration amplifies
  * increment-to-increment changes and stops with an error after 50 runs. */
+enum { PF_BIAS_TIME, PF_BIAS_DISP, PF_BIAS_FORCE, PF_BIAS_GAMMA, PF_BIAS_FSH, PF_BIAS_FSH_EQ18,
+       PF_BIAS_SLIP, PF_BIAS_GAMMA_KIN, PF_BIAS_NCOLS };
 int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
                 pf_rig_table *out, char *err, size_t errlen);
 

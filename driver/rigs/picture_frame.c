@@ -39,8 +39,8 @@ static double pframe_gamma(const void *ctx, double t)
 int pf_pframe_run(const pf_material *m, const pf_rig_opts *opts, const pf_pframe_setup *s,
                   pf_rig_table *out, char *err, size_t errlen)
 {
-    static const char *const cols[] = {"time", "displacement", "gamma_deg", "force", "Fs",
-                                       "Fnorm", "F33"};
+    static const char *const cols[PF_PFRAME_NCOLS] = {"time", "displacement", "gamma_deg",
+                                                      "force", "Fs", "Fnorm", "F33"};
     double L = s->frame, Lf = s->fabric;
     double d_max = 2.0 * L * cos(0.25 * M_PI - 0.5 * s->gamma_max) - sqrt(2.0) * L;
     double T = d_max / s->speed;
@@ -50,7 +50,7 @@ int pf_pframe_run(const pf_material *m, const pf_rig_opts *opts, const pf_pframe
     pf_xhist h;
     if (pf_rig_host(m, opts, &path, 1, T, s->n, &h, err, errlen))
         return -1;
-    pf_rig_table_init(out, 7, cols);
+    pf_rig_table_init(out, PF_PFRAME_NCOLS, cols);
     int rc = 0;
     for (int o = 0; o < h.nout && rc == 0; o++) {
         if (o % s->every != 0 && o != h.nout - 1)
@@ -61,7 +61,7 @@ int pf_pframe_run(const pf_material *m, const pf_rig_opts *opts, const pf_pframe
         /* d' = L sin(theta) gamma': F = C_S Lf^2 / (L sin theta). */
         double F = pf_trellis_torque(p, g, s->h0) * Lf * Lf / (L * sin(theta));
         double Fs = F / (2.0 * cos(theta));
-        double row[7] = {t, d, g / DEG, F, Fs, Fs * L / (Lf * Lf), p->F[8]};
+        double row[PF_PFRAME_NCOLS] = {t, d, g / DEG, F, Fs, Fs * L / (Lf * Lf), p->F[8]};
         rc = pf_rig_table_add(out, row);
     }
     pf_xhist_free(&h);
