@@ -41,15 +41,16 @@ void pf_fit_table_interp(const pf_rig_table *t, int xc, int yc, const pf_curve *
 
 /* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */
 
-#define RB_CACHE 8
+#define RB_CACHE 16   /* a design of 3 speeds x 3 temperatures fits */
 
 typedef struct {
     pf_section_case sec;    /* the section; its props overwritten per trial */
     pf_rotbend_setup s;
     const pf_entries *e;
-    /* One rig run per speed serves every replicate at that speed. */
+    int temperature;        /* the curves have a second condition: the temperature */
+    /* One rig run per speed (and temperature) serves every replicate there. */
     int ncache, next;
-    double rpm[RB_CACHE];
+    double rpm[RB_CACHE], temp[RB_CACHE];
     double rig[RB_CACHE][6];     /* the free-able rig parameters of each run */
     double *props[RB_CACHE];
     pf_rig_table t[RB_CACHE];
@@ -104,13 +105,18 @@ static int rotbend_open_cols(const pf_inp *inp, const pf_inp_kw *rig, const pf_e
     return 0;
 }
 
-/* The moment at the measured rotation (rig columns rotation, moment). */
+/* The moment at the measured rotation (rig columns rotation, moment), at
+ * the curve's speed (first condition) and, when the curves have a second
+ * condition, at that temperature (passed to the section as TEMP). */
 static int rotbend_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
                         const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
                         size_t errlen)
 {
-    (void)m, (void)cs;
-    return rotbend_open_cols(inp, rig, e, 1, 3, ctx, err, errlen);
+    (void)m;
+    int rc = rotbend_open_cols(inp, rig, e, 1, 3, ctx, err, errlen);
+    if (rc == 0)
+        ((rotbend_model *)*ctx)->temperature = cs->ncond >= 2;
+    return rc;
 }
 
 /* The rotation at the measured time (columns time, rotation): the drive
@@ -131,13 +137,13 @@ static void rig_values(const pf_rotbend_setup *s, double v[6])
 }
 
 static const pf_rig_table *rotbend_table(rotbend_model *rm, const double *props, double rpm,
-                                         char *err, size_t errlen)
+                                         double temp, char *err, size_t errlen)
 {
     size_t bytes = (size_t)rm->sec.nprops * sizeof(double);
     double rig[6];
     rig_values(&rm->s, rig);
     for (int i = 0; i < rm->ncache; i++)
-        if (rm->rpm[i] == rpm && memcmp(rm->props[i], props, bytes) == 0 &&
+        if (rm->rpm[i] == rpm && rm->temp[i] == temp && memcmp(rm->props[i], props, bytes) == 0 &&
             memcmp(rm->rig[i], rig, sizeof rig) == 0)
             return &rm->t[i];
     int k = rm->next;
@@ -148,7 +154,7 @@ static const pf_rig_table *rotbend_table(rotbend_model *rm, const double *props,
         rm->ncache++;
     rm->props[k] = rm->props[k] ? rm->props[k] : calloc((size_t)rm->sec.nprops + 1, sizeof(double));
     pf_rotbend_setup s = rm->s;
-    s.rpm = rpm;
+    s.rpm = rpm, s.temperature = temp;
     memcpy(rm->sec.props, props, bytes);
     rm->rpm[k] = NAN;   /* invalid until the run succeeds */
     if (!rm->props[k] || pf_rotbend_run(&rm->sec, rm->e, &s, &rm->t[k], err, errlen)) {
@@ -157,7 +163,7 @@ static const pf_rig_table *rotbend_table(rotbend_model *rm, const double *props,
     }
     memcpy(rm->props[k], props, bytes);
     memcpy(rm->rig[k], rig, sizeof rig);
-    rm->rpm[k] = rpm;
+    rm->rpm[k] = rpm, rm->temp[k] = temp;
     return &rm->t[k];
 }
 
@@ -166,6 +172,7 @@ static int rotbend_eval(void *ctx, const double *props, const pf_curve *c, doubl
 {
     rotbend_model *rm = ctx;
     const pf_rig_table *t = rotbend_table(rm, props, c->cond[0] > 0 ? c->cond[0] : rm->s.rpm,
+                                          rm->temperature ? c->cond[1] : rm->s.temperature,
                                           err, errlen);
     if (!t)
         return -1;

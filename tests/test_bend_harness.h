@@ -29,6 +29,7 @@ typedef struct {
     int nprops, nstatv;
     double statev[BH_NSV], force[6], stran[6], F[9]; /* F row-major */
     double sse, spd, time;
+    double temp, dtemp;     /* TEMP, DTEMP of the next call (20, 0 from init) */
     int noel, kinc;
 } bh_ugens;
 
@@ -47,6 +48,7 @@ static inline void bh_ugens_init(bh_ugens *u, const char *name, const double *pr
     u->nstatv = BH_NSV;
     u->F[0] = u->F[4] = u->F[8] = 1.0;
     u->noel = 7;
+    u->temp = 20.0;
 }
 
 /* One call: DSTRAN (engineering shear/twist), DTIME; FORCE, STATEV, DDNDDE out.
@@ -56,7 +58,8 @@ static inline void bh_ugens_call(bh_ugens *u, const double dstran[6], double dt,
                                  double ddndde[36], double force_out[6], int commit)
 {
     double statev[BH_NSV], force[6], sse = u->sse, spd = u->spd, pnewdt = 1.0, tss[2] = {0, 0};
-    double time[2] = {u->time, u->time}, temp = 20.0, dtemp = 0.0, predef[1] = {0}, dpred[1] = {0};
+    double time[2] = {u->time, u->time}, temp = u->temp, dtemp = u->dtemp, predef[1] = {0};
+    double dpred[1] = {0};
     double coords[3] = {0, 0, 0}, celent = 1.0, thick = u->props[0], curv[4] = {0, 0, 0, 0};
     double basis[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, dfgrd[9];
     int ndi = 2, nshr = 1, nsecv = 6, jprops[1] = {0}, njprop = 0, npt = 1, kstep = 1;
@@ -97,6 +100,7 @@ typedef struct {
     pf_real state[BH_NB * BH_NSV], force[BH_NB * 3], moment[BH_NB * 3];
     pf_real eint[BH_NB], einel[BH_NB];
     double Fold[BH_NB][9], time; /* row-major, per point */
+    double temp_old, temp_new;   /* tempOld, tempNew of the next call, every point (0) */
     pf_real strainInc_out[BH_NB * 4], ddndde[BH_NB * 36];
 } bh_vugens;
 
@@ -130,12 +134,13 @@ static inline void bh_vugens_call(bh_vugens *v, const double (*de)[3], const dou
     int ndir = 2, nshr = 1, nfieldv = 0, jElem[BH_NB], kIntPt = 1, kIncr = 1;
     pf_real stepTime = (pf_real)v->time, totalTime = (pf_real)v->time, pdt = (pf_real)dt;
     pf_real coordMp[BH_NB * 3] = {0}, strainInc[BH_NB * 4], curvInc[BH_NB * 3];
-    pf_real tempOld[BH_NB] = {0}, fieldOld[1] = {0}, defOld[BH_NB * 5], defNew[BH_NB * 5];
-    pf_real direct[BH_NB * 9] = {0}, thickness[BH_NB], tempNew[BH_NB] = {0}, fieldNew[1] = {0};
+    pf_real tempOld[BH_NB], fieldOld[1] = {0}, defOld[BH_NB * 5], defNew[BH_NB * 5];
+    pf_real direct[BH_NB * 9] = {0}, thickness[BH_NB], tempNew[BH_NB], fieldNew[1] = {0};
     pf_real forceNew[BH_NB * 3], momentNew[BH_NB * 3], stateNew[BH_NB * BH_NSV];
     pf_real eintNew[BH_NB], einelNew[BH_NB], tvs[BH_NB];
     for (int k = 0; k < nb; k++) {
         jElem[k] = 100 + k;
+        tempOld[k] = (pf_real)v->temp_old, tempNew[k] = (pf_real)v->temp_new;
         thickness[k] = v->props[0];
         tvs[k] = 1;
         for (int j = 0; j < 3; j++) {

@@ -138,6 +138,50 @@ static void test_sled_fit_temperature(void **state)
     PF_ASSERT_REL(fq, q, 1e-5);
 }
 
+/* The rotation-bending fit model over temperature: a curve's second
+ * condition is its temperature, passed to the section as TEMP.  Data from
+ * the closed form of a Voigt-Kelvin section at constant speed (uniform
+ * curvature phi / L, VERIFICATION.md 4): M = W s (E phi + a_T eta omega) / L,
+ * a_T = exp(Q (1/(T + 273.15) - 1/(260 + 273.15))), at 1 and 10 rpm x 240,
+ * 260, 280 C; E, eta0 and Q are fitted back. */
+static void test_rotbend_fit_temperature(void **state)
+{
+    (void)state;
+    const double E = 125.0, eta = 775.0, q = 6000.0, s = 0.2 * 0.2 * 0.2 / 12, W = 25, L = 20;
+    const double rpm[2] = {1, 10}, T[3] = {240, 260, 280};
+    char path[512], err[4096];
+    snprintf(path, sizeof path, "%s/bendT.csv", cli_dir());
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "# closed form, Voigt-Kelvin at constant speed\ncurve,rpm,T,angle,moment\n");
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 3; j++)
+            for (int k = 1; k <= 10; k++) {
+                double aT = exp(q * (1 / (T[j] + 273.15) - 1 / (260 + 273.15)));
+                double phi = 0.05 * k, w = rpm[i] * 2 * M_PI / 60;
+                fprintf(f, "c%d_%d,%g,%g,%.17g,%.17g\n", i, j, rpm[i], T[j], phi,
+                        W * s * (E * phi + aT * eta * w) / L);
+            }
+    fclose(f);
+    cli_write("bendT.inp",
+              "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=15, VARIABLES=7\n"
+              " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 100.\n 500., 0., 0., 1., 1000., 260.,\n"
+              " 273.15\n"
+              "*RIG, TYPE=ROTATION BENDING, LENGTH=20, WIDTH=25, ROTATION=0.5, INC=100\n"
+              "*FIT, DATA=bendT.csv, CURVE=curve, X=angle, Y=moment, COND1=rpm, COND2=T, "
+              "OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
+              "*FREE\n 8, 1., 10000.\n 9, 1., 100000.\n 13, -20000., 20000.\n");
+    assert_int_equal(cli_plyform("fit %s/bendT.inp --json %s/bt.json --quiet", err, sizeof err),
+                     0);
+    double fE = cli_json_number("bt.json", NULL, "E"), fe = cli_json_number("bt.json", NULL, "eta0");
+    double fq = cli_json_number("bt.json", NULL, "Q");
+    print_message("rotation bending over temperature: E %.8f, eta0 %.8f, Q %.6f K (truth 125, "
+                  "775, 6000)\n", fE, fe, fq);
+    PF_ASSERT_REL(fE, E, 1e-7);
+    PF_ASSERT_REL(fe, eta, 1e-7);
+    PF_ASSERT_REL(fq, q, 1e-7);
+}
+
 /* The Stribeck term of the interface menu: mu(v) = MU + DMU exp(-v/VS)
  * (PF_FRIC props 13-14) with the viscous term, the whole Stribeck curve:
  * closed-form steady-slip forces at five velocities across the transition
@@ -365,6 +409,7 @@ int main(void)
         cmocka_unit_test(test_sled_fit_closed_form),
         cmocka_unit_test(test_sled_fit_temperature),
         cmocka_unit_test(test_sled_fit_stribeck),
+        cmocka_unit_test(test_rotbend_fit_temperature),
         cmocka_unit_test(test_curve_setups),
         cmocka_unit_test(test_bias_slip_fit),
         cmocka_unit_test(test_bad_fit_cases),

@@ -34,16 +34,57 @@ int pf_bend_nstatev(const pf_bend_law *law, const double *props)
 
 static int is_integer(double v) { return v == floor(v); }
 
+/* The temperature props, when given: all three, in range, an absolute
+ * reference temperature when they shift anything. */
+static pf_status thermal_check(const pf_bend_law *law, const double *props, int nprops)
+{
+    const int t = law->thermal;
+    if (!t || nprops <= t)
+        return pf_status_ok();
+    if (nprops < t + PF_BEND_NTHERMAL)
+        return pf_status_make(PF_ERR_NPROPS, t + PF_BEND_NTHERMAL, nprops,
+                              "the temperature props Q, TREF, TZERO come together");
+    pf_status st = pf_props_check(law->props + t, PF_BEND_NTHERMAL, props + t, nprops - t);
+    if (st.code != PF_OK) {
+        st.index += t; /* the table's index, not the block's */
+        return st;
+    }
+    const double *q = props + t;
+    if (q[PF_BEND_T_Q] != 0.0 && !(q[PF_BEND_T_TREF] + q[PF_BEND_T_TZERO] > 0.0))
+        return pf_status_make(PF_ERR_PROP, t + PF_BEND_T_TREF + 1, q[PF_BEND_T_TREF],
+                              "TREF + TZERO must be > 0 (absolute reference temperature)");
+    return pf_status_ok();
+}
+
+pf_status pf_bend_shift(const pf_bend_law *law, const double *props, int nprops, double T,
+                        double *aT)
+{
+    *aT = 1.0;
+    const int t = law->thermal;
+    if (!t || nprops < t + PF_BEND_NTHERMAL || props[t + PF_BEND_T_Q] == 0.0)
+        return pf_status_ok();
+    const double *q = props + t, ta = T + q[PF_BEND_T_TZERO];
+    if (!isfinite(T) || !(ta > 0.0))
+        return pf_status_make(PF_ERR_NONFINITE, 0, T,
+                              "temperature must be finite with T + TZERO > 0");
+    *aT = exp(q[PF_BEND_T_Q] * (1.0 / ta - 1.0 / (q[PF_BEND_T_TREF] + q[PF_BEND_T_TZERO])));
+    if (!(*aT > 0.0) || !isfinite(*aT))
+        return pf_status_make(PF_ERR_NONFINITE, 0, T,
+                              "the viscosity shift a_T under- or overflows at this temperature");
+    return pf_status_ok();
+}
+
 pf_status pf_bend_check(const pf_bend_law *law, const double *props, int nprops,
                         int *nstatev_needed)
 {
     /* The common part first: a law's count may depend on its props. */
-    if (!law->count && nprops < law->nprops)
-        return pf_status_make(PF_ERR_NPROPS, law->nprops, nprops, "too few props");
+    const int nreq = law->thermal ? law->thermal : law->nprops;
+    if (!law->count && nprops < nreq)
+        return pf_status_make(PF_ERR_NPROPS, nreq, nprops, "too few props");
     pf_status st = pf_props_check(law->props, PF_BEND_NCOMMON, props, nprops);
     if (st.code != PF_OK)
         return st;
-    int nused = law->nprops;
+    int nused = nreq;
     if (law->count) {
         st = law->count(props, nprops, &nused);
         if (st.code != PF_OK)
@@ -64,6 +105,9 @@ pf_status pf_bend_check(const pf_bend_law *law, const double *props, int nprops,
         if (st.code != PF_OK)
             return st;
     }
+    st = thermal_check(law, props, nprops);
+    if (st.code != PF_OK)
+        return st;
     *nstatev_needed = pf_bend_nstatev(law, props);
     return pf_status_ok();
 }
@@ -82,15 +126,20 @@ static void sym_from3(const double v[3], double T[9])
     T[0] = v[0], T[4] = v[1], T[1] = T[3] = v[2];
 }
 
-pf_status pf_bend_update(const pf_bend_law *law, const double *props, pf_bend_point *p)
+pf_status pf_bend_update(const pf_bend_law *law, const double *props, int nprops,
+                         pf_bend_point *p)
 {
+    double aT;
+    pf_status st = pf_bend_shift(law, props, nprops, p->temp, &aT);
+    if (st.code != PF_OK)
+        return st;
     double f33 = pf_bend_f33(p->F);
     if (!(f33 > 0.0))
         return pf_status_make(PF_ERR_SINGULAR, 0, p->F[0] * p->F[4] - p->F[1] * p->F[3],
                               "in-plane det F <= 0");
     double Fin[9] = {p->F[0], p->F[1], 0.0, p->F[3], p->F[4], 0.0, 0.0, 0.0, 1.0};
     double R[9], U[9];
-    pf_status st = pf_polar_decompose(Fin, R, U);
+    st = pf_polar_decompose(Fin, R, U);
     if (st.code != PF_OK)
         return st;
     const double deg = 3.14159265358979323846 / 180.0;
@@ -119,7 +168,7 @@ pf_status pf_bend_update(const pf_bend_law *law, const double *props, pf_bend_po
     pf_bend_inc in = {0};
     for (int a = 0; a < 3; a++)
         in.dk[a] = A[3 * a] * p->dk[0] + A[3 * a + 1] * p->dk[1] + A[3 * a + 2] * p->dk[2];
-    in.h = p->h;
+    in.h = p->h / aT; /* reduced time: every viscosity times a_T */
     in.t = props[PF_BEND_P_T0] * f33;
     in.s = in.t * in.t * in.t / 12.0;
     in.w[0] = 1.0;
@@ -137,7 +186,7 @@ pf_status pf_bend_update(const pf_bend_law *law, const double *props, pf_bend_po
     pf_mat3_vec(B, in.m, p->m);
     /* Bound: modulus_bound s diag(w) in the frame, symmetric part in the basis of F. */
     double D[9] = {0}, BD[9], Bnd[9];
-    double Eb = law->modulus_bound(props, p->h);
+    double Eb = law->modulus_bound(props, in.h);
     for (int c = 0; c < 3; c++)
         D[4 * c] = Eb * in.s * in.w[c];
     pf_mat3_mul(B, D, BD);

@@ -55,6 +55,24 @@ enum {
     {"kS", "-", 0.0, 1e300, 1, 0, "twist knock-down factor: G12 = E / kS"},                     \
     {"Em", "N/mm", 0.0, 1e300, 0, 0, "membrane stiffness per unit width (0: bending only)"}
 
+/* Temperature (optional, every rate-dependent law): three props at the end of
+ * the law's table, its `thermal` index on.  Time-temperature superposition
+ * for a thermorheologically simple melt (J. D. Ferry, Viscoelastic
+ * Properties of Polymers, 3rd ed., Wiley 1980, ch. 11): every viscosity is
+ * multiplied by the shift factor
+ *   a_T = exp(Q (1/(T + TZERO) - 1/(TREF + TZERO)))   (Arrhenius; Q in K),
+ * i.e. the law runs in reduced time h / a_T, rates a_T times the real ones
+ * (the cross model sees a_T gdot), springs unchanged.  T is the section
+ * point's mid-increment temperature.  Q = 0 (or the props left out): the
+ * law is isothermal and no temperature is read. */
+enum { PF_BEND_T_Q = 0, PF_BEND_T_TREF, PF_BEND_T_TZERO, PF_BEND_NTHERMAL };
+
+#define PF_BEND_THERMAL_PROPS                                                                   \
+    {"Q", "K", -1e6, 1e6, 0, 0, "activation temperature of the viscosity shift a_T (0: none)"},   \
+    {"TREF", "temperature", -1e300, 1e300, 0, 0, "reference temperature of the viscosities"},    \
+    {"TZERO", "temperature", 0.0, 1e300, 0, 0,                                                 \
+     "absolute zero offset: T + TZERO is absolute (273.15 for Celsius)"}
+
 #define PF_BEND_MAX_STATEV 32
 
 /* One increment of a frame-level law.  The kernel reads dk, h, t, s, w and
@@ -89,6 +107,9 @@ typedef struct {
     /* Upper bound of the fibre-direction increment modulus (MPa) over an
      * increment h, for the conservative stiffness of VUGENS. */
     double (*modulus_bound)(const double *props, double h);
+    /* Index of the temperature props in the table (PF_BEND_THERMAL_PROPS,
+     * optional: the props before it are the ones required); 0: none. */
+    int thermal;
 } pf_bend_law;
 
 extern const pf_bend_law pf_bend_elastic_law; /* PF_BEND_ELASTIC (elastic.c) */
@@ -109,6 +130,7 @@ typedef struct {
     double F[9];          /* in, deformation gradient (in-plane part used) */
     double dk[3];         /* in, curvature increment 11, 22, 12 (tensor) */
     double h;             /* in, time increment */
+    double temp;          /* in, mid-increment temperature (read when the law's Q != 0) */
     const double *sv_old; /* in, law SDVs at the start */
     double *sv_new;       /* out */
     double m[3];          /* out, moments 11, 22, 12 */
@@ -118,7 +140,11 @@ typedef struct {
     double work, diss;    /* out, per unit reference area */
 } pf_bend_point;
 
-pf_status pf_bend_update(const pf_bend_law *law, const double *props, pf_bend_point *p);
+pf_status pf_bend_update(const pf_bend_law *law, const double *props, int nprops,
+                         pf_bend_point *p);
+/* The shift factor a_T of these props at temperature T (1: isothermal). */
+pf_status pf_bend_shift(const pf_bend_law *law, const double *props, int nprops, double T,
+                        double *aT);
 
 /* f33 = 1 / det of the in-plane 2x2 part of F (row-major 3x3); 0 if det <= 0. */
 double pf_bend_f33(const double F[9]);

@@ -45,5 +45,5 @@ static double elastic_bound(const double *props, double h)
 
 const pf_bend_law pf_bend_elastic_law = {
     "PF_BEND_ELASTIC", elastic_props, PF_BEND_NCOMMON + 1, elastic_sdvs,
-    NULL, elastic_nstatev, NULL, elastic_update, elastic_bound,
+    NULL, elastic_nstatev, NULL, elastic_update, elastic_bound, 0,
 };

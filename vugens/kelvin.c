@@ -27,6 +27,7 @@ static const pf_prop_spec vk_props[] = {
     {"eta_inf", "MPa s", 0.0, 1e300, 0, 0, "infinite-rate viscosity (cross model)"},
     {"mc", "s^(1-nc)", 0.0, 1e300, 0, 0, "cross-model time constant (0: constant eta0)"},
     {"nc", "-", 0.0, 1.0, 0, 0, "cross-model rate exponent"},
+    PF_BEND_THERMAL_PROPS,
 };
 
 static const pf_sdv_spec vk_sdvs[] = {
@@ -36,7 +37,7 @@ static const pf_sdv_spec vk_sdvs[] = {
     {"Mv11f", "N mm/mm", "viscous moment M^11 of the last increment (frame)"},
     {"Mv22f", "N mm/mm", "viscous moment M^22 (frame)"},
     {"Mv12f", "N mm/mm", "viscous twisting moment M^12 (frame)"},
-    {"gdot", "1/s", "outer-fibre strain rate of the last increment"},
+    {"gdot", "1/s", "outer-fibre strain rate of the last increment (reduced: a_T times it)"},
 };
 
 static int vk_nstatev(const double *props)
@@ -107,6 +108,6 @@ static double vk_bound(const double *props, double h)
 }
 
 const pf_bend_law pf_bend_vk_law = {
-    "PF_BEND_VK", vk_props, PF_BEND_NCOMMON + 5, vk_sdvs,
-    NULL, vk_nstatev, NULL, vk_update, vk_bound,
+    "PF_BEND_VK", vk_props, PF_BEND_NCOMMON + 5 + PF_BEND_NTHERMAL, vk_sdvs,
+    NULL, vk_nstatev, NULL, vk_update, vk_bound, PF_BEND_NCOMMON + 5,
 };

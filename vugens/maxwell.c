@@ -44,6 +44,7 @@ static const pf_prop_spec mx_props[] = {
     {"E0", "MPa", 0.0, 1e300, 0, 0, "equilibrium spring modulus along yarn 1"},
     {"nbranch", "-", 0.0, 4.0, 0, 0, "number of Maxwell branches (integer 0..4)"},
     BRANCH(1), BRANCH(2), BRANCH(3), BRANCH(4),
+    PF_BEND_THERMAL_PROPS, /* after all four branches: their place does not move */
 };
 
 #define MX_FIXED (PF_BEND_NCOMMON + 2)
@@ -268,6 +269,6 @@ static double mx_bound(const double *props, double h)
 }
 
 const pf_bend_law pf_bend_maxwell_law = {
-    "PF_BEND_MAXWELL", mx_props, MX_FIXED + 16, mx_sdvs,
-    mx_count, mx_nstatev, mx_check, mx_update, mx_bound,
+    "PF_BEND_MAXWELL", mx_props, MX_FIXED + 16 + PF_BEND_NTHERMAL, mx_sdvs,
+    mx_count, mx_nstatev, mx_check, mx_update, mx_bound, MX_FIXED + 16,
 };

@@ -100,5 +100,5 @@ static double soft_bound(const double *props, double h)
 
 const pf_bend_law pf_bend_soft_law = {
     "PF_BEND_SOFT", soft_props, PF_BEND_NCOMMON + 4, soft_sdvs,
-    NULL, soft_nstatev, NULL, soft_update, soft_bound,
+    NULL, soft_nstatev, NULL, soft_update, soft_bound, 0,
 };

@@ -26,7 +26,7 @@ void ugens_(double *ddndde, double *force, double *statev, double *sse, double *
             const double *basis, const int *noel, const int *npt, const int *kstep,
             const int *kinc, const int *nit, const int *linper, pf_strlen cename_len)
 {
-    (void)pnewdt, (void)tss, (void)time, (void)temp, (void)dtemp, (void)predef, (void)dpred;
+    (void)pnewdt, (void)tss, (void)time, (void)predef, (void)dpred;
     (void)jprops, (void)njprop, (void)coords, (void)celent, (void)thick, (void)curv;
     (void)basis, (void)kstep, (void)kinc, (void)nit, (void)linper;
     const size_t len = pf_fortran_len(cename_len);
@@ -44,11 +44,12 @@ void ugens_(double *ddndde, double *force, double *statev, double *sse, double *
             p.F[3 * i + j] = dfgrd[i + 3 * j];
     p.dk[0] = dstran[3], p.dk[1] = dstran[4], p.dk[2] = 0.5 * dstran[5];
     p.h = *dtime;
+    p.temp = *temp + 0.5 * *dtemp;
     for (int i = 0; i < nsv; i++)
         sv_old[i] = sv_new[i] = statev[i];
     p.sv_old = sv_old;
     p.sv_new = sv_new;
-    pf_status st = pf_bend_update(law, props, &p);
+    pf_status st = pf_bend_update(law, props, *nprops, &p);
     if (st.code != PF_OK) {
         pf_gens_report(PF_SOLVER_STANDARD, cename, len, law, st, *noel, *npt);
         return;

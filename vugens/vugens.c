@@ -40,7 +40,7 @@ void vugens_(const int *nblock, const int *ndir, const int *nshr, const int *nst
              pf_real *ddndde, pf_real *tvsDamage, pf_strlen cElsetName_len)
 {
     (void)nfieldv, (void)kIntPt, (void)kIncr, (void)stepTime, (void)totalTime, (void)coordMp;
-    (void)tempOld, (void)fieldOld, (void)direct, (void)thickness, (void)tempNew;
+    (void)fieldOld, (void)direct, (void)thickness;
     (void)fieldNew, (void)momentOld, (void)tvsDamage;
     const size_t len = pf_fortran_len(cElsetName_len);
     double pd[PF_VUGENS_MAX_PROPS];
@@ -67,11 +67,12 @@ void vugens_(const int *nblock, const int *ndir, const int *nshr, const int *nst
         for (int j = 0; j < 3; j++)
             p.dk[j] = (double)curvInc[k + j * nb];
         p.h = (double)*dt;
+        p.temp = 0.5 * ((double)tempOld[k] + (double)tempNew[k]);
         for (int i = 0; i < nsv; i++)
             sv_old[i] = sv_new[i] = (double)stateOld[k + i * nb];
         p.sv_old = sv_old;
         p.sv_new = sv_new;
-        pf_status st = pf_bend_update(law, pd, &p);
+        pf_status st = pf_bend_update(law, pd, np, &p);
         double fo = pf_bend_f33(Fo), fn = pf_bend_f33(Fn);
         if (st.code == PF_OK && !(fo > 0.0 && fn > 0.0))
             st = pf_status_make(PF_ERR_SINGULAR, 0, 0.0, "in-plane det F <= 0 (old or new)");
