@@ -359,6 +359,7 @@ static void summarise(const pf_gap_state *g, pf_gap_summary *sum)
             sum->pred[sum->npred][1] = hc->c[k].x[i];
             sum->pred[sum->npred][2] = g->base.pred[k][i];
             sum->pred[sum->npred][3] = g->neff ? g->eff[0].pred[k][i] : NAN;
+            sum->pred[sum->npred][4] = hc->ncond >= 2 ? hc->c[k].cond[1] : NAN;
         }
 }
 

@@ -77,11 +77,11 @@ typedef struct {
     double shrink[PF_GAP_MAX_EFFECTS], lo[PF_GAP_MAX_EFFECTS], hi[PF_GAP_MAX_EFFECTS];
     double base_rmse, noise;
     int unexplained;
-    /* The held-out predictions (condition, x, base, first effect) of the
-     * first PF_GAP_SUM_PRED points: what a twin's shrink on new data is
-     * computed from. */
+    /* The held-out predictions (condition, x, base, first effect, second
+     * condition or NaN) of the first PF_GAP_SUM_PRED points: what a twin's
+     * shrink on new data is computed from. */
     int npred;
-    double pred[PF_GAP_SUM_PRED][4];
+    double pred[PF_GAP_SUM_PRED][5];
 } pf_gap_summary;
 
 /* Where a diagnosis goes: each output is skipped when NULL / 0. */

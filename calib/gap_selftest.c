@@ -9,14 +9,24 @@
  *           null effect}: recovered when VK is accepted and the null is not;
  *   none    truth elastic; menu {VK}: a false positive when VK is accepted;
  *   offmenu truth elastic + fixture friction beyond 0.2 rad; menu {VK}:
- *           detected when the report says the gap is not explained.
+ *           detected when the report says the gap is not explained;
+ *   friction hidden fixture friction; menu {friction (rig), VK}: recovered
+ *           when friction is the ladder's top;
+ *   temperature  every speed also at 240, 260, 280 C (the curves' COND2),
+ *           truth Voigt-Kelvin whose viscosity shifts with temperature
+ *           (a_T Arrhenius, Q log-uniform Q_LO..Q_HI, TREF 260 C); base
+ *           isothermal VK; menu {temperature (Q free), shear thinning}:
+ *           recovered when temperature is the ladder's top;
+ *   none_t  the same design, truth isothermal VK: a false positive when
+ *           anything is accepted.
  * Coverage: for the hidden twins, the share whose shrink interval holds the
  * shrink of the fitted models (the tool's own held-out predictions) on the
  * twin's population, new replicates of the same speeds: what "how far the
  * gap shrinks" promises a user.
  *
  * The hidden effect's size is measured without the tool: the RMSE that the
- * best elastic law (E by least squares, M linear in E) leaves on the nominal
+ * best base law (elastic: E by least squares, M linear in E; isothermal VK:
+ * E and eta, M linear in both at constant speed) leaves on the nominal
  * truth curves, over the RMSE of the data about those curves (the noise a
  * perfect model leaves).  eta is drawn log-uniform so that sizes straddle
  * the target's threshold of three; recovery is scored on sizes >= 3 and
@@ -48,14 +58,25 @@
 #define NTRUTH 20       /* new data sets for the procedure's shrink */
 #define NREP 3          /* replicates per speed */
 static const double RPM[3] = {0.1, 1, 10};   /* the speeds */
+#define NTEMP 3         /* temperatures of the thermal design */
+static const double TEMP[NTEMP] = {240, 260, 280};   /* C */
+#define TREF_C 260.0    /* the truth's reference temperature; the others run there */
+#define Q_LO 1500.0     /* K: the hidden activation temperature (12-210 kJ/mol), sizes 1-11 */
+#define Q_HI 25000.0
+#define ETA_T 100.0     /* MPa s: the thermal twins' viscosity at TREF_C */
+#define NCOND (3 * NTEMP)
 
-typedef enum { TWIN_HIDDEN, TWIN_NONE, TWIN_OFFMENU, TWIN_FRICTION, TWIN_KINDS } twin_kind;
+typedef enum {
+    TWIN_HIDDEN, TWIN_NONE, TWIN_OFFMENU, TWIN_FRICTION, TWIN_TEMPERATURE, TWIN_NONE_T,
+    TWIN_KINDS
+} twin_kind;
 
 typedef struct {
     twin_kind kind;
     double E, eta;          /* truth; eta = 0: elastic */
     int friction;
     double mf;              /* the fixture friction torque, N mm */
+    double q;               /* the viscosity's activation temperature, K (0: none) */
     unsigned long long rng;
     double size;            /* of the hidden effect, in noise units (write_data) */
     int pool_noise;         /* the plans' POOL=NOISE */
@@ -63,42 +84,85 @@ typedef struct {
     const char *interval;   /* the plans' INTERVAL= option (pf_gap_selftest_interval) */
 } twin;
 
-/* One truth curve through the rig. */
-static int truth_curve(const pf_entries *e, const twin *tw, double rpm, double t,
+static int thermal_design(twin_kind k)
+{
+    return k == TWIN_TEMPERATURE || k == TWIN_NONE_T;
+}
+
+/* The twin's conditions (speed, temperature): 3 speeds, at 3 temperatures
+ * in the thermal design, else at TREF_C. */
+static int twin_conds(const twin *tw, double rpm[NCOND], double temp[NCOND])
+{
+    int nt = thermal_design(tw->kind) ? NTEMP : 1, n = 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < nt; j++, n++)
+            rpm[n] = RPM[i], temp[n] = nt > 1 ? TEMP[j] : TREF_C;
+    return n;
+}
+
+/* One truth curve through the rig (q = 0: the temperature is not read). */
+static int truth_curve(const pf_entries *e, const twin *tw, double rpm, double T, double t,
                        pf_rig_table *tb, char *err, size_t errlen)
 {
     pf_section_case sec = {0};
     snprintf(sec.elset, sizeof sec.elset, "PF_BEND_VK_TRUTH");
-    sec.thickness = t, sec.nprops = 12, sec.nstatev = 7;
-    double p[12] = {t, 1, 0, 90, 1, 1, 0, tw->E, tw->eta > 0 ? tw->eta : 1e-9, 0, 0, 1};
+    sec.thickness = t, sec.nprops = 15, sec.nstatev = 7;
+    double p[15] = {t, 1, 0, 90, 1, 1, 0, tw->E, tw->eta > 0 ? tw->eta : 1e-9, 0, 0, 1,
+                    tw->q, TREF_C, 273.15};
     sec.props = malloc(sizeof p);
     if (!sec.props)
         return -1;
     memcpy(sec.props, p, sizeof p);
     pf_rotbend_setup s = {.rpm = rpm, .length = 20, .width = 25, .phi_max = 0.5, .n = 50,
                           .every = 1, .entry = PF_SENTRY_UGENS, .friction = tw->friction,
-                          .mf = tw->mf, .phi_f = 0.2};
+                          .mf = tw->mf, .phi_f = 0.2, .temperature = T};
     int rc = pf_rotbend_run(&sec, e, &s, tb, err, errlen);
     pf_section_case_free(&sec);
     return rc;
 }
 
-/* The nominal curve of the truth and, for the effect's size, the elastic
- * curve at the same E: f = elastic / E is what the base can scale. */
+/* The nominal curve of the truth and, for the effect's size, the base's
+ * basis curves at the same condition: the elastic curve at the same E over
+ * E (what the elastic base scales) and, for the isothermal VK base of the
+ * thermal design, the viscous moment per unit eta (what it adds). */
 typedef struct {
-    double ff, fm, mm, se;
+    double G[2][2], b[2], mm, se;   /* normal equations of the basis, sum m^2 */
     long n;
 } twin_sums;
 
-static int nominal_curves(const pf_entries *e, const twin *tw, double rpm, pf_rig_table *nom,
-                          pf_rig_table *el, char *err, size_t errlen)
+static int base_terms(twin_kind k)
 {
-    twin elastic = *tw;
-    elastic.eta = 0, elastic.friction = 0;
-    int rc = truth_curve(e, tw, rpm, 0.2, nom, err, errlen);
-    if (rc == 0 && (rc = truth_curve(e, &elastic, rpm, 0.2, el, err, errlen)) != 0)
+    return thermal_design(k) ? 2 : 1;
+}
+
+static int nominal_curves(const pf_entries *e, const twin *tw, double rpm, double T,
+                          pf_rig_table *nom, pf_rig_table f[2], char *err, size_t errlen)
+{
+    twin elastic = *tw, viscous = *tw;
+    elastic.eta = 0, elastic.friction = 0, elastic.q = 0;
+    viscous.E = 0, viscous.eta = 1, viscous.friction = 0, viscous.q = 0;
+    int rc = truth_curve(e, tw, rpm, T, 0.2, nom, err, errlen);
+    if (rc == 0 && (rc = truth_curve(e, &elastic, rpm, T, 0.2, &f[0], err, errlen)) != 0)
         pf_rig_table_free(nom);
+    if (rc == 0 && base_terms(tw->kind) > 1 &&
+        (rc = truth_curve(e, &viscous, rpm, T, 0.2, &f[1], err, errlen)) != 0)
+        pf_rig_table_free(nom), pf_rig_table_free(&f[0]);
     return rc;
+}
+
+/* What the best base leaves of sum m^2: the least-squares residual. */
+static double base_residual(const twin_sums *z, int nb)
+{
+    double fit = 0.0;
+    if (nb == 1 && z->G[0][0] > 0)
+        fit = z->b[0] * z->b[0] / z->G[0][0];
+    else if (nb == 2) {
+        double det = z->G[0][0] * z->G[1][1] - z->G[0][1] * z->G[0][1];
+        if (det > 0)
+            fit = (z->G[1][1] * z->b[0] * z->b[0] - 2 * z->G[0][1] * z->b[0] * z->b[1] +
+                   z->G[0][0] * z->b[1] * z->b[1]) / det;
+    }
+    return fmax(z->mm - fit, 0.0);
 }
 
 /* A replicate's thickness: 0.2 mm scattered normally by THICK_SD. */
@@ -113,28 +177,45 @@ static double noisy(double m, unsigned long long *rng)
     return m * (1 + NOISE * (2 * pf_fit_uniform(rng) - 1) * sqrt(3.0));
 }
 
-/* Writes one speed's replicates; sums for the noise and the effect's size. */
-static int write_speed(const pf_entries *e, twin *tw, double rpm, FILE *f, twin_sums *z,
-                       char *err, size_t errlen)
+static void add_basis(const pf_rig_table *nom, const pf_rig_table *f, int nb, const twin *tw,
+                      twin_sums *z)
 {
-    pf_rig_table nom, el;
-    int rc = nominal_curves(e, tw, rpm, &nom, &el, err, errlen);
+    for (int j = 1; j < nom->nrows; j++) {
+        double x = nom->v[j * nom->ncols + 1], m = nom->v[j * nom->ncols + 3];
+        double g[2] = {f[0].v[j * f[0].ncols + 3] / tw->E,
+                       nb > 1 ? f[1].v[j * f[1].ncols + 3] : 0.0};
+        if (!(x >= 0.05 && x <= 0.5))
+            continue;
+        for (int a = 0; a < nb; a++) {
+            z->b[a] += g[a] * m;
+            for (int c = 0; c < nb; c++)
+                z->G[a][c] += g[a] * g[c];
+        }
+        z->mm += m * m;
+    }
+}
+
+/* Writes one condition's replicates; sums for the noise and the effect's size. */
+static int write_condition(const pf_entries *e, twin *tw, double rpm, double T, FILE *f,
+                           twin_sums *z, char *err, size_t errlen)
+{
+    pf_rig_table nom, fb[2];
+    const int nb = base_terms(tw->kind), th = thermal_design(tw->kind);
+    int rc = nominal_curves(e, tw, rpm, T, &nom, fb, err, errlen);
     if (rc)
         return rc;
-    for (int j = 1; j < nom.nrows; j++) {
-        double x = nom.v[j * nom.ncols + 1], m = nom.v[j * nom.ncols + 3];
-        double fe = el.v[j * el.ncols + 3] / tw->E;
-        if (x >= 0.05 && x <= 0.5)
-            z->ff += fe * fe, z->fm += fe * m, z->mm += m * m;
-    }
+    add_basis(&nom, fb, nb, tw, z);
     for (int r = 0; rc == 0 && r < NREP; r++) {
         pf_rig_table tb;
-        rc = truth_curve(e, tw, rpm, replicate_thickness(&tw->rng), &tb, err, errlen);
+        rc = truth_curve(e, tw, rpm, T, replicate_thickness(&tw->rng), &tb, err, errlen);
         for (int j = 1; rc == 0 && j < tb.nrows; j++) {
             double x = tb.v[j * tb.ncols + 1], m = tb.v[j * tb.ncols + 3];
             double y = noisy(m, &tw->rng);
             double mn = nom.v[j * nom.ncols + 3];
-            fprintf(f, "c%g_%d,%g,%.17g,%.17g\n", rpm, r, rpm, x, y);
+            if (th)
+                fprintf(f, "c%g_%g_%d,%g,%g,%.17g,%.17g\n", rpm, T, r, rpm, T, x, y);
+            else
+                fprintf(f, "c%g_%d,%g,%.17g,%.17g\n", rpm, r, rpm, x, y);
             if (x >= 0.05 && x <= 0.5)
                 z->se += (mn - y) * (mn - y), z->n++;
         }
@@ -142,7 +223,8 @@ static int write_speed(const pf_entries *e, twin *tw, double rpm, FILE *f, twin_
             pf_rig_table_free(&tb);
     }
     pf_rig_table_free(&nom);
-    pf_rig_table_free(&el);
+    for (int a = 0; a < nb; a++)
+        pf_rig_table_free(&fb[a]);
     return rc;
 }
 
@@ -152,25 +234,35 @@ static int write_speed(const pf_entries *e, twin *tw, double rpm, FILE *f, twin_
 static int write_data(const pf_entries *e, twin *tw, const char *dir, char *err,
                       size_t errlen)
 {
-    FILE *f = pf_gap_twin_csv(dir, "curve,rate_rpm,angle_rad,moment_Nmm", err, errlen);
+    const int th = thermal_design(tw->kind);
+    FILE *f = pf_gap_twin_csv(dir, th ? "curve,rate_rpm,temp_C,angle_rad,moment_Nmm"
+                                      : "curve,rate_rpm,angle_rad,moment_Nmm", err, errlen);
     if (!f)
         return -1;
     twin_sums z = {0};
-    int rc = 0;
-    for (int i = 0; rc == 0 && i < 3; i++)
-        rc = write_speed(e, tw, RPM[i], f, &z, err, errlen);
+    double rpm[NCOND], temp[NCOND];
+    int rc = 0, nc = twin_conds(tw, rpm, temp);
+    for (int i = 0; rc == 0 && i < nc; i++)
+        rc = write_condition(e, tw, rpm[i], temp[i], f, &z, err, errlen);
     rc = pf_gap_twin_close(f, dir, rc, err, errlen);
     double rmse_truth = z.n ? sqrt(z.se / z.n) : NAN;
     /* each nominal point stands for its NREP replicates in z.n */
-    double resid = z.ff > 0 ? fmax(z.mm - z.fm * z.fm / z.ff, 0.0) : 0.0;
-    tw->size = z.n ? sqrt(NREP * resid / z.n) / rmse_truth : NAN;
+    tw->size = z.n ? sqrt(NREP * base_residual(&z, base_terms(tw->kind)) / z.n) / rmse_truth
+                   : NAN;
     return rc;
 }
 
-#define FIT_LINE                                                                       \
-    "*FIT, DATA=twin.csv, CURVE=curve, X=angle_rad, Y=moment_Nmm, COND1=rate_rpm, XMAX=0.5, " \
-    "SKIP=0.05, STARTS=1, SEED=1\n"
-#define FIT "*RIG, TYPE=ROTATION BENDING, LENGTH=20, WIDTH=25, ROTATION=0.52, INC=52\n" FIT_LINE
+#define FIT_COLS "*FIT, DATA=twin.csv, CURVE=curve, X=angle_rad, Y=moment_Nmm, COND1=rate_rpm, "
+#define FIT_TAIL "XMAX=0.5, SKIP=0.05, STARTS=1, SEED=1\n"
+#define FIT_LINE FIT_COLS FIT_TAIL
+#define FIT_RIG "*RIG, TYPE=ROTATION BENDING, LENGTH=20, WIDTH=25, ROTATION=0.52, INC=52\n"
+#define FIT FIT_RIG FIT_LINE
+/* the thermal design's: three parameters or four, smooth: Levenberg-Marquardt */
+#define FIT_T FIT_RIG FIT_COLS "COND2=temp_C, OPTIMIZER=LEVENBERG MARQUARDT, " FIT_TAIL
+#define VK_HEAD(n) \
+    "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=" #n ", VARIABLES=7\n 0.2\n" \
+    " 0.2, 1., 0., 90., 1., 1., 0., 300.\n"
+#define VK_FREE "*FREE\n 8, 1., 10000.\n 9, 1., 100000.\n"
 
 int pf_gap_twin_text(const char *dir, const char *name, const char *text)
 {
@@ -204,16 +296,27 @@ int pf_gap_twin_close(FILE *f, const char *dir, int rc, char *err, size_t errlen
     return rc;
 }
 
+/* The thermal design's base (isothermal VK) and menu: temperature (Q free)
+ * and shear thinning (the cross model's mc, nc free), each VK with E, eta0. */
+static int write_thermal_cases(const char *dir)
+{
+    int rc = pf_gap_twin_text(dir, "vk_iso.inp", VK_HEAD(12) " 500., 0., 0., 1.\n" FIT_T VK_FREE);
+    rc |= pf_gap_twin_text(dir, "vk_temp.inp", VK_HEAD(15) " 500., 0., 0., 1., 1000., 260., "
+                           "273.15\n" FIT_T VK_FREE " 13, -30000., 30000.\n");
+    rc |= pf_gap_twin_text(dir, "vk_cross.inp", VK_HEAD(12) " 500., 0., 1., 0.5\n" FIT_T
+                           VK_FREE " 11, 0., 10000.\n 12, 0., 1.\n");
+    return rc;
+}
+
 static int write_cases(const char *dir, const twin *tw, int B)
 {
-    int rc = pf_gap_twin_text(dir, "elastic.inp",
+    const int th = thermal_design(tw->kind);
+    int rc = th ? write_thermal_cases(dir) : 0;
+    rc |= pf_gap_twin_text(dir, "elastic.inp",
                         "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, "
                         "VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n" FIT
                         "*FREE\n 8, 1., 10000.\n");
-    rc |= pf_gap_twin_text(dir, "vk.inp",
-                     "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=12, "
-                     "VARIABLES=7\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n 500., 0., 0., 1.\n"
-                     FIT "*FREE\n 8, 1., 10000.\n 9, 1., 100000.\n");
+    rc |= pf_gap_twin_text(dir, "vk.inp", VK_HEAD(12) " 500., 0., 0., 1.\n" FIT VK_FREE);
     rc |= pf_gap_twin_text(dir, "friction.inp",
                      "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, "
                      "VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n"
@@ -226,12 +329,17 @@ static int write_cases(const char *dir, const twin *tw, int B)
         "*EFFECT, NAME=vk, CASE=vk.inp\n",
         "*EFFECT, NAME=vk, CASE=vk.inp\n",
         "*EFFECT, NAME=friction, CASE=friction.inp, RIG\n*EFFECT, NAME=vk, CASE=vk.inp\n",
+        "*EFFECT, NAME=temperature, CASE=vk_temp.inp\n"
+        "*EFFECT, NAME=shear thinning, CASE=vk_cross.inp\n",
+        "*EFFECT, NAME=temperature, CASE=vk_temp.inp\n"
+        "*EFFECT, NAME=shear thinning, CASE=vk_cross.inp\n",
     };
     char plan[512];
     snprintf(plan, sizeof plan,
-             "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=elastic.inp\n%s"
+             "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=%s\n%s"
              "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d%s\n",
-             tw->pool_noise ? "NOISE" : "DATA", menus[tw->kind], B, tw->refit, tw->interval);
+             tw->pool_noise ? "NOISE" : "DATA", th ? "vk_iso.inp" : "elastic.inp",
+             menus[tw->kind], B, tw->refit, tw->interval);
     rc |= pf_gap_twin_text(dir, "plan.inp", plan);
     return rc;
 }
@@ -242,6 +350,8 @@ typedef struct {
     int fsmall, fsmall_hits;         /* friction twins below three times the noise */
     int nsmall, small_hits;          /* hidden twins below three times the noise */
     double size_lo, size_hi;         /* of the scored hidden twins */
+    int covered_t, tsmall, tsmall_hits;   /* the temperature twins' */
+    double tsize_lo, tsize_hi;
 } tally;
 
 int pf_gap_twin_dir(char *dir, size_t n, char *err, size_t errlen)
@@ -268,25 +378,29 @@ int pf_gap_twin_finish(const pf_entries *e, const char *dir, int rc, pf_gap_summ
     return rc;
 }
 
-/* The base's held-out prediction at (condition, x) in s, NULL if none. */
-static const double *base_at(const pf_gap_summary *s, double cond, double x)
+/* The base's held-out prediction at (speed, temperature, x) in s, NULL if
+ * none (the temperature is matched when the curves have one). */
+static const double *base_at(const pf_gap_summary *s, double cond, double T, double x)
 {
     for (int k = 0; k < s->npred; k++)
-        if (s->pred[k][0] == cond && s->pred[k][1] == x)
+        if (s->pred[k][0] == cond && s->pred[k][1] == x &&
+            (isnan(s->pred[k][4]) || s->pred[k][4] == T))
             return &s->pred[k][2];
     return NULL;
 }
 
 /* A twin's population: the truth at NHERM Gauss-Hermite thickness nodes
- * per speed, and the nodes' weights (normalised). */
+ * per condition, and the nodes' weights (normalised). */
 typedef struct {
-    pf_rig_table t[3][NHERM];
+    int nc;
+    double rpm[NCOND], temp[NCOND];
+    pf_rig_table t[NCOND][NHERM];
     double w[NHERM];
 } population;
 
 static void population_close(population *P)
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < P->nc; i++)
         for (int q = 0; q < NHERM; q++)
             pf_rig_table_free(&P->t[i][q]);
 }
@@ -306,10 +420,11 @@ static int population_open(const pf_entries *e, const twin *tw, population *P, c
     int rc = 0;
     for (int q = 0; q < NHERM; q++)
         P->w[q] = w[q] / wsum;
-    for (int i = 0; rc == 0 && i < 3; i++)
+    P->nc = twin_conds(tw, P->rpm, P->temp);
+    for (int i = 0; rc == 0 && i < P->nc; i++)
         for (int q = 0; rc == 0 && q < NHERM; q++)
-            rc = truth_curve(e, tw, RPM[i], 0.2 * (1 + THICK_SD * z[q]), &P->t[i][q], err,
-                             errlen);
+            rc = truth_curve(e, tw, P->rpm[i], P->temp[i], 0.2 * (1 + THICK_SD * z[q]),
+                             &P->t[i][q], err, errlen);
     gsl_integration_fixed_free(gh);
     if (rc)
         population_close(P);
@@ -322,12 +437,12 @@ static int population_open(const pf_entries *e, const twin *tw, population *P, c
 static void population_sse(const population *P, const pf_gap_summary *s, double *sb,
                            double *se)
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < P->nc; i++)
         for (int q = 0; q < NHERM; q++) {
             const pf_rig_table *tb = &P->t[i][q];
             for (int j = 1; j < tb->nrows; j++) {
                 double m = tb->v[j * tb->ncols + 3], n2 = m * m * NOISE * NOISE;
-                const double *b = base_at(s, RPM[i], tb->v[j * tb->ncols + 1]);
+                const double *b = base_at(s, P->rpm[i], P->temp[i], tb->v[j * tb->ncols + 1]);
                 if (b)
                     *sb += P->w[q] * ((b[0] - m) * (b[0] - m) + n2),
                     *se += P->w[q] * ((b[1] - m) * (b[1] - m) + n2);
@@ -355,7 +470,7 @@ static int run_twin(const pf_entries *e, twin *tw, int B, pf_gap_summary *s, cha
  * diagnosis' own fitted models (s) on new specimens (what `coverage`
  * scores).  *proc: that of the procedure, which leave-one-condition-out estimates: the expected held-out
  * errors of base and effect, each fitted anew on NTRUTH new data sets of the
- * twin (docs/gap.md, "Intervals"). */
+ * twin (docs/gap.md, "Intervals"); proc NULL: not computed. */
 static int true_shrinks(const pf_entries *e, const twin *tw, const pf_gap_summary *s,
                         double *fits, double *proc, char *err, size_t errlen)
 {
@@ -367,6 +482,10 @@ static int true_shrinks(const pf_entries *e, const twin *tw, const pf_gap_summar
     *fits = sqrt(sb / se);
     sb = se = 0;
     int rc = 0;
+    if (!proc) {   /* these fits' shrink only */
+        population_close(&P);
+        return 0;
+    }
     pf_gap_summary r;
     for (int k = 0; rc == 0 && k < NTRUTH; k++) {
         twin d = *tw;
@@ -410,9 +529,19 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
         t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
     } else if (k == TWIN_FRICTION && tw->size < 3.0) {
         t->fsmall++, t->fsmall_hits += pf_gap_top(&s) == 0;
+    } else if (k == TWIN_TEMPERATURE && tw->size < 3.0) {
+        t->tsmall++, t->tsmall_hits += pf_gap_top(&s) == 0;
+    } else if (k == TWIN_TEMPERATURE) {
+        double fits = NAN;
+        if ((rc = true_shrinks(e, tw, &s, &fits, NULL, err, errlen)) != 0)
+            return rc;
+        t->n[k]++, t->hits[k] += pf_gap_top(&s) == 0;
+        t->covered_t += fits >= s.lo[0] && fits <= s.hi[0];
+        t->tsize_lo = fmin(t->tsize_lo, tw->size), t->tsize_hi = fmax(t->tsize_hi, tw->size);
     } else {
         t->n[k]++;
         t->hits[k] += k == TWIN_NONE      ? accepted
+                      : k == TWIN_NONE_T  ? pf_gap_top(&s) >= 0
                       : k == TWIN_OFFMENU ? s.unexplained
                                           : pf_gap_top(&s) == 0;
     }
@@ -442,6 +571,13 @@ const char *pf_gap_selftest_interval(const pf_gap_selftest_opts *o, int default_
     return (o->interval < 0 ? default_t : o->interval) ? ", INTERVAL=T" : "";
 }
 
+/* Pooled over both designs with nothing hidden. */
+static double false_positives(const tally *t)
+{
+    return pf_gap_rate(t->hits[TWIN_NONE] + t->hits[TWIN_NONE_T],
+                       t->n[TWIN_NONE] + t->n[TWIN_NONE_T]);
+}
+
 static void report(const tally *t, const pf_gap_selftest_opts *o)
 {
     printf("plyform gap self-test: %d twins per scenario (bending, rotation-bending rig, "
@@ -460,10 +596,19 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
            "{friction, vk}; %d below)\n",
            100 * pf_gap_rate(t->hits[TWIN_FRICTION], t->n[TWIN_FRICTION]), t->n[TWIN_FRICTION],
            t->fsmall);
-    printf("  false positives, nothing hidden    %5.1f %%  (target <= 10)\n",
-           100 * pf_gap_rate(t->hits[TWIN_NONE], t->n[TWIN_NONE]));
+    printf("  hidden temperature recovered       %5.1f %%  (%d twins of size >= 3, sizes "
+           "%.1f-%.1f; menu {temperature, shear thinning}, base isothermal VK; %d below, "
+           "%.0f %% of them)\n", 100 * pf_gap_rate(t->hits[TWIN_TEMPERATURE],
+                                                t->n[TWIN_TEMPERATURE]),
+           t->n[TWIN_TEMPERATURE], t->tsize_lo, t->tsize_hi, t->tsmall,
+           100 * pf_gap_rate(t->tsmall_hits, t->tsmall));
+    printf("  false positives, nothing hidden    %5.1f %%  (target <= 10; one temperature "
+           "%.1f %%, three %.1f %%)\n", 100 * false_positives(t),
+           100 * pf_gap_rate(t->hits[TWIN_NONE], t->n[TWIN_NONE]),
+           100 * pf_gap_rate(t->hits[TWIN_NONE_T], t->n[TWIN_NONE_T]));
     printf("  shrink intervals holding the truth %5.1f %%  (target 90-98; these fits' shrink "
-           "on new specimens)\n", 100 * pf_gap_rate(t->covered, t->n[0]));
+           "on new specimens; temperature twins %.1f %%)\n", 100 * pf_gap_rate(t->covered, t->n[0]),
+           100 * pf_gap_rate(t->covered_t, t->n[TWIN_TEMPERATURE]));
     printf("  ... the procedure's shrink         %5.1f %%  (refitted on new data sets)\n",
            100 * pf_gap_rate(t->covered_proc, t->n[0]));
     printf("  off-menu effect reported unexplained %5.1f %%\n",
@@ -473,20 +618,26 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
 int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
                     size_t errlen)
 {
-    tally t = {.size_lo = INFINITY, .size_hi = 0};
+    tally t = {.size_lo = INFINITY, .size_hi = 0, .tsize_lo = INFINITY, .tsize_hi = 0};
     int rc = 0, ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < TWIN_KINDS; kind++) {
-            /* the first three kinds keep the seeds they had before the fourth */
-            unsigned long long seed = kind < TWIN_FRICTION ? (unsigned long long)(k * 3 + kind + 1)
-                                                           : 0x5851F42DULL + (unsigned long long)k;
-            twin tw = {(twin_kind)kind, 125.0, 0.0, kind >= TWIN_OFFMENU, MF_OFF,
-                       0x9E3779B97F4A7C15ULL * seed, NAN, o->pool_noise, o->refit,
+            /* each kind keeps the seeds it had before the later ones came */
+            unsigned long long seed =
+                kind < TWIN_FRICTION    ? (unsigned long long)(k * 3 + kind + 1)
+                : kind == TWIN_FRICTION ? 0x5851F42DULL + (unsigned long long)k
+                                        : 0x2545F491ULL + (unsigned long long)(2 * k + kind);
+            twin tw = {(twin_kind)kind, 125.0, 0.0, kind == TWIN_OFFMENU || kind == TWIN_FRICTION,
+                       MF_OFF, 0.0, 0x9E3779B97F4A7C15ULL * seed, NAN, o->pool_noise, o->refit,
                        pf_gap_selftest_interval(o, 0)};
             if (kind == TWIN_HIDDEN)
                 tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&tw.rng));
             if (kind == TWIN_FRICTION)
                 tw.mf = MF_LO * pow(MF_HI / MF_LO, pf_fit_uniform(&tw.rng));
+            if (thermal_design(tw.kind))
+                tw.eta = ETA_T;
+            if (kind == TWIN_TEMPERATURE)
+                tw.q = Q_LO * pow(Q_HI / Q_LO, pf_fit_uniform(&tw.rng));
             rc = one_twin(e, &tw, &t, err, errlen);
         }
     if (rc)
@@ -506,7 +657,14 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
     pf_json_number(&j, "recovery_rate_friction",
                    pf_gap_rate(t.hits[TWIN_FRICTION], t.n[TWIN_FRICTION]));
     pf_json_number(&j, "friction_scored", t.n[TWIN_FRICTION]);
-    pf_json_number(&j, "false_positive_rate", pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
+    pf_gap_json_family(&j, "temperature", t.hits[TWIN_TEMPERATURE], t.n[TWIN_TEMPERATURE],
+                       t.covered_t);
+    pf_json_number(&j, "temperature_below_3x", t.tsmall);
+    pf_json_number(&j, "false_positive_rate", false_positives(&t));
+    pf_json_number(&j, "false_positive_rate_one_temperature",
+                   pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
+    pf_json_number(&j, "false_positive_rate_three_temperatures",
+                   pf_gap_rate(t.hits[TWIN_NONE_T], t.n[TWIN_NONE_T]));
     pf_json_number(&j, "coverage", pf_gap_rate(t.covered, t.n[0]));
     pf_json_number(&j, "coverage_procedure", pf_gap_rate(t.covered_proc, t.n[0]));
     pf_json_number(&j, "refit", o->refit);

@@ -289,7 +289,10 @@ static void family_recovered(const char *buf, const char *name, double min_score
 }
 
 /* The self-test in its small configuration (docs/gap.md has the large run);
- * the bending twins also hide a fixture friction (menu {friction, vk}). */
+ * the bending twins also hide a fixture friction (menu {friction, vk}) and a
+ * temperature dependence of the viscosity (three temperatures, base
+ * isothermal VK, menu {temperature, shear thinning}), where nothing hidden
+ * must not be answered either. */
 static void test_selftest(void **state)
 {
     (void)state;
@@ -297,6 +300,8 @@ static void test_selftest(void **state)
     selftest_rates("--twins 8 --refit 10", "self", 4, buf, sizeof buf);
     assert_true(key(buf, "hidden_size_min") >= 3.0);
     family_recovered(buf, "friction", 4, "fixture friction (menu {friction, vk})");
+    family_recovered(buf, "temperature", 3, "temperature (menu {temperature, shear thinning})");
+    assert_true(key(buf, "false_positive_rate_three_temperatures") <= 0.1);
 }
 
 /* The woven twins (calib/gap_selftest_woven.c) in a small configuration:
