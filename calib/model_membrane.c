@@ -52,8 +52,10 @@ static void membrane_head(const void *ctx, const pf_material *m, char *buf, size
 }
 
 /* The columns a setups file may set, per rig; SPEED in mm/min as on *RIG. */
-static const char *const pframe_cols[] = {"FRAME", "FABRIC", "SPEED", "THICKNESS", NULL};
-static const char *const bias_cols[] = {"WIDTH", "LENGTH", "SPEED", "THICKNESS", NULL};
+static const char *const pframe_cols[] = {"FRAME", "FABRIC", "SPEED", "THICKNESS",
+                                          "TEMPERATURE", NULL};
+static const char *const bias_cols[] = {"WIDTH", "LENGTH", "SPEED", "THICKNESS", "TEMPERATURE",
+                                        NULL};
 
 /* Row r's non-blank cells over the rig's setup; the bias extension keeps its
  * final shear angle (d_max scales with LENGTH - WIDTH). */
@@ -69,6 +71,8 @@ static void apply_row(const pf_table *t, int r, int bias, membrane_setup *s)
             s->pf.speed = s->be.speed = v / 60.0;
         else if (strcasecmp(n, "THICKNESS") == 0)
             s->pf.h0 = s->be.h0 = v;
+        else if (strcasecmp(n, "TEMPERATURE") == 0)
+            s->pf.temp = s->be.temp = v;
         else if (!bias && strcasecmp(n, "FRAME") == 0)
             s->pf.frame = v;
         else if (!bias && strcasecmp(n, "FABRIC") == 0)

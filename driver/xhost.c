@@ -125,7 +125,7 @@ static int stage_point(const xhost *h, xwork *w, int nb, int i, int k, double t1
     w->einel0[i] = packaging ? 0.0 : p->e_inelas;
     w->charlen[i] = c->char_length;
     w->density[i] = c->density;
-    w->temp[i] = 0.0;
+    w->temp[i] = c->temperature;
     for (int j = 0; j < 3; j++)
         w->coord[i + j * nb] = (double)k;
     return 1;

@@ -37,6 +37,7 @@ typedef struct {
     int nthreads;            /* >1: blocks dealt out in turn to threads */
     double step_time;
     int nincrements;
+    double temperature;      /* tempOld = tempNew of every point (0: none defined) */
 } pf_xhost_config;
 
 typedef struct {

@@ -222,32 +222,41 @@ static void test_sled_fit_stribeck(void **state)
     " 35400., 35400., 0., 1., 1., 0., 90., 0.051,\n -0.83, 6.1275, 0., 0., 0., 0., 10., 89.,\n" \
     " 0., %s\n*Depvar\n 8,\n"
 
-static void write_two_labs(void)
+/* Runs the two picture-frame cases and joins their Fnorm-angle records into
+ * OUT as series ids[0] and ids[1]. */
+static void two_series(const char *const text[2], const char *const ids[2], const char *out)
 {
-    static const char *const labs[] = {"HKUST", "UT"};
-    char text[4096], err[4096], name[64];
-    FILE *f;
-    for (int l = 0; l < 2; l++) {
-        snprintf(text, sizeof text, VISCOUS "*RIG, TYPE=PICTURE FRAME, LAB=%s, THICKNESS=1.2, "
-                 "ANGLE=45, INC=300, FREQUENCY=1\n", 19, "0.02, 0.5", labs[l]);
-        snprintf(name, sizeof name, "lab%d.inp", l);
-        cli_write(name, text);
-        snprintf(text, sizeof text, "rig %%s/lab%d.inp -o %%s/lab%d.csv", l, l);
-        assert_int_equal(cli_plyform(text, err, sizeof err), 0);
+    char cmd[256], err[4096], name[512];
+    for (int k = 0; k < 2; k++) {
+        snprintf(name, sizeof name, "series%d.inp", k);
+        cli_write(name, text[k]);
+        snprintf(cmd, sizeof cmd, "rig %%s/series%d.inp -o %%s/series%d.csv", k, k);
+        assert_int_equal(cli_plyform(cmd, err, sizeof err), 0);
     }
-    snprintf(name, sizeof name, "%s/labs.csv", cli_dir());
-    assert_non_null(f = fopen(name, "w"));
+    snprintf(name, sizeof name, "%s/%s", cli_dir(), out);
+    FILE *f = fopen(name, "w");
+    assert_non_null(f);
     fprintf(f, "series,gamma_deg,Fnorm\n");
-    for (int l = 0; l < 2; l++) {
+    for (int k = 0; k < 2; k++) {
         pf_table t;
-        snprintf(name, sizeof name, "lab%d.csv", l);
+        snprintf(name, sizeof name, "series%d.csv", k);
         cli_load(name, &t);
         for (int r = 0; r < t.nrows; r++)
-            fprintf(f, "%s,%.17g,%.17g\n", labs[l], cli_cell(&t, r, "gamma_deg"),
+            fprintf(f, "%s,%.17g,%.17g\n", ids[k], cli_cell(&t, r, "gamma_deg"),
                     cli_cell(&t, r, "Fnorm"));
         pf_table_free(&t);
     }
     fclose(f);
+}
+
+static void write_two_labs(void)
+{
+    static const char *const labs[] = {"HKUST", "UT"};
+    char text[2][4096];
+    for (int l = 0; l < 2; l++)
+        snprintf(text[l], sizeof text[l], VISCOUS "*RIG, TYPE=PICTURE FRAME, LAB=%s, "
+                 "THICKNESS=1.2, ANGLE=45, INC=300, FREQUENCY=1\n", 19, "0.02, 0.5", labs[l]);
+    two_series((const char *const[2]){text[0], text[1]}, labs, "labs.csv");
 }
 
 #define SETUPS_FIT                                                                        \
@@ -313,6 +322,36 @@ static void test_curve_setups(void **state)
     cli_write("setups_bad.csv", "series,frame,fabric,sped\nHKUST,180,140,10\nUT,250,180,1\n");
     assert_int_equal(cli_plyform("fit %s/bad_setups.inp --quiet", err, sizeof err), 2);
     assert_non_null(strstr(err, "column 'sped' is not a setting of this rig"));
+}
+
+/* The matrix viscosity's temperature through *CURVE SETUPS' TEMPERATURE
+ * column: one lab's frame at 20 and 80 C (the rig made both, qv = 5000 K,
+ * tref 20 C), eta and qv fitted back. */
+static void test_setups_temperature(void **state)
+{
+    (void)state;
+    static const char *const ids[2] = {"T20", "T80"};
+    char text[4096], err[4096], series[2][4096];
+    for (int k = 0; k < 2; k++)
+        snprintf(series[k], sizeof series[k], VISCOUS "*RIG, TYPE=PICTURE FRAME, LAB=HKUST, "
+                 "THICKNESS=1.2, ANGLE=45, INC=300, FREQUENCY=1, TEMPERATURE=%s\n", 22,
+                 "0.02, 1., 5000., 20., 273.15", ids[k] + 1);
+    two_series((const char *const[2]){series[0], series[1]}, ids, "hot.csv");
+    cli_write("hot_setups.csv", "series,temperature\nT20,20\nT80,80\n");
+    snprintf(text, sizeof text, VISCOUS
+             "*RIG, TYPE=PICTURE FRAME, LAB=HKUST, THICKNESS=1.2, ANGLE=45, INC=300\n"
+             "*FIT, DATA=hot.csv, CURVE=series, X=gamma_deg, Y=Fnorm, XMIN=3, XMAX=45, SEED=3, "
+             "OPTIMIZER=LEVENBERG MARQUARDT\n*FREE\n 18, 0., 0.1\n 20, -20000., 20000.\n"
+             "*CURVE SETUPS, DATA=hot_setups.csv, KEY=series\n", 22,
+             "0.005, 1., 1000., 20., 273.15");
+    cli_write("hot_fit.inp", text);
+    assert_int_equal(cli_plyform("fit %s/hot_fit.inp --json %s/h.json --quiet", err, sizeof err),
+                     0);
+    double eta = cli_json_number("h.json", NULL, "eta"), qv = cli_json_number("h.json", NULL, "qv");
+    print_message("curve setups over temperature: eta %.8f, qv %.4f K (truth 0.02, 5000)\n",
+                  eta, qv);
+    PF_ASSERT_REL(eta, 0.02, 1e-5);
+    PF_ASSERT_REL(qv, 5000.0, 1e-5);
 }
 
 /* Intra-ply slip on force against displacement: two specimens the rig made
@@ -412,6 +451,7 @@ int main(void)
         cmocka_unit_test(test_rotbend_fit_temperature),
         cmocka_unit_test(test_curve_setups),
         cmocka_unit_test(test_bias_slip_fit),
+        cmocka_unit_test(test_setups_temperature),
         cmocka_unit_test(test_bad_fit_cases),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);

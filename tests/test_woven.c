@@ -246,23 +246,27 @@ static void test_friction_and_locking(void **state)
  * thickness: under the trellis 2 e12 / dt = cos(gamma) gamma', and the
  * frame's gamma' = v / (L sin theta), theta = 45 deg - gamma / 2, so the
  * dashpot adds h0 eta (cos(gamma) gamma')^nv to Fnorm (the derivation in
- * docs/models.md).  Returns the largest error of that difference over
- * 5..45 deg, relative to its value, for one lab and n increments. */
-static double viscous_error(const char *lab, double nv, int n)
+ * docs/models.md).  With the temperature props (qv != 0, tref 20 C) and
+ * the rig at T, eta is a_T eta, a_T = exp(qv (1/(T + 273.15) - 1/293.15)).
+ * Returns the largest error of that difference over 5..45 deg, relative to
+ * its value, for one lab and n increments. */
+static double viscous_error(const char *lab, double nv, int n, double qv, double T)
 {
-    double pe[19];
+    double pe[22];
     for (int i = 0; i < 13; i++)
         pe[i] = props[i];
     pe[PF_WOVEN_THICK] = 1;
     pe[13] = 0.0, pe[14] = 1.0, pe[15] = 89.0, pe[16] = 0.0;
     pe[PF_WOVEN_ETA] = 2e-3, pe[PF_WOVEN_NV] = nv;
+    pe[PF_WOVEN_QV] = qv, pe[PF_WOVEN_TREF] = 20.0, pe[PF_WOVEN_TZERO] = 273.15;
     pf_pframe_setup s;
     assert_true(pf_pframe_lab(lab, &s));
-    s.h0 = H0, s.gamma_max = 45 * DEG, s.n = n, s.every = n / 9;
+    s.h0 = H0, s.gamma_max = 45 * DEG, s.n = n, s.every = n / 9, s.temp = T;
     pf_entries e;
     pf_entries_builtin(&e);
     pf_rig_opts o = {NULL, NULL, NULL, &e};
-    pf_material m = {.props = pe, .nprops = 19, .nstatev = 8, .density = 2.53e-9};
+    pf_material m = {.props = pe, .nprops = qv != 0.0 ? 22 : 19, .nstatev = 8,
+                     .density = 2.53e-9};
     snprintf(m.name, sizeof m.name, "PF_WOVEN_GLASS_PP");
     pf_rig_table tv, t0;
     char err[512];
@@ -274,7 +278,8 @@ static double viscous_error(const char *lab, double nv, int n)
     for (int r = 1; r < tv.nrows; r++) {
         const double *a = tv.v + (size_t)r * tv.ncols, *b = t0.v + (size_t)r * t0.ncols;
         double g = a[2] * DEG, rate = cos(g) * s.speed / (s.frame * sin(0.25 * M_PI - 0.5 * g));
-        double exact = H0 * 2e-3 * pow(rate, nv);
+        double aT = exp(qv * (1 / (T + 273.15) - 1 / 293.15));
+        double exact = H0 * 2e-3 * aT * pow(rate, nv);
         worst = fmax(worst, fabs(a[5] - b[5] - exact) / exact);
     }
     pf_rig_table_free(&tv), pf_rig_table_free(&t0);
@@ -288,8 +293,8 @@ static void test_viscous_matrix(void **state)
     static const double nvs[] = {1.0, 0.4};
     for (int l = 0; l < 2; l++)
         for (int k = 0; k < 2; k++) {
-            double e1 = viscous_error(labs[l], nvs[k], 900);
-            double e2 = viscous_error(labs[l], nvs[k], 1800);
+            double e1 = viscous_error(labs[l], nvs[k], 900, 0.0, 0.0);
+            double e2 = viscous_error(labs[l], nvs[k], 1800, 0.0, 0.0);
             double order = log2(e1 / e2);
             print_message("viscous matrix, %s, nv %.1f: rel. error of the viscous Fnorm "
                           "%.2e (900 inc) %.2e (1800): order %.2f\n",
@@ -297,6 +302,23 @@ static void test_viscous_matrix(void **state)
             assert_true(e2 < 1e-3);
             assert_true(order > 0.9);
         }
+}
+
+/* The matrix viscosity's temperature (props 20-22) through the rig's
+ * TEMPERATURE: the same closed form with a_T eta, at 0 C (a_T 4.48) and 50 C
+ * (a_T 0.153) for qv = 6000 K; the order of the error as without. */
+static void test_viscous_temperature(void **state)
+{
+    (void)state;
+    static const double Ts[] = {0.0, 50.0};
+    for (int k = 0; k < 2; k++) {
+        double e1 = viscous_error("HKUST", 0.4, 900, 6000.0, Ts[k]);
+        double e2 = viscous_error("HKUST", 0.4, 1800, 6000.0, Ts[k]);
+        print_message("viscous matrix at %g C (qv 6000 K): rel. error %.2e (900 inc) %.2e "
+                      "(1800): order %.2f\n", Ts[k], e1, e2, log2(e1 / e2));
+        assert_true(e2 < 1e-3);
+        assert_true(log2(e1 / e2) > 0.9);
+    }
 }
 
 /* The bias-extension rig against its closed form, area-conserving
@@ -412,7 +434,7 @@ static void test_bias_extension(void **state)
 static void test_bad_props(void **state)
 {
     (void)state;
-    double bad[18];
+    double bad[22];
     for (int i = 0; i < 13; i++)
         bad[i] = props[i];
     bad[PF_WOVEN_THETA2] = 180.0;  /* same yarn line as theta1 = 0 */
@@ -443,6 +465,22 @@ static void test_bad_props(void **state)
     bad[17] = -1e-3;
     assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
     assert_non_null(strstr(err, "prop 18 (eta)"));
+    /* The viscosity's temperature props: all three, an absolute reference,
+     * a temperature above absolute zero (the host passes 0 C here). */
+    bad[17] = 1e-3, bad[18] = 1.0, bad[19] = 6000.0, bad[20] = 20.0, bad[21] = 273.15;
+    c.nprops = 21;
+    assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "qv, tref, tzero come together"));
+    c.nprops = 22, bad[21] = -300.0;
+    assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "prop 22 (tzero)"));
+    bad[21] = 273.15, bad[20] = -300.0;
+    assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "prop 21 (tref) = -300"));
+    assert_non_null(strstr(err, "tref + tzero must be > 0"));
+    bad[20] = 293.15, bad[21] = 0.0;   /* Kelvin: the host's 0 is absolute zero */
+    assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "T + TZERO > 0"));
     pf_abqerr_set_quiet(0);
 }
 
@@ -455,6 +493,7 @@ int main(void)
         cmocka_unit_test(test_rig_matches_closed_form),
         cmocka_unit_test(test_friction_and_locking),
         cmocka_unit_test(test_viscous_matrix),
+        cmocka_unit_test(test_viscous_temperature),
         cmocka_unit_test(test_bias_extension),
         cmocka_unit_test(test_bad_props),
     };

@@ -207,7 +207,7 @@ void umat_(double *stress, double *statev, double *ddsdde, double *sse, double *
            const double *dfgrd1, const int *noel, const int *npt, const int *layer,
            const int *kspt, const int *jstep, const int *kinc, pf_strlen cmname_len)
 {
-    (void)spd, (void)scd, (void)stran, (void)temp, (void)dtemp, (void)predef, (void)dpred;
+    (void)spd, (void)scd, (void)stran, (void)predef, (void)dpred;
     (void)coords, (void)layer, (void)kspt, (void)jstep, (void)kinc;
     size_t len = pf_fortran_len(cmname_len);
     int li = find_law(cmname, len);
@@ -226,6 +226,7 @@ void umat_(double *stress, double *statev, double *ddsdde, double *sse, double *
     pf_xpoint p = {0};
     p.plane_stress = (*ndi == 2);
     p.dt = *dtime, p.step_time = time[0], p.total_time = time[1];
+    p.temp = *temp + 0.5 * *dtemp;
     p.char_length = *celent;
     to_kernel(dstran, nt, 1, p.de);
     to_kernel(stress, nt, 0, p.s_old);

@@ -6,6 +6,7 @@
 #include "../core/msg.h"
 #include "../core/polar.h"
 #include "../core/tensor.h"
+#include "../core/thermal.h"
 
 #include <math.h>
 
@@ -63,11 +64,12 @@ pf_status pf_bend_shift(const pf_bend_law *law, const double *props, int nprops,
     const int t = law->thermal;
     if (!t || nprops < t + PF_BEND_NTHERMAL || props[t + PF_BEND_T_Q] == 0.0)
         return pf_status_ok();
-    const double *q = props + t, ta = T + q[PF_BEND_T_TZERO];
-    if (!isfinite(T) || !(ta > 0.0))
-        return pf_status_make(PF_ERR_NONFINITE, 0, T,
-                              "temperature must be finite with T + TZERO > 0");
-    *aT = exp(q[PF_BEND_T_Q] * (1.0 / ta - 1.0 / (q[PF_BEND_T_TREF] + q[PF_BEND_T_TZERO])));
+    const double *q = props + t;
+    double x;
+    pf_status st = pf_thermal_x(T, q[PF_BEND_T_TREF], q[PF_BEND_T_TZERO], &x);
+    if (st.code != PF_OK)
+        return st;
+    *aT = exp(q[PF_BEND_T_Q] * x);
     if (!(*aT > 0.0) || !isfinite(*aT))
         return pf_status_make(PF_ERR_NONFINITE, 0, T,
                               "the viscosity shift a_T under- or overflows at this temperature");

@@ -1,5 +1,7 @@
 #include "fric.h"
 
+#include "../core/thermal.h"
+
 #include <math.h>
 
 #define PF_BIG 1e300
@@ -71,11 +73,10 @@ pf_status pf_fric_temperature(const pf_fric_params *m, double temp, double f[3])
     f[0] = f[1] = f[2] = 1.0;
     if (!m->thermal)
         return pf_status_ok();
-    double ta = temp + m->t_zero;
-    if (!isfinite(temp) || !(ta > 0.0))
-        return pf_status_make(PF_ERR_NONFINITE, 0, temp,
-                              "temperature must be finite with T + TZERO > 0");
-    double x = 1.0 / ta - 1.0 / (m->t_ref + m->t_zero);
+    double x;
+    pf_status st = pf_thermal_x(temp, m->t_ref, m->t_zero, &x);
+    if (st.code != PF_OK)
+        return st;
     f[0] = exp(m->q_mu * x);
     f[1] = exp(m->q_eta * x);
     f[2] = exp(m->q_tau0 * x);

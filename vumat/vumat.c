@@ -99,7 +99,7 @@ void vumat_(const int *nblock, const int *ndir, const int *nshr, const int *nsta
             pf_real *stressNew, pf_real *stateNew, pf_real *enerInternNew,
             pf_real *enerInelasNew, pf_strlen cmname_len)
 {
-    (void)nfieldv, (void)coordMp, (void)tempOld, (void)fieldOld, (void)tempNew, (void)fieldNew;
+    (void)nfieldv, (void)coordMp, (void)fieldOld, (void)fieldNew;
     size_t len = pf_fortran_len(cmname_len);
     const pf_xlaw *law = find_law(cmname, len);
     if (!law) {
@@ -128,6 +128,7 @@ void vumat_(const int *nblock, const int *ndir, const int *nshr, const int *nsta
         p.plane_stress = (ns == 1);
         p.packaging = (*stepTime == 0 && *totalTime == 0);
         p.dt = *dt, p.step_time = *stepTime, p.total_time = *totalTime;
+        p.temp = 0.5 * ((double)tempOld[k] + (double)tempNew[k]);
         p.density = density[k], p.char_length = charLength[k];
         for (int j = 0; j < nc; j++) {
             p.de[j] = strainInc[k + j * nb];

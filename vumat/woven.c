@@ -2,6 +2,7 @@
 
 #include "../core/frames.h"
 #include "../core/tensor.h"
+#include "../core/thermal.h"
 
 #include <math.h>
 
@@ -30,6 +31,11 @@ static const pf_prop_spec woven_props[PF_WOVEN_NPROPS_ALL] = {
     {"eta", "MPa s^nv", 0.0, PF_PROP_INF, 0, 0,
      "optional: matrix viscosity on the frame shear, s_v = eta abs(r)^(nv-1) r (0: off)"},
     {"nv", "-", 0.0, 2.0, 1, 0, "optional: rate exponent of the viscous term (1 Newtonian)"},
+    {"qv", "K", -1e6, 1e6, 0, 0,
+     "optional: activation temperature of eta, eta exp(qv (1/(T+tzero) - 1/(tref+tzero)))"},
+    {"tref", "temperature", -PF_PROP_INF, PF_PROP_INF, 0, 0, "reference temperature of eta"},
+    {"tzero", "temperature", 0.0, PF_PROP_INF, 0, 0,
+     "absolute zero offset: T + tzero is absolute (273.15 for Celsius)"},
 };
 
 static const pf_sdv_spec woven_sdvs[PF_WOVEN_NSTATEV + 2] = {
@@ -67,7 +73,13 @@ pf_status pf_woven_affine(const double *props, int nprops)
 
 static pf_status woven_check(const double *props, int nprops)
 {
-    (void)nprops;
+    if (nprops > PF_WOVEN_QV && nprops < PF_WOVEN_NPROPS_ALL)
+        return pf_status_make(PF_ERR_NPROPS, PF_WOVEN_NPROPS_ALL, nprops,
+                              "the temperature props qv, tref, tzero come together");
+    if (nprops >= PF_WOVEN_NPROPS_ALL && props[PF_WOVEN_QV] != 0.0 &&
+        !(props[PF_WOVEN_TREF] + props[PF_WOVEN_TZERO] > 0.0))
+        return pf_status_make(PF_ERR_PROP, PF_WOVEN_TREF + 1, props[PF_WOVEN_TREF],
+                              "tref + tzero must be > 0 (absolute reference temperature)");
     double nu21 = props[PF_WOVEN_NU12] * props[PF_WOVEN_E2] / props[PF_WOVEN_E1];
     if (!(props[PF_WOVEN_NU12] * nu21 < 1.0))
         return pf_status_make(PF_ERR_PROP, PF_WOVEN_NU12 + 1, props[PF_WOVEN_NU12],
@@ -118,6 +130,16 @@ static pf_status effects(const double *props, const pf_xpoint *p, woven_effects 
     fx->klock = n > PF_WOVEN_KLOCK ? props[PF_WOVEN_KLOCK] : 0.0;
     fx->eta = n > PF_WOVEN_ETA ? props[PF_WOVEN_ETA] : 0.0;
     fx->nv = n > PF_WOVEN_NV ? props[PF_WOVEN_NV] : 1.0;
+    if (fx->eta > 0.0 && n >= PF_WOVEN_NPROPS_ALL && props[PF_WOVEN_QV] != 0.0) {
+        double x;
+        pf_status st = pf_thermal_x(p->temp, props[PF_WOVEN_TREF], props[PF_WOVEN_TZERO], &x);
+        if (st.code != PF_OK)
+            return st;
+        fx->eta *= exp(props[PF_WOVEN_QV] * x);
+        if (!(fx->eta > 0.0) || !isfinite(fx->eta))
+            return pf_status_make(PF_ERR_NONFINITE, 0, p->temp,
+                                  "the viscosity's temperature factor under- or overflows here");
+    }
     if (fx->tauf > 0.0 && p->nstatev <= PF_WOVEN_SFRIC)
         return pf_status_make(PF_ERR_NSTATEV, PF_WOVEN_SFRIC + 1, p->nstatev,
                               "inter-yarn friction (tauf > 0) keeps SFRIC: too few state "

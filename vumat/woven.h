@@ -35,12 +35,15 @@ extern const pf_xlaw pf_ortho_gn_law;
  *   matrix viscosity (rate dependence): a power-law dashpot in parallel on
  *   the frame shear, s_v = ETA |r|^(NV-1) r with r = 2 e12 / dt (1/s),
  *   NV = 1 (Newtonian) when absent; not accumulated (SVISC keeps it to take
- *   it off next increment). */
+ *   it off next increment);
+ *   its temperature (props 20-22, all three or none): ETA times
+ *   exp(QV (1/(T + TZERO) - 1/(TREF + TZERO))) at the point's mid-increment
+ *   temperature (core/thermal.h), the matrix state of GAP.md's woven menu. */
 enum {
     PF_WOVEN_E1, PF_WOVEN_E2, PF_WOVEN_NU12, PF_WOVEN_KC, PF_WOVEN_THICK, PF_WOVEN_THETA1,
     PF_WOVEN_THETA2, PF_WOVEN_C0, PF_WOVEN_NPROPS = PF_WOVEN_C0 + 6,
     PF_WOVEN_TAUF = PF_WOVEN_NPROPS, PF_WOVEN_GF, PF_WOVEN_GLOCK, PF_WOVEN_KLOCK,
-    PF_WOVEN_ETA, PF_WOVEN_NV, PF_WOVEN_NPROPS_ALL
+    PF_WOVEN_ETA, PF_WOVEN_NV, PF_WOVEN_QV, PF_WOVEN_TREF, PF_WOVEN_TZERO, PF_WOVEN_NPROPS_ALL
 };
 
 /* State variables (SFRIC only needed when TAUF > 0, SVISC when ETA > 0). */

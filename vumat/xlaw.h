@@ -19,6 +19,7 @@ typedef struct {
     int plane_stress;         /* ndir=3, nshr=1: membranes and shells */
     int packaging;            /* the stepTime = totalTime = 0 call: respond elastically */
     double dt, step_time, total_time;
+    double temp;              /* mid-increment temperature (read by laws that need it) */
     double density, char_length;
     double de[6];             /* strain increment; plane stress: de[2] is returned */
     double spin[3];           /* relSpinInc as an axial vector (3D), spin[2] in 2D */

@@ -61,7 +61,7 @@ static int bias_forces(const pf_material *m, const pf_rig_opts *opts, const bias
     pf_trellis_path(&paths[0], &tr[0], a->T);
     pf_trellis_path(&paths[1], &tr[1], a->T);
     pf_xhist h;
-    if (pf_rig_host(m, opts, paths, 2, a->T, s->n, &h, err, errlen))
+    if (pf_rig_host(m, opts, paths, 2, a->T, s->n, s->temp, &h, err, errlen))
         return -1;
     for (int o = 0; o <= s->n; o++) {
         double g = bias_gamma(a, h.time[o]);
@@ -160,7 +160,7 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
 {
     static const char *const allowed[] = {"TYPE", "MATERIAL", "WIDTH", "LENGTH", "SPEED",
                                           "THICKNESS", "DISPLACEMENT", "INC", "FREQUENCY",
-                                          "ESLIP", "FSLIP", "DFSLIP", NULL};
+                                          "ESLIP", "FSLIP", "DFSLIP", "TEMPERATURE", NULL};
     double speed_min;
     memset(s, 0, sizeof *s);
     if (pf_inp_check_params(kw, allowed, err, errlen) ||
@@ -173,7 +173,8 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
         pf_inp_param_int(kw, "FREQUENCY", 10, &s->every, err, errlen) ||
         pf_inp_param_double(kw, "ESLIP", 0.0, &s->eslip, err, errlen) ||
         pf_inp_param_double(kw, "FSLIP", 0.0, &s->fslip, err, errlen) ||
-        pf_inp_param_double(kw, "DFSLIP", 0.0, &s->dfslip, err, errlen))
+        pf_inp_param_double(kw, "DFSLIP", 0.0, &s->dfslip, err, errlen) ||
+        pf_inp_param_double(kw, "TEMPERATURE", 0.0, &s->temp, err, errlen))
         return -1;
     s->speed = speed_min / 60.0;
     double D = s->length - s->width;

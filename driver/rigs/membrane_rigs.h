@@ -20,6 +20,7 @@ typedef struct {
     double h0;                /* initial fabric thickness, mm */
     double gamma_max;         /* final shear angle, rad */
     int n, every;             /* increments; output every n-th */
+    double temp;              /* the material's temperature (TEMPERATURE=, 0 if none) */
 } pf_pframe_setup;
 
 /* Frame and fabric sizes and speeds of Cao Table 3 (HKUST, KUL, LMSP, UML, UT,
@@ -50,6 +51,7 @@ typedef struct {
     /* Intra-ply slip (bias_slip.c; ESLIP = 0: none): the largest slip strain,
      * the force per unit width where slip starts and its scale, N/mm. */
     double eslip, fslip, dfslip;
+    double temp;              /* the material's temperature (TEMPERATURE=, 0 if none) */
 } pf_bias_setup;
 
 /* 1 if the setup can be run (LENGTH >= 2 WIDTH > 0, SPEED, THICKNESS > 0,

@@ -48,7 +48,7 @@ int pf_pframe_run(const pf_material *m, const pf_rig_opts *opts, const pf_pframe
     pf_path path;
     pf_trellis_path(&path, &tr, T);
     pf_xhist h;
-    if (pf_rig_host(m, opts, &path, 1, T, s->n, &h, err, errlen))
+    if (pf_rig_host(m, opts, &path, 1, T, s->n, s->temp, &h, err, errlen))
         return -1;
     pf_rig_table_init(out, PF_PFRAME_NCOLS, cols);
     int rc = 0;
@@ -81,7 +81,7 @@ int pf_pframe_case(const pf_inp_kw *kw, pf_pframe_setup *s, char *err, size_t er
 {
     static const char *const allowed[] = {"TYPE", "MATERIAL", "LAB", "FRAME", "FABRIC",
                                           "SPEED", "THICKNESS", "ANGLE", "INC", "FREQUENCY",
-                                          NULL};
+                                          "TEMPERATURE", NULL};
     memset(s, 0, sizeof *s);
     const char *lab = pf_inp_param(kw, "LAB");
     if (pf_inp_check_params(kw, allowed, err, errlen))
@@ -98,7 +98,8 @@ int pf_pframe_case(const pf_inp_kw *kw, pf_pframe_setup *s, char *err, size_t er
         pf_inp_param_double(kw, "THICKNESS", 0.0, &s->h0, err, errlen) ||
         pf_inp_param_double(kw, "ANGLE", 50.0, &angle, err, errlen) ||
         pf_inp_param_int(kw, "INC", 1000, &s->n, err, errlen) ||
-        pf_inp_param_int(kw, "FREQUENCY", 10, &s->every, err, errlen))
+        pf_inp_param_int(kw, "FREQUENCY", 10, &s->every, err, errlen) ||
+        pf_inp_param_double(kw, "TEMPERATURE", 0.0, &s->temp, err, errlen))
         return -1;
     s->speed = speed_min / 60.0;
     s->gamma_max = angle * DEG;

@@ -14,7 +14,8 @@ int pf_rig_material(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, cha
 }
 
 int pf_rig_host(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
-                int npoints, double T, int n, pf_xhist *hist, char *err, size_t errlen)
+                int npoints, double T, int n, double temp, pf_xhist *hist, char *err,
+                size_t errlen)
 {
     if (!opts->entries->vumat) {
         snprintf(err, errlen, "%s does not export vumat_", opts->entries->origin);
@@ -25,6 +26,7 @@ int pf_rig_host(const pf_material *m, const pf_rig_opts *opts, const pf_path *pa
         .nprops = m->nprops, .nstatev = m->nstatev, .density = m->density,
         .char_length = 1.0, .plane_stress = 1, .npoints = npoints, .paths = paths,
         .nblock = npoints, .nthreads = 1, .step_time = T, .nincrements = n,
+        .temperature = temp,
     };
     pf_xhist_init(hist, m->nstatev);
     if (pf_xhost_run(&c, pf_xhist_capture, hist, err, errlen) != 0) {

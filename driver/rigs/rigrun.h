@@ -14,9 +14,11 @@ int pf_rig_material(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, cha
                     size_t errlen);
 
 /* Runs npoints membrane (plane-stress) points along their paths through the
- * VUMAT of opts->entries, n increments over time T, every output recorded. */
+ * VUMAT of opts->entries, n increments over time T at temperature temp,
+ * every output recorded. */
 int pf_rig_host(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
-                int npoints, double T, int n, pf_xhist *hist, char *err, size_t errlen);
+                int npoints, double T, int n, double temp, pf_xhist *hist, char *err,
+                size_t errlen);
 
 /* A table of results: rows x ncols values, row-major, owned. */
 typedef struct {

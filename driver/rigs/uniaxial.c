@@ -36,7 +36,7 @@ static int uniaxial_rig(const pf_inp *inp, const pf_inp_kw *kw, const pf_rig_opt
     pf_path_init(&path, PF_PATH_UNIAXIAL, T);
     path.stretch1 = 1.0 + strain;
     pf_xhist h;
-    int rc = pf_rig_host(&m, opts, &path, 1, T, n, &h, err, errlen), hosted = rc == 0;
+    int rc = pf_rig_host(&m, opts, &path, 1, T, n, 0.0, &h, err, errlen), hosted = rc == 0;
     pf_rig_table t;
     pf_rig_table_init(&t, 6, cols);
     for (int o = 0; rc == 0 && o < h.nout; o++) {

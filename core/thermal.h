@@ -1,0 +1,26 @@
+/* The temperature measure of every Arrhenius factor in the kernels (the
+ * bending sections' viscosity shift, the woven matrix viscosity, the
+ * interface law): a factor exp(Q x) of an activation temperature Q (K) with
+ *   x = 1/(T + TZERO) - 1/(TREF + TZERO),
+ * T and TREF on the user's scale, TZERO its absolute zero offset (273.15
+ * for Celsius).  One place, so the laws cannot disagree on it. */
+#ifndef PF_CORE_THERMAL_H
+#define PF_CORE_THERMAL_H
+
+#include "status.h"
+
+#include <math.h>
+
+/* x for temperature T; an error naming T unless T is finite with
+ * T + TZERO > 0 (TREF + TZERO > 0 is the props check's). */
+static inline pf_status pf_thermal_x(double T, double tref, double tzero, double *x)
+{
+    double ta = T + tzero;
+    if (!isfinite(T) || !(ta > 0.0))
+        return pf_status_make(PF_ERR_NONFINITE, 0, T,
+                              "temperature must be finite with T + TZERO > 0");
+    *x = 1.0 / ta - 1.0 / (tref + tzero);
+    return pf_status_ok();
+}
+
+#endif
