@@ -1,4 +1,5 @@
 #include "fitmodel.h"
+#include "interp.h"
 
 #include "errbuf.h"
 #include "rigs/rotation_bending.h"
@@ -10,33 +11,16 @@
 #include <string.h>
 #include <strings.h>
 
-/* x[k s], y[k s], k < n: the two columns of a row-major table read in
- * place (s = 1: plain arrays). */
-static double interp_strided(const double *x, const double *y, size_t s, int n, double a)
-{
-    if (a <= x[0])
-        return y[0];
-    if (a >= x[(size_t)(n - 1) * s])
-        return y[(size_t)(n - 1) * s];
-    int lo = 0, hi = n - 1;
-    while (hi - lo > 1) {
-        int mid = (lo + hi) / 2;
-        *(x[(size_t)mid * s] <= a ? &lo : &hi) = mid;
-    }
-    double xl = x[(size_t)lo * s], xh = x[(size_t)hi * s];
-    double yl = y[(size_t)lo * s], yh = y[(size_t)hi * s];
-    return yl + (yh - yl) * (a - xl) / (xh - xl);
-}
-
 double pf_fit_interp(const double *x, const double *y, int n, double a)
 {
-    return interp_strided(x, y, 1, n, a);
+    return pf_interp(x, y, 1, n, a, PF_INTERP_CLAMP);
 }
 
 void pf_fit_table_interp(const pf_rig_table *t, int xc, int yc, const pf_curve *c, double *y)
 {
     for (int i = 0; i < c->n; i++)
-        y[i] = interp_strided(t->v + xc, t->v + yc, (size_t)t->ncols, t->nrows, c->x[i]);
+        y[i] = pf_interp(t->v + xc, t->v + yc, (size_t)t->ncols, t->nrows, c->x[i],
+                         PF_INTERP_CLAMP);
 }
 
 /* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */

@@ -1,25 +1,10 @@
 #include "compare.h"
+#include "interp.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static double interp(const double *x, const double *y, int n, double at)
-{
-    if (n < 2 || at < x[0] || at > x[n - 1])
-        return NAN;
-    int lo = 0, hi = n - 1;
-    while (hi - lo > 1) {
-        int mid = (lo + hi) / 2;
-        if (x[mid] <= at)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    double w = x[hi] > x[lo] ? (at - x[lo]) / (x[hi] - x[lo]) : 0.0;
-    return y[lo] + w * (y[hi] - y[lo]);
-}
 
 static void band_stats(pf_band *b, const double *mx, const double *my, int mn,
                        const pf_table *t, int xc, int yc, int sc)
@@ -33,7 +18,7 @@ static void band_stats(pf_band *b, const double *mx, const double *my, int mn,
             continue;
         if (strcmp(b->series, "ALL") != 0 && strcmp(s, b->series) != 0)
             continue;
-        double m = interp(mx, my, mn, x);
+        double m = pf_interp(mx, my, 1, mn, x, PF_INTERP_NAN);
         if (!isfinite(m))
             continue;
         b->n++, sd += y, sm += m, se += m - y, se2 += (m - y) * (m - y);

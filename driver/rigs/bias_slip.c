@@ -15,6 +15,8 @@
  * F (d' - s') = [C_S(gamma) A_A + C_S(gamma/2) A_B / 2] gamma'. */
 #include "membrane_rigs.h"
 
+#include "../interp.h"
+
 #include <math.h>
 
 double pf_bias_kinematic_d(const pf_bias_setup *s, double g)
@@ -38,16 +40,7 @@ double pf_bias_slip_strain(const pf_bias_setup *s, double f)
  * rows below a, and F at a on its segment (the last one extended). */
 static double force_max(const double *g, const double *F, const double *Fmax, int n, double a)
 {
-    int lo = 0, hi = n - 1;
-    while (hi - lo > 1) {
-        int mid = (lo + hi) / 2;
-        if (g[mid] <= a)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    double Fa = F[lo] + (F[hi] - F[lo]) * (a - g[lo]) / (g[hi] - g[lo]);
-    return fmax(Fmax[lo], Fa);
+    return fmax(Fmax[pf_interp_segment(g, 1, n, a)], pf_interp(g, F, 1, n, a, PF_INTERP_EXTEND));
 }
 
 double pf_bias_slip_update(const pf_bias_setup *s, const double *d, const double *g,
