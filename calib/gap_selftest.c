@@ -351,6 +351,7 @@ typedef struct {
     int nsmall, small_hits;          /* hidden twins below three times the noise */
     double size_lo, size_hi;         /* of the scored hidden twins */
     int covered_t, tsmall, tsmall_hits;   /* the temperature twins' */
+    int thinning;                   /* ... whose shear thinning was accepted too */
     double tsize_lo, tsize_hi;
 } tally;
 
@@ -536,6 +537,7 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
         if ((rc = true_shrinks(e, tw, &s, &fits, NULL, err, errlen)) != 0)
             return rc;
         t->n[k]++, t->hits[k] += pf_gap_top(&s) == 0;
+        t->thinning += strcmp(s.verdict[1], "accepted") == 0;
         t->covered_t += fits >= s.lo[0] && fits <= s.hi[0];
         t->tsize_lo = fmin(t->tsize_lo, tw->size), t->tsize_hi = fmax(t->tsize_hi, tw->size);
     } else {
@@ -602,6 +604,8 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
                                                 t->n[TWIN_TEMPERATURE]),
            t->n[TWIN_TEMPERATURE], t->tsize_lo, t->tsize_hi, t->tsmall,
            100 * pf_gap_rate(t->tsmall_hits, t->tsmall));
+    printf("  ... shear thinning accepted beside it %5.1f %%\n",
+           100 * pf_gap_rate(t->thinning, t->n[TWIN_TEMPERATURE]));
     printf("  false positives, nothing hidden    %5.1f %%  (target <= 10; one temperature "
            "%.1f %%, three %.1f %%)\n", 100 * false_positives(t),
            100 * pf_gap_rate(t->hits[TWIN_NONE], t->n[TWIN_NONE]),
@@ -660,6 +664,8 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
     pf_gap_json_family(&j, "temperature", t.hits[TWIN_TEMPERATURE], t.n[TWIN_TEMPERATURE],
                        t.covered_t);
     pf_json_number(&j, "temperature_below_3x", t.tsmall);
+    pf_json_number(&j, "shear_thinning_accepted_rate",
+                   pf_gap_rate(t.thinning, t.n[TWIN_TEMPERATURE]));
     pf_json_number(&j, "false_positive_rate", false_positives(&t));
     pf_json_number(&j, "false_positive_rate_one_temperature",
                    pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
