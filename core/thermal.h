@@ -23,4 +23,22 @@ static inline pf_status pf_thermal_x(double T, double tref, double tzero, double
     return pf_status_ok();
 }
 
+/* *v times the factor a_T = exp(q x) at temperature T (a viscosity, or 1
+ * for the factor itself); an error naming T when T is out of range or the
+ * product under- or overflows. */
+static inline pf_status pf_thermal_scale(double q, double T, double tref, double tzero,
+                                         double *v)
+{
+    double x;
+    pf_status st = pf_thermal_x(T, tref, tzero, &x);
+    if (st.code != PF_OK)
+        return st;
+    *v *= exp(q * x);
+    if (!(*v > 0.0) || !isfinite(*v))
+        return pf_status_make(PF_ERR_NONFINITE, 0, T,
+                              "the temperature factor a_T under- or overflows at this "
+                              "temperature");
+    return pf_status_ok();
+}
+
 #endif

@@ -65,15 +65,7 @@ pf_status pf_bend_shift(const pf_bend_law *law, const double *props, int nprops,
     if (!t || nprops < t + PF_BEND_NTHERMAL || props[t + PF_BEND_T_Q] == 0.0)
         return pf_status_ok();
     const double *q = props + t;
-    double x;
-    pf_status st = pf_thermal_x(T, q[PF_BEND_T_TREF], q[PF_BEND_T_TZERO], &x);
-    if (st.code != PF_OK)
-        return st;
-    *aT = exp(q[PF_BEND_T_Q] * x);
-    if (!(*aT > 0.0) || !isfinite(*aT))
-        return pf_status_make(PF_ERR_NONFINITE, 0, T,
-                              "the viscosity shift a_T under- or overflows at this temperature");
-    return pf_status_ok();
+    return pf_thermal_scale(q[PF_BEND_T_Q], T, q[PF_BEND_T_TREF], q[PF_BEND_T_TZERO], aT);
 }
 
 pf_status pf_bend_check(const pf_bend_law *law, const double *props, int nprops,

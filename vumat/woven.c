@@ -131,14 +131,10 @@ static pf_status effects(const double *props, const pf_xpoint *p, woven_effects 
     fx->eta = n > PF_WOVEN_ETA ? props[PF_WOVEN_ETA] : 0.0;
     fx->nv = n > PF_WOVEN_NV ? props[PF_WOVEN_NV] : 1.0;
     if (fx->eta > 0.0 && n >= PF_WOVEN_NPROPS_ALL && props[PF_WOVEN_QV] != 0.0) {
-        double x;
-        pf_status st = pf_thermal_x(p->temp, props[PF_WOVEN_TREF], props[PF_WOVEN_TZERO], &x);
+        pf_status st = pf_thermal_scale(props[PF_WOVEN_QV], p->temp, props[PF_WOVEN_TREF],
+                                        props[PF_WOVEN_TZERO], &fx->eta);
         if (st.code != PF_OK)
             return st;
-        fx->eta *= exp(props[PF_WOVEN_QV] * x);
-        if (!(fx->eta > 0.0) || !isfinite(fx->eta))
-            return pf_status_make(PF_ERR_NONFINITE, 0, p->temp,
-                                  "the viscosity's temperature factor under- or overflows here");
     }
     if (fx->tauf > 0.0 && p->nstatev <= PF_WOVEN_SFRIC)
         return pf_status_make(PF_ERR_NSTATEV, PF_WOVEN_SFRIC + 1, p->nstatev,
