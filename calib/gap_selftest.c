@@ -344,15 +344,15 @@ static int write_cases(const char *dir, const twin *tw, int B)
     return rc;
 }
 
+/* Per kind: the scored twins (for a hidden effect, those of size >= 3) and
+ * their hits; for a hidden effect also those below three times the noise,
+ * the intervals holding these fits' shrink and the scored sizes. */
 typedef struct {
     int n[TWIN_KINDS], hits[TWIN_KINDS];
-    int covered, covered_proc;       /* these fits' / the procedure's shrink (VK twins) */
-    int fsmall, fsmall_hits;         /* friction twins below three times the noise */
-    int nsmall, small_hits;          /* hidden twins below three times the noise */
-    double size_lo, size_hi;         /* of the scored hidden twins */
-    int covered_t, tsmall, tsmall_hits;   /* the temperature twins' */
-    int thinning;                   /* ... whose shear thinning was accepted too */
-    double tsize_lo, tsize_hi;
+    int nsmall[TWIN_KINDS], small_hits[TWIN_KINDS], covered[TWIN_KINDS];
+    double size_lo[TWIN_KINDS], size_hi[TWIN_KINDS];
+    int covered_proc;                /* the procedure's shrink (VK twins) */
+    int thinning;                    /* temperature twins whose shear thinning was accepted too */
 } tally;
 
 int pf_gap_twin_dir(char *dir, size_t n, char *err, size_t errlen)
@@ -515,38 +515,32 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
     int rc = run_twin(e, tw, 200, &s, err, errlen);
     if (rc)
         return rc;
-    int accepted = strcmp(s.verdict[0], "accepted") == 0;
-    int recovered = accepted && strcmp(s.verdict[1], "accepted") != 0;
+    int accepted = strcmp(s.verdict[0], "accepted") == 0, top = pf_gap_top(&s);
     int k = tw->kind;
-    if (k == TWIN_HIDDEN && tw->size < 3.0) {
-        t->nsmall++, t->small_hits += recovered;
-    } else if (k == TWIN_HIDDEN) {
-        double fits = NAN, proc = NAN;
-        if ((rc = true_shrinks(e, tw, &s, &fits, &proc, err, errlen)) != 0)
-            return rc;
-        t->n[k]++, t->hits[k] += recovered;
-        t->covered += fits >= s.lo[0] && fits <= s.hi[0];
-        t->covered_proc += proc >= s.lo[0] && proc <= s.hi[0];
-        t->size_lo = fmin(t->size_lo, tw->size), t->size_hi = fmax(t->size_hi, tw->size);
-    } else if (k == TWIN_FRICTION && tw->size < 3.0) {
-        t->fsmall++, t->fsmall_hits += pf_gap_top(&s) == 0;
-    } else if (k == TWIN_TEMPERATURE && tw->size < 3.0) {
-        t->tsmall++, t->tsmall_hits += pf_gap_top(&s) == 0;
-    } else if (k == TWIN_TEMPERATURE) {
-        double fits = NAN;
-        if ((rc = true_shrinks(e, tw, &s, &fits, NULL, err, errlen)) != 0)
-            return rc;
-        t->n[k]++, t->hits[k] += pf_gap_top(&s) == 0;
-        t->thinning += strcmp(s.verdict[1], "accepted") == 0;
-        t->covered_t += fits >= s.lo[0] && fits <= s.hi[0];
-        t->tsize_lo = fmin(t->tsize_lo, tw->size), t->tsize_hi = fmax(t->tsize_hi, tw->size);
-    } else {
+    if (k == TWIN_NONE || k == TWIN_NONE_T || k == TWIN_OFFMENU) {
         t->n[k]++;
-        t->hits[k] += k == TWIN_NONE      ? accepted
-                      : k == TWIN_NONE_T  ? pf_gap_top(&s) >= 0
-                      : k == TWIN_OFFMENU ? s.unexplained
-                                          : pf_gap_top(&s) == 0;
+        t->hits[k] += k == TWIN_NONE ? accepted : k == TWIN_NONE_T ? top >= 0 : s.unexplained;
+        return 0;
     }
+    /* VK against a null effect: VK accepted and the null not; the others:
+     * the hidden effect is the ladder's top */
+    int recovered = k == TWIN_HIDDEN ? accepted && strcmp(s.verdict[1], "accepted") != 0
+                                     : top == 0;
+    if (tw->size < 3.0) {
+        t->nsmall[k]++, t->small_hits[k] += recovered;
+        return 0;
+    }
+    if (k != TWIN_FRICTION) {   /* the rig effect has no truth shrink yet */
+        double fits = NAN, proc = NAN;
+        if ((rc = true_shrinks(e, tw, &s, &fits, k == TWIN_HIDDEN ? &proc : NULL, err,
+                               errlen)) != 0)
+            return rc;
+        t->covered[k] += fits >= s.lo[0] && fits <= s.hi[0];
+        t->covered_proc += proc >= s.lo[0] && proc <= s.hi[0];
+    }
+    t->n[k]++, t->hits[k] += recovered;
+    t->thinning += k == TWIN_TEMPERATURE && strcmp(s.verdict[1], "accepted") == 0;
+    t->size_lo[k] = fmin(t->size_lo[k], tw->size), t->size_hi[k] = fmax(t->size_hi[k], tw->size);
     return 0;
 }
 
@@ -587,23 +581,24 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
            o->refit ? "refit" : "curve-bootstrap", pf_gap_selftest_interval(o, 0));
     if (t->n[TWIN_HIDDEN])
         printf("  hidden rate dependence recovered   %5.1f %%  (target >= 90; %d twins, sizes "
-               "%.1f-%.1f x noise)\n", 100 * pf_gap_rate(t->hits[0], t->n[0]), t->n[0], t->size_lo,
-               t->size_hi);
+               "%.1f-%.1f x noise)\n", 100 * pf_gap_rate(t->hits[0], t->n[0]), t->n[0], t->size_lo[0],
+               t->size_hi[0]);
     else
         printf("  hidden rate dependence: no twin of size >= 3 x noise (raise --twins)\n");
-    if (t->nsmall)
+    if (t->nsmall[0])
         printf("  ... below three times the noise    %5.1f %%  (%d twins, not scored)\n",
-               100 * pf_gap_rate(t->small_hits, t->nsmall), t->nsmall);
+               100 * pf_gap_rate(t->small_hits[0], t->nsmall[0]), t->nsmall[0]);
     printf("  hidden fixture friction recovered  %5.1f %%  (%d twins of size >= 3; menu "
            "{friction, vk}; %d below)\n",
            100 * pf_gap_rate(t->hits[TWIN_FRICTION], t->n[TWIN_FRICTION]), t->n[TWIN_FRICTION],
-           t->fsmall);
+           t->nsmall[TWIN_FRICTION]);
     printf("  hidden temperature recovered       %5.1f %%  (%d twins of size >= 3, sizes "
            "%.1f-%.1f; menu {temperature, shear thinning}, base isothermal VK; %d below, "
            "%.0f %% of them)\n", 100 * pf_gap_rate(t->hits[TWIN_TEMPERATURE],
                                                 t->n[TWIN_TEMPERATURE]),
-           t->n[TWIN_TEMPERATURE], t->tsize_lo, t->tsize_hi, t->tsmall,
-           100 * pf_gap_rate(t->tsmall_hits, t->tsmall));
+           t->n[TWIN_TEMPERATURE], t->size_lo[TWIN_TEMPERATURE], t->size_hi[TWIN_TEMPERATURE],
+           t->nsmall[TWIN_TEMPERATURE],
+           100 * pf_gap_rate(t->small_hits[TWIN_TEMPERATURE], t->nsmall[TWIN_TEMPERATURE]));
     printf("  ... shear thinning accepted beside it %5.1f %%\n",
            100 * pf_gap_rate(t->thinning, t->n[TWIN_TEMPERATURE]));
     printf("  false positives, nothing hidden    %5.1f %%  (target <= 10; one temperature "
@@ -611,8 +606,8 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
            100 * pf_gap_rate(t->hits[TWIN_NONE], t->n[TWIN_NONE]),
            100 * pf_gap_rate(t->hits[TWIN_NONE_T], t->n[TWIN_NONE_T]));
     printf("  shrink intervals holding the truth %5.1f %%  (target 90-98; these fits' shrink "
-           "on new specimens; temperature twins %.1f %%)\n", 100 * pf_gap_rate(t->covered, t->n[0]),
-           100 * pf_gap_rate(t->covered_t, t->n[TWIN_TEMPERATURE]));
+           "on new specimens; temperature twins %.1f %%)\n", 100 * pf_gap_rate(t->covered[0], t->n[0]),
+           100 * pf_gap_rate(t->covered[TWIN_TEMPERATURE], t->n[TWIN_TEMPERATURE]));
     printf("  ... the procedure's shrink         %5.1f %%  (refitted on new data sets)\n",
            100 * pf_gap_rate(t->covered_proc, t->n[0]));
     printf("  off-menu effect reported unexplained %5.1f %%\n",
@@ -622,7 +617,9 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
 int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
                     size_t errlen)
 {
-    tally t = {.size_lo = INFINITY, .size_hi = 0, .tsize_lo = INFINITY, .tsize_hi = 0};
+    tally t = {0};
+    for (int k = 0; k < TWIN_KINDS; k++)
+        t.size_lo[k] = INFINITY;
     int rc = 0, ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < TWIN_KINDS; kind++) {
@@ -653,17 +650,17 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
     pf_json_number(&j, "twins_per_scenario", ntwins);
     pf_json_number(&j, "recovery_rate", pf_gap_rate(t.hits[0], t.n[0]));
     pf_json_number(&j, "hidden_scored", t.n[0]);
-    pf_json_number(&j, "hidden_size_min", t.size_lo);
-    pf_json_number(&j, "hidden_size_max", t.size_hi);
-    pf_json_number(&j, "hidden_below_3x", t.nsmall);
-    if (t.nsmall)
-        pf_json_number(&j, "recovery_rate_below_3x", pf_gap_rate(t.small_hits, t.nsmall));
+    pf_json_number(&j, "hidden_size_min", t.size_lo[0]);
+    pf_json_number(&j, "hidden_size_max", t.size_hi[0]);
+    pf_json_number(&j, "hidden_below_3x", t.nsmall[0]);
+    if (t.nsmall[0])
+        pf_json_number(&j, "recovery_rate_below_3x", pf_gap_rate(t.small_hits[0], t.nsmall[0]));
     pf_json_number(&j, "recovery_rate_friction",
                    pf_gap_rate(t.hits[TWIN_FRICTION], t.n[TWIN_FRICTION]));
     pf_json_number(&j, "friction_scored", t.n[TWIN_FRICTION]);
     pf_gap_json_family(&j, "temperature", t.hits[TWIN_TEMPERATURE], t.n[TWIN_TEMPERATURE],
-                       t.covered_t);
-    pf_json_number(&j, "temperature_below_3x", t.tsmall);
+                       t.covered[TWIN_TEMPERATURE]);
+    pf_json_number(&j, "temperature_below_3x", t.nsmall[TWIN_TEMPERATURE]);
     pf_json_number(&j, "shear_thinning_accepted_rate",
                    pf_gap_rate(t.thinning, t.n[TWIN_TEMPERATURE]));
     pf_json_number(&j, "false_positive_rate", false_positives(&t));
@@ -671,7 +668,7 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
                    pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
     pf_json_number(&j, "false_positive_rate_three_temperatures",
                    pf_gap_rate(t.hits[TWIN_NONE_T], t.n[TWIN_NONE_T]));
-    pf_json_number(&j, "coverage", pf_gap_rate(t.covered, t.n[0]));
+    pf_json_number(&j, "coverage", pf_gap_rate(t.covered[0], t.n[0]));
     pf_json_number(&j, "coverage_procedure", pf_gap_rate(t.covered_proc, t.n[0]));
     pf_json_number(&j, "refit", o->refit);
     pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[TWIN_OFFMENU], t.n[TWIN_OFFMENU]));
