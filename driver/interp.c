@@ -2,7 +2,9 @@
 
 #include <math.h>
 
-int pf_interp_segment(const double *x, size_t s, int n, double a)
+/* The segment [lo, lo + 1] that holds a (n >= 2; 0 or n - 2 outside),
+ * by bisection. */
+static int segment(const double *x, size_t s, int n, double a)
 {
     int lo = 0, hi = n - 1;
     while (hi - lo > 1) {
@@ -24,7 +26,7 @@ double pf_interp(const double *x, const double *y, size_t s, int n, double a,
         return y[0];
     if (ends == PF_INTERP_CLAMP && a >= xn)
         return y[(size_t)(n - 1) * s];
-    int lo = pf_interp_segment(x, s, n, a), hi = lo + 1;
+    int lo = segment(x, s, n, a), hi = lo + 1;
     double xl = x[(size_t)lo * s], xh = x[(size_t)hi * s];
     double yl = y[(size_t)lo * s], yh = y[(size_t)hi * s];
     return xh > xl ? yl + (yh - yl) * (a - xl) / (xh - xl) : yl;

@@ -1,9 +1,9 @@
 /* Linear interpolation in a tabulated curve, one routine for the host and
  * the calibration code, each caller choosing what happens outside the
  * table: a fit compares a model with data over the data's range and clamps
- * (the rig ran to the case's end), `plyform compare` reports no value where
- * the model did not run (NaN), and the slip rig's fixed point extends the
- * last segment a little beyond the previous run's last angle. */
+ * (the rig ran to the case's end, and the bias extension's Eq. 18 reads its
+ * own increments), `plyform compare` reports no value where the model did
+ * not run (NaN). */
 #ifndef PF_DRIVER_INTERP_H
 #define PF_DRIVER_INTERP_H
 
@@ -12,7 +12,6 @@
 typedef enum {
     PF_INTERP_CLAMP,    /* outside [x0, x_n-1]: the end value */
     PF_INTERP_NAN,      /* outside: NaN (and with fewer than two points) */
-    PF_INTERP_EXTEND,   /* outside: the first or last segment extended */
 } pf_interp_ends;
 
 /* y at a on the polyline (x[k s], y[k s]), k < n, x increasing (s = 1:
@@ -20,8 +19,5 @@ typedef enum {
  * A segment of zero length gives its left value. */
 double pf_interp(const double *x, const double *y, size_t s, int n, double a,
                  pf_interp_ends ends);
-/* The segment [lo, lo + 1] that holds a (n >= 2; 0 or n - 2 outside),
- * by bisection. */
-int pf_interp_segment(const double *x, size_t s, int n, double a);
 
 #endif

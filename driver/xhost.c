@@ -21,12 +21,20 @@ typedef struct {
     double *all;
 } xwork;
 
-typedef struct {
+typedef struct xthread xthread;
+
+/* Two sets of points: the state after the last accepted increment (cur) and
+ * the answer of the latest try (1 - cur); accepting swaps them. */
+struct pf_xhost {
     const pf_xhost_config *cfg;
-    pf_xhost_point *pts;
-    double *state;           /* npoints x nstatev, point-major */
+    pf_xhost_point *pts[2];
+    double *state[2];        /* npoints x nstatev each, point-major */
+    int cur;
+    xthread *th;
+    int nth;
     char name[80];
-} xhost;
+};
+typedef struct pf_xhost xhost;
 
 static int work_alloc(xwork *w, int cap, int nsv)
 {
@@ -69,7 +77,7 @@ static int stage_point(const xhost *h, xwork *w, int nb, int i, int k, double t1
                        int packaging, char *err, size_t errlen)
 {
     const pf_xhost_config *c = h->cfg;
-    const pf_xhost_point *p = &h->pts[k];
+    const pf_xhost_point *p = &h->pts[h->cur][k];
     int nshr = c->plane_stress ? 1 : 3, nc = 3 + nshr;
     double *F1 = w->F1 + 9 * i, *R1 = w->R1 + 9 * i, *U1 = w->U1 + 9 * i;
     double D[9], S[9];
@@ -120,7 +128,7 @@ static int stage_point(const xhost *h, xwork *w, int nb, int i, int k, double t1
     for (int j = 0; j < nc; j++)
         w->stress0[i + j * nb] = packaging ? 0.0 : p->s_gn[j];
     for (int j = 0; j < c->nstatev; j++)
-        w->state0[i + j * nb] = h->state[(size_t)k * c->nstatev + j];
+        w->state0[i + j * nb] = h->state[h->cur][(size_t)k * c->nstatev + j];
     w->eint0[i] = packaging ? 0.0 : p->e_intern;
     w->einel0[i] = packaging ? 0.0 : p->e_inelas;
     w->charlen[i] = c->char_length;
@@ -131,12 +139,13 @@ static int stage_point(const xhost *h, xwork *w, int nb, int i, int k, double t1
     return 1;
 }
 
-/* Takes the VUMAT's answer for point k back into the host state. */
+/* Takes the VUMAT's answer for point k into the tried set. */
 static int unstage_point(xhost *h, xwork *w, int nb, int i, int k, double t1, char *err,
                          size_t errlen)
 {
     const pf_xhost_config *c = h->cfg;
-    pf_xhost_point *p = &h->pts[k];
+    pf_xhost_point *p = &h->pts[1 - h->cur][k];
+    const pf_xhost_point *p0 = &h->pts[h->cur][k];
     int nc = c->plane_stress ? 4 : 6;
     double s[6] = {0, 0, 0, 0, 0, 0};
     for (int j = 0; j < nc; j++)
@@ -156,7 +165,7 @@ static int unstage_point(xhost *h, xwork *w, int nb, int i, int k, double t1, ch
                      "increment %g in strainInc(k,3)", k + 1, t1, e);
             return 0;
         }
-        F1[8] = U1[8] = p->F[8] * (1.0 + 0.5 * e) / (1.0 - 0.5 * e);
+        F1[8] = U1[8] = p0->F[8] * (1.0 + 0.5 * e) / (1.0 - 0.5 * e);
     }
     memcpy(p->F, F1, sizeof p->F);
     memcpy(p->U, U1, sizeof p->U);
@@ -174,7 +183,7 @@ static int unstage_point(xhost *h, xwork *w, int nb, int i, int k, double t1, ch
         p->le[j] = lnV[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])];
     }
     for (int j = 0; j < c->nstatev; j++)
-        h->state[(size_t)k * c->nstatev + j] = w->state1[i + j * nb];
+        h->state[1 - h->cur][(size_t)k * c->nstatev + j] = w->state1[i + j * nb];
     p->e_intern = w->eint1[i];
     p->e_inelas = w->einel1[i];
     return 1;
@@ -217,13 +226,13 @@ static int run_block(xhost *h, xwork *w, int first, int n, double t1, double dt,
     return 1;
 }
 
-typedef struct {
+struct xthread {
     xhost *h;
     xwork w;
     int tid, nthreads, packaging, ok;
     double t1, dt;
     char err[512];
-} xthread;
+};
 
 static void *thread_main(void *arg)
 {
@@ -290,58 +299,111 @@ static int check_config(const pf_xhost_config *c, char *err, size_t errlen)
 
 static void init_points(xhost *h)
 {
-    for (int k = 0; k < h->cfg->npoints; k++) {
-        pf_xhost_point *p = &h->pts[k];
-        memset(p, 0, sizeof *p);
-        pf_mat3_identity(p->F), pf_mat3_identity(p->R), pf_mat3_identity(p->U);
-        p->state = h->state + (size_t)k * h->cfg->nstatev;
+    for (int set = 0; set < 2; set++)
+        for (int k = 0; k < h->cfg->npoints; k++) {
+            pf_xhost_point *p = &h->pts[set][k];
+            memset(p, 0, sizeof *p);
+            pf_mat3_identity(p->F), pf_mat3_identity(p->R), pf_mat3_identity(p->U);
+            p->state = h->state[set] + (size_t)k * h->cfg->nstatev;
+        }
+}
+
+void pf_xhost_close(pf_xhost *h)
+{
+    if (!h)
+        return;
+    for (int i = 0; h->th && i < h->nth; i++)
+        free(h->th[i].w.all);
+    free(h->th);
+    for (int set = 0; set < 2; set++)
+        free(h->pts[set]), free(h->state[set]);
+    free(h);
+}
+
+int pf_xhost_open(const pf_xhost_config *cfg, pf_xhost **out, char *err, size_t errlen)
+{
+    *out = NULL;
+    if (!check_config(cfg, err, errlen))
+        return -1;
+    xhost *h = calloc(1, sizeof *h);
+    int ok = h != NULL;
+    if (ok) {
+        h->cfg = cfg, h->nth = cfg->nthreads;
+        memset(h->name, ' ', sizeof h->name);
+        for (size_t i = 0; cfg->material[i] && i < sizeof h->name; i++)
+            h->name[i] = (char)((cfg->material[i] >= 'a' && cfg->material[i] <= 'z')
+                                    ? cfg->material[i] - 'a' + 'A' : cfg->material[i]);
+        for (int set = 0; set < 2; set++) {
+            h->pts[set] = calloc((size_t)cfg->npoints, sizeof *h->pts[set]);
+            h->state[set] = calloc((size_t)cfg->npoints * (size_t)cfg->nstatev + 1,
+                                   sizeof(double));
+            ok = ok && h->pts[set] && h->state[set];
+        }
+        h->th = calloc((size_t)h->nth, sizeof *h->th);
+        ok = ok && h->th;
     }
+    for (int i = 0; ok && i < h->nth; i++) {
+        h->th[i].h = h, h->th[i].tid = i, h->th[i].nthreads = h->nth;
+        ok = work_alloc(&h->th[i].w, cfg->nblock, cfg->nstatev);
+    }
+    if (!ok) {
+        snprintf(err, errlen, "out of memory");
+        pf_xhost_close(h);
+        return -1;
+    }
+    init_points(h);
+    if (!run_increment(h->th, h->nth, 0.0, 0.0, 1, err, errlen)) {
+        pf_xhost_close(h);
+        return -1;
+    }
+    *out = h;
+    return 0;
+}
+
+const pf_xhost_point *pf_xhost_points(const pf_xhost *h)
+{
+    return h->pts[h->cur];
+}
+
+int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size_t errlen)
+{
+    const pf_xhost_config *c = h->cfg;
+    if (n < 1 || n > c->nincrements) {
+        snprintf(err, errlen, "increment %d is not in 1..%d", n, c->nincrements);
+        return -1;
+    }
+    double dt = c->step_time / c->nincrements;
+    double t1 = n == c->nincrements ? c->step_time : n * dt;
+    if (!run_increment(h->th, h->nth, t1, dt, 0, err, errlen))
+        return -1;
+    if (pts)
+        *pts = h->pts[1 - h->cur];
+    return 0;
+}
+
+void pf_xhost_accept(pf_xhost *h)
+{
+    h->cur = 1 - h->cur;
 }
 
 int pf_xhost_run(const pf_xhost_config *cfg, pf_xhost_output_fn out, void *ctx, char *err,
                  size_t errlen)
 {
-    if (!check_config(cfg, err, errlen))
+    pf_xhost *h;
+    if (pf_xhost_open(cfg, &h, err, errlen))
         return -1;
-    xhost h = {cfg, NULL, NULL, {0}};
-    memset(h.name, ' ', sizeof h.name);
-    for (size_t i = 0; cfg->material[i] && i < sizeof h.name; i++)
-        h.name[i] = (char)((cfg->material[i] >= 'a' && cfg->material[i] <= 'z')
-                               ? cfg->material[i] - 'a' + 'A' : cfg->material[i]);
-    int nth = cfg->nthreads, rc = -1;
-    h.pts = calloc((size_t)cfg->npoints, sizeof *h.pts);
-    h.state = calloc((size_t)cfg->npoints * (size_t)cfg->nstatev + 1, sizeof(double));
-    xthread *th = calloc((size_t)nth, sizeof *th);
-    int ok = h.pts && h.state && th;
-    for (int i = 0; ok && i < nth; i++) {
-        th[i].h = &h, th[i].tid = i, th[i].nthreads = nth;
-        ok = work_alloc(&th[i].w, cfg->nblock, cfg->nstatev);
-    }
-    if (!ok) {
-        snprintf(err, errlen, "out of memory");
-        goto done;
-    }
-    init_points(&h);
     double dt = cfg->step_time / cfg->nincrements;
-    if (!run_increment(th, nth, 0.0, 0.0, 1, err, errlen))
-        goto done;
-    if (out && (rc = out(ctx, 0, 0.0, cfg->npoints, h.pts)) != 0)
-        goto done;
-    for (int n = 1; n <= cfg->nincrements; n++) {
-        double t1 = n == cfg->nincrements ? cfg->step_time : n * dt;
-        if (!run_increment(th, nth, t1, dt, 0, err, errlen)) {
+    int rc = out ? out(ctx, 0, 0.0, cfg->npoints, pf_xhost_points(h)) : 0;
+    for (int n = 1; rc == 0 && n <= cfg->nincrements; n++) {
+        if (pf_xhost_try(h, n, NULL, err, errlen)) {
             rc = -1;
-            goto done;
+            break;
         }
-        if (out && (rc = out(ctx, n, t1, cfg->npoints, h.pts)) != 0)
-            goto done;
+        pf_xhost_accept(h);
+        if (out)
+            rc = out(ctx, n, n == cfg->nincrements ? cfg->step_time : n * dt, cfg->npoints,
+                     pf_xhost_points(h));
     }
-    rc = 0;
-done:
-    for (int i = 0; th && i < nth; i++)
-        free(th[i].w.all);
-    free(th);
-    free(h.pts);
-    free(h.state);
+    pf_xhost_close(h);
     return rc;
 }

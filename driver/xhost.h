@@ -59,4 +59,20 @@ typedef int (*pf_xhost_output_fn)(void *ctx, int inc, double time, int npoints,
 int pf_xhost_run(const pf_xhost_config *cfg, pf_xhost_output_fn out, void *ctx, char *err,
                  size_t errlen);
 
+/* The same host one increment at a time, for a rig whose path depends on
+ * the material's answer (the bias extension's slip): an increment may be
+ * tried any number of times, each from the state after the last accepted
+ * one (the paths are evaluated at its end time at every try), and becomes
+ * that state when accepted.  pf_xhost_run is open, then try and accept per
+ * increment.  cfg must outlive the host; open makes the packaging call. */
+typedef struct pf_xhost pf_xhost;
+int pf_xhost_open(const pf_xhost_config *cfg, pf_xhost **h, char *err, size_t errlen);
+/* Increment n (1..nincrements): 0 and the VUMAT's answer in *pts (npoints,
+ * valid until the next try), or -1 and a message as pf_xhost_run's. */
+int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size_t errlen);
+void pf_xhost_accept(pf_xhost *h);
+/* The points after the last accepted increment (after open: the initial state). */
+const pf_xhost_point *pf_xhost_points(const pf_xhost *h);
+void pf_xhost_close(pf_xhost *h);
+
 #endif

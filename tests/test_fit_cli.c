@@ -19,6 +19,31 @@
     " 35400., 35400., 0., 1., 1., 0., 90., %s\n*Depvar\n 6,\n"
 #define RIG "*RIG, TYPE=PICTURE FRAME, LAB=UN, THICKNESS=1.2, ANGLE=45, INC=300, FREQUENCY=1\n"
 
+/* plyform fit on NAME.inp with its JSON in NAME.json: each key's fitted
+ * value within rtol (relative) of its truth, printed first under what. */
+typedef struct {
+    const char *key;
+    double truth, rtol;
+} fit_expect;
+
+static void fit_back(const char *name, const char *what, const fit_expect *x, int n)
+{
+    char args[256], json[128], err[4096];
+    double v[8];
+    assert_true(n <= 8);
+    snprintf(args, sizeof args, "fit %%s/%s.inp --json %%s/%s.json --quiet", name, name);
+    snprintf(json, sizeof json, "%s.json", name);
+    assert_int_equal(cli_plyform(args, err, sizeof err), 0);
+    print_message("%s fitted back:", what);
+    for (int i = 0; i < n; i++) {
+        v[i] = cli_json_number(json, NULL, x[i].key);
+        print_message(" %s %.10g (truth %g)", x[i].key, v[i], x[i].truth);
+    }
+    print_message("\n");
+    for (int i = 0; i < n; i++)
+        PF_ASSERT_REL(v[i], x[i].truth, x[i].rtol);
+}
+
 static void test_recovers_generating_props(void **state)
 {
     (void)state;
@@ -81,7 +106,6 @@ static void test_sled_fit_closed_form(void **state)
     (void)state;
     const double mu = 0.25, eta = 0.002, tau0 = 0.003, A = 100.0 * 50.0;
     const double v[4] = {1, 1, 10, 10}, p[4] = {0.05, 0.2, 0.05, 0.2};
-    char err[4096];
     double F[4];
     for (int i = 0; i < 4; i++)
         F[i] = mu * p[i] * A + (eta * v[i] + tau0) * A;
@@ -92,17 +116,11 @@ static void test_sled_fit_closed_form(void **state)
               "*FIT, DATA=sled.csv, CURVE=curve, X=disp, Y=force, COND1=velocity, "
               "COND2=pressure, SKIP=0.15, OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
               "*FREE\n 3, 0.01, 1.\n 4, 1e-6, 0.1\n 5, 1e-6, 0.1\n");
-    assert_int_equal(cli_plyform("fit %s/sled.inp --json %s/s.json --quiet", err, sizeof err), 0);
-    double fm = cli_json_number("s.json", NULL, "MU"), fe = cli_json_number("s.json", NULL, "ETA");
-    double ft = cli_json_number("s.json", NULL, "TAU0");
-    print_message("sled fit: mu %.9f, eta %.10f, tau0 %.10f (truth 0.25, 0.002, 0.003)\n", fm,
-                  fe, ft);
-    PF_ASSERT_REL(fm, mu, 1e-5);
-    PF_ASSERT_REL(fe, eta, 1e-5);
-    PF_ASSERT_REL(ft, tau0, 1e-5);
+    fit_back("sled", "sled fit", (fit_expect[]){{"MU", mu, 1e-5}, {"ETA", eta, 1e-5},
+                                                {"TAU0", tau0, 1e-5}}, 3);
     /* the block to paste is the interaction's, not a material's */
     static char buf[65536];
-    cli_slurp("s.json", buf, sizeof buf);
+    cli_slurp("sled.json", buf, sizeof buf);
     assert_non_null(strstr(buf, "\"user_material\": \"*SURFACE INTERACTION, NAME=PF_FRIC_T, "
                                 "USER, PROPERTIES=7, DEPVAR=8\\u000a1000, 100, 0.2500000"));
 }
@@ -117,7 +135,6 @@ static void test_sled_fit_temperature(void **state)
     const double mu = 0.2, eta = 0.004, q = 3000, A = 100.0 * 50.0;
     const double v[6] = {1, 1, 1, 10, 10, 10}, p[6] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
     const double T[6] = {180, 200, 230, 180, 200, 230};
-    char err[4096];
     double F[6];
     for (int i = 0; i < 6; i++)
         F[i] = mu * p[i] * A + eta * exp(q * (1 / (T[i] + 273.15) - 1 / (200 + 273.15))) * v[i] * A;
@@ -128,14 +145,8 @@ static void test_sled_fit_temperature(void **state)
               "*FIT, DATA=sledT.csv, CURVE=curve, X=disp, Y=force, COND1=velocity, "
               "COND2=pressure, COND3=T, SKIP=0.15, OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
               "*FREE\n 3, 0.01, 1.\n 4, 1e-6, 0.1\n 9, -20000., 20000.\n");
-    assert_int_equal(cli_plyform("fit %s/sledT.inp --json %s/t.json --quiet", err, sizeof err), 0);
-    double fm = cli_json_number("t.json", NULL, "MU"), fe = cli_json_number("t.json", NULL, "ETA");
-    double fq = cli_json_number("t.json", NULL, "QETA");
-    print_message("sled fit over temperature: mu %.9f, eta %.10f, QETA %.4f K (truth 0.2, "
-                  "0.004, 3000)\n", fm, fe, fq);
-    PF_ASSERT_REL(fm, mu, 1e-5);
-    PF_ASSERT_REL(fe, eta, 1e-5);
-    PF_ASSERT_REL(fq, q, 1e-5);
+    fit_back("sledT", "sled fit over temperature",
+             (fit_expect[]){{"MU", mu, 1e-5}, {"ETA", eta, 1e-5}, {"QETA", q, 1e-5}}, 3);
 }
 
 /* The rotation-bending fit model over temperature: a curve's second
@@ -149,7 +160,7 @@ static void test_rotbend_fit_temperature(void **state)
     (void)state;
     const double E = 125.0, eta = 775.0, q = 6000.0, s = 0.2 * 0.2 * 0.2 / 12, W = 25, L = 20;
     const double rpm[2] = {1, 10}, T[3] = {240, 260, 280};
-    char path[512], err[4096];
+    char path[512];
     snprintf(path, sizeof path, "%s/bendT.csv", cli_dir());
     FILE *f = fopen(path, "w");
     assert_non_null(f);
@@ -171,15 +182,8 @@ static void test_rotbend_fit_temperature(void **state)
               "*FIT, DATA=bendT.csv, CURVE=curve, X=angle, Y=moment, COND1=rpm, COND2=T, "
               "OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
               "*FREE\n 8, 1., 10000.\n 9, 1., 100000.\n 13, -20000., 20000.\n");
-    assert_int_equal(cli_plyform("fit %s/bendT.inp --json %s/bt.json --quiet", err, sizeof err),
-                     0);
-    double fE = cli_json_number("bt.json", NULL, "E"), fe = cli_json_number("bt.json", NULL, "eta0");
-    double fq = cli_json_number("bt.json", NULL, "Q");
-    print_message("rotation bending over temperature: E %.8f, eta0 %.8f, Q %.6f K (truth 125, "
-                  "775, 6000)\n", fE, fe, fq);
-    PF_ASSERT_REL(fE, E, 1e-7);
-    PF_ASSERT_REL(fe, eta, 1e-7);
-    PF_ASSERT_REL(fq, q, 1e-7);
+    fit_back("bendT", "rotation bending over temperature",
+             (fit_expect[]){{"E", E, 1e-7}, {"eta0", eta, 1e-7}, {"Q", q, 1e-7}}, 3);
 }
 
 /* The Stribeck term of the interface menu: mu(v) = MU + DMU exp(-v/VS)
@@ -191,7 +195,6 @@ static void test_sled_fit_stribeck(void **state)
     (void)state;
     const double mu = 0.15, dmu = 0.2, vs = 3.0, eta = 0.001, A = 100.0 * 50.0;
     const double v[5] = {0.3, 1, 3, 10, 30}, p[5] = {0.1, 0.1, 0.1, 0.1, 0.1};
-    char err[4096];
     double F[5];
     for (int i = 0; i < 5; i++)
         F[i] = ((mu + dmu * exp(-v[i] / vs)) * p[i] + eta * v[i]) * A;
@@ -203,16 +206,9 @@ static void test_sled_fit_stribeck(void **state)
               "*FIT, DATA=sledS.csv, CURVE=curve, X=disp, Y=force, COND1=velocity, "
               "COND2=pressure, SKIP=0.15, OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
               "*FREE\n 3, 0.01, 1.\n 4, 1e-6, 0.1\n 13, 0.001, 1.\n 14, 0.1, 100.\n");
-    assert_int_equal(cli_plyform("fit %s/sledS.inp --json %s/st.json --quiet", err, sizeof err),
-                     0);
-    double fm = cli_json_number("st.json", NULL, "MU"), fe = cli_json_number("st.json", NULL, "ETA");
-    double fd = cli_json_number("st.json", NULL, "DMU"), fv = cli_json_number("st.json", NULL, "VS");
-    print_message("sled fit, Stribeck: mu %.9f, dmu %.9f, vs %.7f, eta %.10f (truth 0.15, 0.2, "
-                  "3, 0.001)\n", fm, fd, fv, fe);
-    PF_ASSERT_REL(fm, mu, 1e-5);
-    PF_ASSERT_REL(fd, dmu, 1e-5);
-    PF_ASSERT_REL(fv, vs, 1e-5);
-    PF_ASSERT_REL(fe, eta, 1e-5);
+    fit_back("sledS", "sled fit, Stribeck",
+             (fit_expect[]){{"MU", mu, 1e-5}, {"DMU", dmu, 1e-5}, {"VS", vs, 1e-5},
+                            {"ETA", eta, 1e-5}}, 4);
 }
 
 /* Two labs' picture frames (HKUST, 10 mm/min; UT, 1000 mm/min) of a law with
@@ -331,7 +327,7 @@ static void test_setups_temperature(void **state)
 {
     (void)state;
     static const char *const ids[2] = {"T20", "T80"};
-    char text[4096], err[4096], series[2][4096];
+    char text[4096], series[2][4096];
     for (int k = 0; k < 2; k++)
         snprintf(series[k], sizeof series[k], VISCOUS "*RIG, TYPE=PICTURE FRAME, LAB=HKUST, "
                  "THICKNESS=1.2, ANGLE=45, INC=300, FREQUENCY=1, TEMPERATURE=%s\n", 22,
@@ -345,13 +341,8 @@ static void test_setups_temperature(void **state)
              "*CURVE SETUPS, DATA=hot_setups.csv, KEY=series\n", 22,
              "0.005, 1., 1000., 20., 273.15");
     cli_write("hot_fit.inp", text);
-    assert_int_equal(cli_plyform("fit %s/hot_fit.inp --json %s/h.json --quiet", err, sizeof err),
-                     0);
-    double eta = cli_json_number("h.json", NULL, "eta"), qv = cli_json_number("h.json", NULL, "qv");
-    print_message("curve setups over temperature: eta %.8f, qv %.4f K (truth 0.02, 5000)\n",
-                  eta, qv);
-    PF_ASSERT_REL(eta, 0.02, 1e-5);
-    PF_ASSERT_REL(qv, 5000.0, 1e-5);
+    fit_back("hot_fit", "curve setups over temperature",
+             (fit_expect[]){{"eta", 0.02, 1e-5}, {"qv", 5000.0, 1e-5}}, 2);
 }
 
 /* Intra-ply slip on force against displacement: two specimens the rig made
@@ -393,14 +384,9 @@ static void test_bias_slip_fit(void **state)
              "MEASURE=RMSE, SEED=1\n*CURVE SETUPS, DATA=fd_setups.csv, KEY=series\n"
              "*FREE, RIG\n ESLIP, 0., 0.5\n FSLIP, 0., 0.1\n DFSLIP, 0.001, 0.2\n", 0.4 * 115);
     cli_write("fd.inp", text);
-    assert_int_equal(cli_plyform("fit %s/fd.inp --json %s/fd.json --quiet", err, sizeof err), 0);
-    double e = cli_json_number("fd.json", NULL, "ESLIP"), f0 = cli_json_number("fd.json", NULL, "FSLIP");
-    double df = cli_json_number("fd.json", NULL, "DFSLIP");
-    print_message("bias-extension slip fitted back: ESLIP %.8f FSLIP %.8f DFSLIP %.8f (truth "
-                  "0.12, 0.005, 0.03)\n", e, f0, df);
-    PF_ASSERT_REL(e, 0.12, 1e-4);
-    PF_ASSERT_REL(f0, 0.005, 1e-3);
-    PF_ASSERT_REL(df, 0.03, 1e-3);
+    fit_back("fd", "bias-extension slip", (fit_expect[]){{"ESLIP", 0.12, 1e-4},
+                                                         {"FSLIP", 0.005, 1e-3},
+                                                         {"DFSLIP", 0.03, 1e-3}}, 3);
     snprintf(text, sizeof text, SEED_LAW "*RIG, TYPE=BIAS EXTENSION, WIDTH=115, LENGTH=230, "
              "THICKNESS=1.2, ESLIP=0.1, FSLIP=0.01, DFSLIP=0.05\n*FIT, DATA=fd.csv, "
              "CURVE=series, X=displacement, Y=force\n*FREE\n 8, 0., 1.\n");
@@ -410,6 +396,52 @@ static void test_bias_slip_fit(void **state)
         print_error("message: %s\n", err);
         fail();
     }
+}
+
+/* Slip and a matrix viscosity together: one specimen the rig made at 10
+ * and 100 mm/min (eta 0.05 MPa s^0.5, nv 0.5, and slip) gives eta and the
+ * slip law back, each speed on its own setup. */
+#define VISCOUS_LAW                                                                      \
+    "*Material, name=PF_WOVEN_TRUTH\n*Density\n 2.53e-09,\n*User Material, constants=19\n" \
+    " 35400., 35400., 0., 1., 1., 0., 90., 0.051,\n -0.83, 6.1275, -12.0972, 8.48, 0., 0., " \
+    "1., 89.,\n 0., %s, 0.5\n*Depvar\n 8,\n"
+
+static void test_viscous_slip_fit(void **state)
+{
+    (void)state;
+    static const int speed[2] = {10, 100};
+    char text[4096], err[4096], name[256], law[512];
+    FILE *f;
+    snprintf(name, sizeof name, "%s/vfd.csv", cli_dir());
+    assert_non_null(f = fopen(name, "w"));
+    fprintf(f, "series,displacement,force\n");
+    snprintf(law, sizeof law, VISCOUS_LAW, "0.05");
+    for (int k = 0; k < 2; k++) {
+        snprintf(text, sizeof text, "%s*RIG, TYPE=BIAS EXTENSION, WIDTH=115, LENGTH=230, "
+                 "SPEED=%d, THICKNESS=1.2, DISPLACEMENT=46, INC=400, FREQUENCY=8, "
+                 "ESLIP=0.12, FSLIP=0.005, DFSLIP=0.03\n", law, speed[k]);
+        cli_write("vslip.inp", text);
+        assert_int_equal(cli_plyform("rig %s/vslip.inp -o %s/vslip.csv", err, sizeof err), 0);
+        pf_table t;
+        cli_load("vslip.csv", &t);
+        for (int r = 1; r < t.nrows; r++)
+            fprintf(f, "v%d,%.17g,%.17g\n", speed[k], cli_cell(&t, r, "displacement"),
+                    cli_cell(&t, r, "force"));
+        pf_table_free(&t);
+    }
+    fclose(f);
+    cli_write("vfd_setups.csv", "series,speed\nv10,10\nv100,100\n");
+    snprintf(law, sizeof law, VISCOUS_LAW, "0.02");
+    snprintf(text, sizeof text, "%s*RIG, TYPE=BIAS EXTENSION FORCE, WIDTH=115, LENGTH=230, "
+             "THICKNESS=1.2, DISPLACEMENT=46, INC=400, ESLIP=0.08, FSLIP=0.01, DFSLIP=0.05\n"
+             "*FIT, DATA=vfd.csv, CURVE=series, X=displacement, Y=force, MEASURE=RMSE, "
+             "OPTIMIZER=LEVENBERG MARQUARDT, SEED=1\n"
+             "*CURVE SETUPS, DATA=vfd_setups.csv, KEY=series\n*FREE\n 18, 0.001, 1.\n"
+             "*FREE, RIG\n ESLIP, 0., 0.5\n FSLIP, 0., 0.1\n DFSLIP, 0.001, 0.2\n", law);
+    cli_write("vfd.inp", text);
+    fit_back("vfd", "viscous slip", (fit_expect[]){{"eta", 0.05, 1e-4}, {"ESLIP", 0.12, 1e-4},
+                                                   {"FSLIP", 0.005, 1e-3},
+                                                   {"DFSLIP", 0.03, 1e-3}}, 4);
 }
 
 static void test_bad_fit_cases(void **state)
@@ -451,6 +483,7 @@ int main(void)
         cmocka_unit_test(test_rotbend_fit_temperature),
         cmocka_unit_test(test_curve_setups),
         cmocka_unit_test(test_bias_slip_fit),
+        cmocka_unit_test(test_viscous_slip_fit),
         cmocka_unit_test(test_setups_temperature),
         cmocka_unit_test(test_bad_fit_cases),
     };

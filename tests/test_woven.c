@@ -5,9 +5,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
-#include <gsl/gsl_roots.h>
 #include <math.h>
 
 #include <stdio.h>
@@ -19,6 +17,7 @@
 #include "laws.h"
 #include "rigs/membrane_rigs.h"
 #include "rigs/trellis.h"
+#include "woven_exact.h"
 #include "xrec.h"
 
 #define DEG (M_PI / 180.0)
@@ -27,20 +26,9 @@
 static double props[13] = {35400., 35400., 0., 1., 1., 0., 90., 0.051, -0.83, 6.1275,
                            -12.0972, 8.48, 0.};
 
-/* s^12(g) = int_0^g G12(x) cos(x) dx by 40-point Gauss-Legendre (GSL): the
- * integrand is entire and g <= 0.8, so this is exact to rounding. */
-static double integrand(double x, void *p)
-{
-    return pf_woven_g12(p, x) * cos(x);
-}
-
 static double s12_exact(double g)
 {
-    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(40);
-    gsl_function f = {integrand, props};
-    double r = gsl_integration_glfixed(&f, 0.0, g, t);
-    gsl_integration_glfixed_table_free(t);
-    return r;
+    return woven_s12_exact(props, g);
 }
 
 /* The material point through a picture frame to 45 deg in n increments,
@@ -321,115 +309,6 @@ static void test_viscous_temperature(void **state)
     }
 }
 
-/* The bias-extension rig against its closed form, area-conserving
- * thickness: C_S(g) = h0 s^12(g) cos(g), F = [C_S(g) A_A + C_S(g/2) A_B / 2]
- * / (D (cos(g/2) - sin(g/2)) / 2).  With intra-ply slip the zone-A angle at
- * displacement d is the root of d = d_kin(g) + D e_s(F(g) / W) (F rises
- * with g here, so its running maximum is F), found by GSL's Brent solver
- * on the closed form.  Returns the largest relative force error over the
- * rows from 2 deg on (with slip, over the rows past its onset), for n
- * increments to 115 x 230 mm's 47 mm. */
-typedef struct {
-    const pf_bias_setup *s;
-    double d;
-} bias_root;
-
-static double bias_force_exact(const pf_bias_setup *s, double g)
-{
-    double W = s->width, D = s->length - s->width;
-    double cA = H0 * s12_exact(g) * cos(g), cB = H0 * s12_exact(0.5 * g) * cos(0.5 * g);
-    return (cA * W * (s->length - 1.5 * W) + 0.5 * cB * W * W) /
-           (0.5 * D * (cos(0.5 * g) - sin(0.5 * g)));
-}
-
-static double bias_residual(double g, void *p)
-{
-    const bias_root *b = p;
-    double D = b->s->length - b->s->width;
-    return pf_bias_kinematic_d(b->s, g) +
-           D * pf_bias_slip_strain(b->s, bias_force_exact(b->s, g) / b->s->width) - b->d;
-}
-
-static double bias_angle_exact(const pf_bias_setup *s, double d)
-{
-    bias_root b = {s, d};
-    double hi = pf_bias_kinematic_gamma(s, d);
-    if (bias_residual(hi, &b) <= 0.0)    /* no slip yet: the kinematic angle */
-        return hi;
-    gsl_function f = {bias_residual, &b};
-    gsl_root_fsolver *r = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(r, &f, 0.0, hi);
-    int status = GSL_CONTINUE;
-    for (int k = 0; k < 200 && status == GSL_CONTINUE; k++) {
-        gsl_root_fsolver_iterate(r);
-        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(r),
-                                        gsl_root_fsolver_x_upper(r), 1e-15, 1e-14);
-    }
-    double g = gsl_root_fsolver_root(r);
-    gsl_root_fsolver_free(r);
-    assert_int_equal(status, GSL_SUCCESS);
-    return g;
-}
-
-static double bias_error(double eslip, int n)
-{
-    props[PF_WOVEN_THICK] = 1;
-    pf_material m = {.props = props, .nprops = 13, .nstatev = 6, .density = 2.53e-9};
-    snprintf(m.name, sizeof m.name, "PF_WOVEN_GLASS_PP");
-    pf_bias_setup s = {.width = 115, .length = 230, .speed = 10 / 60.0, .h0 = H0,
-                       .d_max = 47, .n = n, .every = n / 50,
-                       .eslip = eslip, .fslip = 0.011, .dfslip = 0.02};
-    assert_true(pf_bias_valid(&s));
-    pf_entries e;
-    pf_entries_builtin(&e);
-    pf_rig_opts o = {NULL, NULL, NULL, &e};
-    pf_rig_table t;
-    char err[512];
-    assert_int_equal(pf_bias_run(&m, &o, &s, &t, err, sizeof err), 0);
-    double worst = 0.0, fprev = 0.0, D = s.length - s.width;
-    for (int r = 1; r < t.nrows; r++) {
-        const double *row = t.v + (size_t)r * t.ncols;
-        double d = row[PF_BIAS_DISP], force = row[PF_BIAS_FORCE], slip = row[PF_BIAS_SLIP];
-        double g = bias_angle_exact(&s, d), F = bias_force_exact(&s, g);
-        assert_true(F > fprev);
-        fprev = F;
-        PF_ASSERT_REL(row[PF_BIAS_GAMMA_KIN], pf_bias_kinematic_gamma(&s, d) / DEG, 1e-14);
-        PF_ASSERT_NEAR(slip, D * pf_bias_slip_strain(&s, force / s.width), 1e-6);
-        /* With slip, the rows where it has started: its own error. */
-        if (row[PF_BIAS_GAMMA] >= 2.0 && (eslip == 0.0 || slip > 0.0))
-            worst = fmax(worst, fabs(force - F) / F);
-    }
-    const double *last = t.v + (size_t)(t.nrows - 1) * t.ncols;
-    print_message("bias extension, ESLIP %.2f, %4d increments: max rel. force error %.3e; "
-                  "at 47 mm angle %.2f deg (kinematic %.2f), slip %.2f mm, force %.3f N\n",
-                  eslip, n, worst, last[PF_BIAS_GAMMA], last[PF_BIAS_GAMMA_KIN],
-                  last[PF_BIAS_SLIP], last[PF_BIAS_FORCE]);
-    pf_rig_table_free(&t);
-    return worst;
-}
-
-static void test_bias_extension(void **state)
-{
-    (void)state;
-    for (int k = 0; k < 2; k++) {
-        double eslip = k ? 0.14 : 0.0, prev = bias_error(eslip, 500), e = 0.0;
-        for (int n = 1000; n <= 4000; n *= 2) {
-            e = bias_error(eslip, n);
-            double order = log2(prev / e);
-            print_message("  order %.3f\n", order);
-            assert_true(order > 1.8 && order < 2.2);
-            prev = e;
-        }
-        assert_true(e < 1e-5);
-    }
-    /* Slip needs its scale; a slip strain of 1 or more is refused. */
-    pf_bias_setup s = {.width = 115, .length = 230, .speed = 1, .h0 = H0, .d_max = 47,
-                       .n = 10, .every = 1, .eslip = 0.1, .fslip = 0.01, .dfslip = 0.0};
-    assert_false(pf_bias_valid(&s));
-    s.dfslip = 0.02, s.eslip = 1.0;
-    assert_false(pf_bias_valid(&s));
-}
-
 /* Bad woven props name the culprit. */
 static void test_bad_props(void **state)
 {
@@ -494,7 +373,6 @@ int main(void)
         cmocka_unit_test(test_friction_and_locking),
         cmocka_unit_test(test_viscous_matrix),
         cmocka_unit_test(test_viscous_temperature),
-        cmocka_unit_test(test_bias_extension),
         cmocka_unit_test(test_bad_props),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

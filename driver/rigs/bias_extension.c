@@ -1,6 +1,8 @@
 #include "membrane_rigs.h"
 #include "trellis.h"
 
+#include "../interp.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,106 +10,167 @@
 
 #define DEG (M_PI / 180.0)
 
-/* Zone A's angle history: the kinematic one, or tabulated at the
- * increments (uniform in time) once slip has moved it off the kinematics. */
+/* Zone A's angle at the end of the increment being tried: the host
+ * evaluates the paths there only, each try from the accepted state. */
 typedef struct {
-    const pf_bias_setup *s;
-    const double *g;        /* n + 1 angles, or NULL */
-    double T;
+    double g;
 } bias_angle;
 
 static double bias_gamma(const void *ctx, double t)
 {
-    const bias_angle *a = ctx;
-    if (!a->g)
-        return pf_bias_kinematic_gamma(a->s, a->s->speed * t);
-    double u = t / a->T * a->s->n;
-    int i = u < 0 ? 0 : u >= a->s->n ? a->s->n - 1 : (int)u;
-    return a->g[i] + (a->g[i + 1] - a->g[i]) * (u - i);
+    (void)t;
+    return ((const bias_angle *)ctx)->g;
 }
 
-/* Cao Eq. 18 applied to a rig's own force at the kinematic angle g: the
- * labs' reduction.  The zone-B term needs Fsh at g/2, found in the rows
- * already written (gamma_kin_deg, Fsh_eq18). */
-static double eq18(const pf_rig_table *t, const pf_bias_setup *s, double F, double g)
+/* Cao Eq. 18 at every increment: the labs' reduction of the rig's own
+ * force F at the kinematic angle g,
+ *     Fsh(g) = [(H/W - 1) F (cos h - sin h) - W Fsh(h) cos h] / ((2H - 3W) cos g),
+ * h = g/2, with Fsh(h) interpolated linearly in the increments before, or,
+ * while h is beyond the last one, on the segment from it to this increment
+ * (the formula is then linear in this increment's value, solved for it). */
+static void eq18(const pf_bias_setup *s, const double *F, const double *gk, int n, double *out)
 {
-    double W = s->width, H = s->length, h = 0.5 * g, fh = 0.0;
-    for (int r = 1; r < t->nrows; r++) {
-        const double *a = t->v + (size_t)(r - 1) * t->ncols, *b = t->v + (size_t)r * t->ncols;
-        double ga = a[PF_BIAS_GAMMA_KIN] * DEG, gb = b[PF_BIAS_GAMMA_KIN] * DEG;
-        if (h >= ga && h <= gb && gb > ga) {
-            double fa = a[PF_BIAS_FSH_EQ18], fb = b[PF_BIAS_FSH_EQ18];
-            fh = fa + (fb - fa) * (h - ga) / (gb - ga);
-            break;
+    double W = s->width, H = s->length;
+    out[0] = 0.0;
+    for (int i = 1; i <= n; i++) {
+        double g = gk[i], h = 0.5 * g, c = (2 * H - 3 * W) * cos(g);
+        double a = (H / W - 1.0) * F[i] * (cos(h) - sin(h)), b = W * cos(h);
+        if (h <= gk[i - 1]) {
+            out[i] = (a - b * pf_interp(gk, out, 1, i, h, PF_INTERP_CLAMP)) / c;
+        } else {
+            double th = (h - gk[i - 1]) / (g - gk[i - 1]);
+            out[i] = (a - b * (1.0 - th) * out[i - 1]) / (c + b * th);
         }
     }
-    return ((H / W - 1.0) * F * (cos(h) - sin(h)) - W * fh * cos(h)) / ((2 * H - 3 * W) * cos(g));
 }
 
-/* Per increment of one run along the angle history: n + 1 rows of the
- * crosshead displacement, zone A's angle, the rig force and Fsh. */
+/* Per increment: the crosshead displacement, zone A's angle, the rig force
+ * and Fsh (n + 1 rows). */
 typedef struct {
     double *d, *g, *F, *fsh;
 } bias_rows;
 
-static int bias_forces(const pf_material *m, const pf_rig_opts *opts, const bias_angle *a,
-                       bias_rows *r, double *time, char *err, size_t errlen)
+/* One increment's try at zone-A angle g through the two zones' points. */
+typedef struct {
+    const pf_bias_setup *s;
+    pf_xhost *h;
+    bias_angle *a;
+    int inc;
+    double F, fsh;
+} bias_try;
+
+/* The rig force F and Fsh of the zones' points p[0..1] at zone-A angle g. */
+static void bias_force(const pf_bias_setup *s, const pf_xhost_point *p, double g, double *F,
+                       double *fsh)
 {
-    const pf_bias_setup *s = a->s;
     double W = s->width, D = s->length - s->width;
     double AA = W * (s->length - 1.5 * W), AB = W * W;
-    pf_trellis tr[2] = {{bias_gamma, a, 1.0}, {bias_gamma, a, 0.5}};
-    pf_path paths[2];
-    pf_trellis_path(&paths[0], &tr[0], a->T);
-    pf_trellis_path(&paths[1], &tr[1], a->T);
-    pf_xhist h;
-    if (pf_rig_host(m, opts, paths, 2, a->T, s->n, s->temp, &h, err, errlen))
+    double cA = pf_trellis_torque(&p[0], g, s->h0), cB = pf_trellis_torque(&p[1], 0.5 * g, s->h0);
+    /* d_kin'/gamma' = D (cos(g/2) - sin(g/2)) / 2; the slip carries F. */
+    *F = (cA * AA + 0.5 * cB * AB) / (0.5 * D * (cos(0.5 * g) - sin(0.5 * g)));
+    *fsh = cA / cos(g);
+}
+
+static int try_angle(bias_try *t, double g, char *err, size_t errlen)
+{
+    const pf_xhost_point *p;
+    t->a->g = g;
+    if (pf_xhost_try(t->h, t->inc, &p, err, errlen))
         return -1;
-    for (int o = 0; o <= s->n; o++) {
-        double g = bias_gamma(a, h.time[o]);
-        double cA = pf_trellis_torque(pf_xhist_at(&h, o, 0), g, s->h0);
-        double cB = pf_trellis_torque(pf_xhist_at(&h, o, 1), 0.5 * g, s->h0);
-        /* d_kin'/gamma' = D (cos(g/2) - sin(g/2)) / 2; the slip carries F. */
-        time[o] = h.time[o], r->d[o] = s->speed * h.time[o], r->g[o] = g;
-        r->F[o] = (cA * AA + 0.5 * cB * AB) / (0.5 * D * (cos(0.5 * g) - sin(0.5 * g)));
-        r->fsh[o] = cA / cos(g);
-    }
-    pf_xhist_free(&h);
+    bias_force(t->s, p, g, &t->F, &t->fsh);
     return 0;
 }
 
-#define SLIP_RUNS 50
-#define SLIP_TOL 1e-12     /* rad */
-/* A friction element whose stick ends in one increment or the next can keep
- * a cycle of about 1e-8 rad alive; far below the increments' own error. */
-#define SLIP_FLOOR 1e-7
-
-/* The runs until the slip and the force agree (one without slip). */
-static int bias_converge(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
-                         bias_rows *r, double *time, double *work, char *err, size_t errlen)
+/* d_kin(g) + slip - d at the angle last tried, the force's running maximum
+ * before this increment Fmax. */
+static double slip_residual(const bias_try *t, double g, double Fmax, double d)
 {
-    size_t n1 = (size_t)s->n + 1;
-    double *gpath = work, *gnew = work + n1, *fmax = work + 2 * n1;
-    bias_angle a = {s, NULL, s->d_max / s->speed};
-    for (int run = 1;; run++) {
-        if (bias_forces(m, opts, &a, r, time, err, errlen))
-            return -1;
-        if (s->eslip == 0.0)
-            return 0;
-        double change = pf_bias_slip_update(s, r->d, r->g, r->F, fmax, (int)n1, gnew);
-        if (change <= SLIP_TOL || (run == SLIP_RUNS && change <= SLIP_FLOOR))
-            return 0;
-        if (run == SLIP_RUNS) {
-            snprintf(err, errlen, "bias extension with slip (ESLIP %g, FSLIP %g, DFSLIP %g): "
-                     "material %s's angle history still moved by %.3g rad after %d runs "
-                     "(the slip is found by re-running the material, which converges for "
-                     "rate-independent laws only)", s->eslip, s->fslip, s->dfslip, m->name,
-                     change, run);
-            return -1;
-        }
-        memcpy(gpath, gnew, n1 * sizeof *gnew);
-        a.g = gpath;
+    const pf_bias_setup *s = t->s;
+    return pf_bias_kinematic_d(s, g) +
+           (s->length - s->width) * pf_bias_slip_strain(s, fmax(Fmax, t->F) / s->width) - d;
+}
+
+#define SLIP_ITER 100
+#define SLIP_TOL 1e-11     /* mm of crosshead displacement: about 1e-13 rad */
+
+/* Zone A's angle at increment t->inc: the kinematic one while there is no
+ * slip; else the root of d_kin(g) + slip(max F) = d between the last
+ * increment's angle g0 (no shear in the increment: the force no larger than
+ * before, the residual -(d - d_prev) < 0) and the kinematic angle (slip >=
+ * 0, the residual >= 0), by regula falsi with the Illinois modification.
+ * Every try is the material's own increment from the accepted state, so a
+ * viscous law sees the rate of the angle tried.  The last try is the root. */
+static int slip_angle(bias_try *t, double g0, double Fmax, double d, double *g, char *err,
+                      size_t errlen)
+{
+    double hi = pf_bias_kinematic_gamma(t->s, d), lo = g0;
+    if (try_angle(t, hi, err, errlen))
+        return -1;
+    double rhi = slip_residual(t, hi, Fmax, d);
+    *g = hi;
+    if (pf_bias_slip_strain(t->s, fmax(Fmax, t->F) / t->s->width) == 0.0 || rhi <= 0.0)
+        return 0;
+    if (try_angle(t, lo, err, errlen))
+        return -1;
+    double rlo = slip_residual(t, lo, Fmax, d);
+    if (!(rlo < 0.0)) {
+        snprintf(err, errlen, "bias extension with slip, increment %d: the residual at the "
+                 "last angle %.17g rad is %g mm, not negative (the force rose without "
+                 "shear)", t->inc, lo, rlo);
+        return -1;
     }
+    for (int k = 0, side = 0; k < SLIP_ITER; k++) {
+        double x = (lo * rhi - hi * rlo) / (rhi - rlo);
+        if (try_angle(t, x, err, errlen))
+            return -1;
+        double r = slip_residual(t, x, Fmax, d);
+        *g = x;
+        if (fabs(r) <= SLIP_TOL || hi - lo <= 1e-15)
+            return 0;
+        if (r > 0) {
+            hi = x, rhi = r;
+            rlo *= side == 1 ? 0.5 : 1.0, side = 1;
+        } else {
+            lo = x, rlo = r;
+            rhi *= side == -1 ? 0.5 : 1.0, side = -1;
+        }
+    }
+    snprintf(err, errlen, "bias extension with slip (ESLIP %g, FSLIP %g, DFSLIP %g), "
+             "increment %d: no angle found in %d tries", t->s->eslip, t->s->fslip,
+             t->s->dfslip, t->inc, SLIP_ITER);
+    return -1;
+}
+
+/* The two zones' run, increment by increment, each one's angle consistent
+ * with the slip its force causes. */
+static int bias_forces(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
+                       bias_rows *r, double *time, char *err, size_t errlen)
+{
+    double T = s->d_max / s->speed;
+    bias_angle a = {pf_bias_kinematic_gamma(s, 0.0)};
+    pf_trellis tr[2] = {{bias_gamma, &a, 1.0}, {bias_gamma, &a, 0.5}};
+    pf_path paths[2];
+    pf_trellis_path(&paths[0], &tr[0], T);
+    pf_trellis_path(&paths[1], &tr[1], T);
+    pf_xhost_config c;
+    bias_try t = {s, NULL, &a, 0, 0.0, 0.0};
+    if (pf_rig_host_open(m, opts, paths, 2, T, s->n, s->temp, &c, &t.h, err, errlen))
+        return -1;
+    double g = a.g, Fmax;
+    time[0] = 0.0, r->d[0] = 0.0, r->g[0] = g;
+    bias_force(s, pf_xhost_points(t.h), g, &r->F[0], &r->fsh[0]);
+    Fmax = r->F[0];
+    int rc = 0;
+    for (int i = 1; i <= s->n && rc == 0; i++) {
+        time[i] = i == s->n ? T : i * (T / s->n), r->d[i] = s->speed * time[i], t.inc = i;
+        rc = slip_angle(&t, g, Fmax, r->d[i], &g, err, errlen);
+        if (rc == 0) {
+            pf_xhost_accept(t.h);
+            r->g[i] = g, r->F[i] = t.F, r->fsh[i] = t.fsh, Fmax = fmax(Fmax, t.F);
+        }
+    }
+    pf_xhost_close(t.h);
+    return rc;
 }
 
 int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
@@ -117,17 +180,20 @@ int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_set
                                                     "gamma_deg", "Fsh", "Fsh_eq18", "slip",
                                                     "gamma_kin_deg"};
     size_t n1 = (size_t)s->n + 1;
-    double *buf = malloc(8 * n1 * sizeof *buf);
+    double *buf = malloc(7 * n1 * sizeof *buf);
     if (!buf) {
         snprintf(err, errlen, "out of memory");
         return -1;
     }
     bias_rows r = {buf, buf + n1, buf + 2 * n1, buf + 3 * n1};
-    double *time = buf + 4 * n1;
-    if (bias_converge(m, opts, s, &r, time, buf + 5 * n1, err, errlen)) {
+    double *time = buf + 4 * n1, *gk = buf + 5 * n1, *fsh18 = buf + 6 * n1;
+    if (bias_forces(m, opts, s, &r, time, err, errlen)) {
         free(buf);
         return -1;
     }
+    for (int o = 0; o <= s->n; o++)
+        gk[o] = pf_bias_kinematic_gamma(s, r.d[o]);
+    eq18(s, r.F, gk, s->n, fsh18);
     pf_rig_table_init(out, PF_BIAS_NCOLS, cols);
     int rc = 0;
     double Fmax = 0.0;
@@ -135,11 +201,9 @@ int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_set
         Fmax = fmax(Fmax, r.F[o]);
         if (o % s->every != 0 && o != s->n)
             continue;
-        double gk = pf_bias_kinematic_gamma(s, r.d[o]);
         double row[PF_BIAS_NCOLS] = {
-            time[o], r.d[o], r.F[o], r.g[o] / DEG, r.fsh[o], 0.0,
-            (s->length - s->width) * pf_bias_slip_strain(s, Fmax / s->width), gk / DEG};
-        row[PF_BIAS_FSH_EQ18] = o == 0 ? 0.0 : eq18(out, s, r.F[o], gk);
+            time[o], r.d[o], r.F[o], r.g[o] / DEG, r.fsh[o], fsh18[o],
+            (s->length - s->width) * pf_bias_slip_strain(s, Fmax / s->width), gk[o] / DEG};
         rc = pf_rig_table_add(out, row);
     }
     free(buf);

@@ -15,8 +15,6 @@
  * F (d' - s') = [C_S(gamma) A_A + C_S(gamma/2) A_B / 2] gamma'. */
 #include "membrane_rigs.h"
 
-#include "../interp.h"
-
 #include <math.h>
 
 double pf_bias_kinematic_d(const pf_bias_setup *s, double g)
@@ -34,38 +32,4 @@ double pf_bias_kinematic_gamma(const pf_bias_setup *s, double d)
 double pf_bias_slip_strain(const pf_bias_setup *s, double f)
 {
     return s->eslip > 0 && f > s->fslip ? s->eslip * -expm1(-(f - s->fslip) / s->dfslip) : 0.0;
-}
-
-/* The run's largest force up to angle a: the running maximum Fmax[] of the
- * rows below a, and F at a on its segment (the last one extended). */
-static double force_max(const double *g, const double *F, const double *Fmax, int n, double a)
-{
-    return fmax(Fmax[pf_interp_segment(g, 1, n, a)], pf_interp(g, F, 1, n, a, PF_INTERP_EXTEND));
-}
-
-double pf_bias_slip_update(const pf_bias_setup *s, const double *d, const double *g,
-                           const double *F, double *Fmax, int n, double *gnew)
-{
-    double D = s->length - s->width, change = 0.0, lo = 0.0;
-    Fmax[0] = F[0];
-    for (int i = 1; i < n; i++)
-        Fmax[i] = fmax(Fmax[i - 1], F[i]);
-    for (int i = 0; i < n; i++) {
-        /* d_kin + D e_s rises with the angle: bisect between the previous
-         * root and the kinematic angle, where the slip is >= 0. */
-        double hi = pf_bias_kinematic_gamma(s, d[i]);
-        lo = fmin(lo, hi);
-        for (int k = 0; k < 200 && hi - lo > 1e-15; k++) {
-            double a = 0.5 * (lo + hi);
-            double r = pf_bias_kinematic_d(s, a) +
-                       D * pf_bias_slip_strain(s, force_max(g, F, Fmax, n, a) / s->width) - d[i];
-            if (r > 0)
-                hi = a;
-            else
-                lo = a;
-        }
-        gnew[i] = 0.5 * (lo + hi);
-        change = fmax(change, fabs(gnew[i] - g[i]));
-    }
-    return change;
 }

@@ -64,14 +64,11 @@ int pf_bias_case(const pf_inp_kw *kw, pf_bias_setup *s, char *err, size_t errlen
  * C_S(gamma) / cos gamma, the picture-frame equivalent), Fsh_eq18 (the rig
  * force reduced by Cao Eq. 18 at the kinematic angle, as the labs reduce
  * theirs), slip (mm), gamma_kin_deg (the kinematic angle of the crosshead
- * displacement; gamma_deg without slip).  With slip the material runs
- * along the angle history that makes the slip consistent with its force, a
- * fixed point found by re-running it.  That converges when the force
- * depends on the angle reached (a rate-independent law: 4-30 runs to 1e-12
- * rad, or a last change below 1e-7 rad at run 50, where a friction
- * element's stick-slip switch can keep a small cycle alive); with a
- * viscous law the force follows the angle's rate, the iteration amplifies
- * increment-to-increment changes and stops with an error after 50 runs. */
+ * displacement; gamma_deg without slip).  With slip each increment's
+ * angle makes the slip consistent with the force the material gives for
+ * that increment (tried from the accepted state until the crosshead
+ * displacement is met to 1e-11 mm), so rate-dependent laws are run as
+ * rate-independent ones are. */
 enum { PF_BIAS_TIME, PF_BIAS_DISP, PF_BIAS_FORCE, PF_BIAS_GAMMA, PF_BIAS_FSH, PF_BIAS_FSH_EQ18,
        PF_BIAS_SLIP, PF_BIAS_GAMMA_KIN, PF_BIAS_NCOLS };
 int pf_bias_run(const pf_material *m, const pf_rig_opts *opts, const pf_bias_setup *s,
@@ -83,10 +80,4 @@ double pf_bias_kinematic_d(const pf_bias_setup *s, double g);
 double pf_bias_kinematic_gamma(const pf_bias_setup *s, double d);
 /* The slip strain (slip / (LENGTH - WIDTH)) at largest force per width f. */
 double pf_bias_slip_strain(const pf_bias_setup *s, double f);
-/* One fixed-point step: a run's angles g[] (ascending) and forces F[] at the
- * crosshead displacements d[] (n rows; Fmax[] scratch) give the angles that
- * make d = d_kin(g) + slip(F(g)) in gnew[]; returns max |gnew - g| (rad). */
-double pf_bias_slip_update(const pf_bias_setup *s, const double *d, const double *g,
-                           const double *F, double *Fmax, int n, double *gnew);
-
 #endif

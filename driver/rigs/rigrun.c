@@ -13,21 +13,32 @@ int pf_rig_material(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, cha
     return pf_material_read(inp, pf_inp_param(rig, "MATERIAL"), m, err, errlen);
 }
 
-int pf_rig_host(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
-                int npoints, double T, int n, double temp, pf_xhist *hist, char *err,
-                size_t errlen)
+/* The host of pf_rig_host and pf_rig_host_open: plane stress, one block. */
+static int rig_config(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
+                      int npoints, double T, int n, double temp, pf_xhost_config *c,
+                      char *err, size_t errlen)
 {
     if (!opts->entries->vumat) {
         snprintf(err, errlen, "%s does not export vumat_", opts->entries->origin);
         return -1;
     }
-    pf_xhost_config c = {
+    *c = (pf_xhost_config){
         .vumat = opts->entries->vumat, .material = m->name, .props = m->props,
         .nprops = m->nprops, .nstatev = m->nstatev, .density = m->density,
         .char_length = 1.0, .plane_stress = 1, .npoints = npoints, .paths = paths,
         .nblock = npoints, .nthreads = 1, .step_time = T, .nincrements = n,
         .temperature = temp,
     };
+    return 0;
+}
+
+int pf_rig_host(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
+                int npoints, double T, int n, double temp, pf_xhist *hist, char *err,
+                size_t errlen)
+{
+    pf_xhost_config c;
+    if (rig_config(m, opts, paths, npoints, T, n, temp, &c, err, errlen))
+        return -1;
     pf_xhist_init(hist, m->nstatev);
     if (pf_xhost_run(&c, pf_xhist_capture, hist, err, errlen) != 0) {
         if (!err[0])
@@ -36,6 +47,16 @@ int pf_rig_host(const pf_material *m, const pf_rig_opts *opts, const pf_path *pa
         return -1;
     }
     return 0;
+}
+
+int pf_rig_host_open(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
+                     int npoints, double T, int n, double temp, pf_xhost_config *c,
+                     pf_xhost **h, char *err, size_t errlen)
+{
+    *h = NULL;
+    if (rig_config(m, opts, paths, npoints, T, n, temp, c, err, errlen))
+        return -1;
+    return pf_xhost_open(c, h, err, errlen);
 }
 
 void pf_rig_table_init(pf_rig_table *t, int ncols, const char *const *names)

@@ -19,6 +19,11 @@ int pf_rig_material(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, cha
 int pf_rig_host(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
                 int npoints, double T, int n, double temp, pf_xhist *hist, char *err,
                 size_t errlen);
+/* The same host, opened for increment-by-increment use (xhost.h); c is its
+ * configuration, kept by the caller while the host is open. */
+int pf_rig_host_open(const pf_material *m, const pf_rig_opts *opts, const pf_path *paths,
+                     int npoints, double T, int n, double temp, pf_xhost_config *c,
+                     pf_xhost **h, char *err, size_t errlen);
 
 /* A table of results: rows x ncols values, row-major, owned. */
 typedef struct {
