@@ -26,7 +26,8 @@
  * (the fixture's gap_woven_fd_*.inp, one specimen held out at a time): a
  * hidden intra-ply slip (the rig's ESLIP, FSLIP, DFSLIP, drawn in the
  * ranges below) or none, the same lab factor and noise, menu {slip,
- * friction}; its false positives are reported apart and pooled. */
+ * friction, friction + slip as the rung on top of slip}: the real plan's;
+ * its false positives are reported apart and pooled. */
 #include "gap_int.h"
 
 #include "errbuf.h"
@@ -199,12 +200,14 @@ static int write_case(const char *fixture, const char *data, const char *out)
 
 #define EFF_S "*EFFECT, NAME=slip, CASE=fd_slip.inp, RIG\n"
 #define EFF_SF "*EFFECT, NAME=friction, CASE=fd_friction.inp\n"
+#define EFF_FS "*EFFECT, NAME=friction + slip, CASE=fd_friction_slip.inp, AFTER=slip, " \
+               "ADDS=friction\n"
 
 /* The hidden effect's own first (the scores read effect 0). */
 static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
                                             EFF_F EFF_L EFF_M EFF_FM EFF_R, EFF_L,
                                             EFF_R EFF_F EFF_L EFF_M EFF_FM,
-                                            EFF_S EFF_SF, EFF_S EFF_SF};
+                                            EFF_S EFF_SF EFF_FS, EFF_S EFF_SF EFF_FS};
 
 /* One test's twin: dir/NAME.csv generated through the fixture case
  * gap_woven_PRE GEN SUF.inp, and the fixture cases gap_woven_PRE KIND
@@ -240,12 +243,12 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
 {
     static const char *const kinds[6] = {"seed", "friction", "locking", "misalignment",
                                          "friction_misalignment", "rate"};
-    static const char *const fd[3] = {"seed", "slip", "friction"};
+    static const char *const fd[4] = {"seed", "slip", "friction", "friction_slip"};
     static const char *const tests[2] = {"pf", "be"};
     const char *fx = o->fixtures, *iv = pf_gap_selftest_interval(o, 1);
     char plan[1024], suf[4];
     if (WT_FD(kind)) {
-        if (write_test(e, fx, dir, "fd_", "", "fd", "slip", fd, 3, h, rng, zbe, err, errlen))
+        if (write_test(e, fx, dir, "fd_", "", "fd", "slip", fd, 4, h, rng, zbe, err, errlen))
             return -1;
         snprintf(plan, sizeof plan, "*GAP, NAME=woven_fd_twin\n*BASE, CASE=fd_seed.inp\n%s"
                  "*REGIMES\n 0., 10., 20., 30., 50., 105.\n*NOISE, FLOOR=0.1\n"
