@@ -365,6 +365,12 @@ const pf_xhost_point *pf_xhost_points(const pf_xhost *h)
     return h->pts[h->cur];
 }
 
+double pf_xhost_time(const pf_xhost *h, int n)
+{
+    const pf_xhost_config *c = h->cfg;
+    return n == c->nincrements ? c->step_time : n * (c->step_time / c->nincrements);
+}
+
 int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size_t errlen)
 {
     const pf_xhost_config *c = h->cfg;
@@ -373,8 +379,7 @@ int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size
         return -1;
     }
     double dt = c->step_time / c->nincrements;
-    double t1 = n == c->nincrements ? c->step_time : n * dt;
-    if (!run_increment(h->th, h->nth, t1, dt, 0, err, errlen))
+    if (!run_increment(h->th, h->nth, pf_xhost_time(h, n), dt, 0, err, errlen))
         return -1;
     if (pts)
         *pts = h->pts[1 - h->cur];
@@ -392,7 +397,6 @@ int pf_xhost_run(const pf_xhost_config *cfg, pf_xhost_output_fn out, void *ctx, 
     pf_xhost *h;
     if (pf_xhost_open(cfg, &h, err, errlen))
         return -1;
-    double dt = cfg->step_time / cfg->nincrements;
     int rc = out ? out(ctx, 0, 0.0, cfg->npoints, pf_xhost_points(h)) : 0;
     for (int n = 1; rc == 0 && n <= cfg->nincrements; n++) {
         if (pf_xhost_try(h, n, NULL, err, errlen)) {
@@ -401,8 +405,7 @@ int pf_xhost_run(const pf_xhost_config *cfg, pf_xhost_output_fn out, void *ctx, 
         }
         pf_xhost_accept(h);
         if (out)
-            rc = out(ctx, n, n == cfg->nincrements ? cfg->step_time : n * dt, cfg->npoints,
-                     pf_xhost_points(h));
+            rc = out(ctx, n, pf_xhost_time(h, n), cfg->npoints, pf_xhost_points(h));
     }
     pf_xhost_close(h);
     return rc;

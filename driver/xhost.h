@@ -71,6 +71,8 @@ int pf_xhost_open(const pf_xhost_config *cfg, pf_xhost **h, char *err, size_t er
  * valid until the next try), or -1 and a message as pf_xhost_run's. */
 int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size_t errlen);
 void pf_xhost_accept(pf_xhost *h);
+/* The end time of increment n (0..nincrements), as the host passes it. */
+double pf_xhost_time(const pf_xhost *h, int n);
 /* The points after the last accepted increment (after open: the initial state). */
 const pf_xhost_point *pf_xhost_points(const pf_xhost *h);
 void pf_xhost_close(pf_xhost *h);

@@ -41,7 +41,7 @@ static void stepped_equals_run(const xlaw_example *law)
         assert_int_equal(pf_xhost_try(h, n, &p, err, sizeof err), 0);
         pf_xhost_accept(h);
         assert_ptr_equal(p, pf_xhost_points(h));
-        assert_int_equal(xrec_capture(&b, n, n == N ? 1.0 : n * (1.0 / N), 1, p), 0);
+        assert_int_equal(xrec_capture(&b, n, pf_xhost_time(h, n), 1, p), 0);
     }
     assert_int_equal(pf_xhost_try(h, N + 1, NULL, err, sizeof err), -1);
     assert_non_null(strstr(err, "increment 41 is not in 1..40"));

@@ -10,16 +10,12 @@
 
 #define DEG (M_PI / 180.0)
 
-/* Zone A's angle at the end of the increment being tried: the host
- * evaluates the paths there only, each try from the accepted state. */
-typedef struct {
-    double g;
-} bias_angle;
-
+/* Zone A's angle (ctx: a double) at the end of the increment being tried:
+ * the host evaluates the paths there only, each try from the accepted state. */
 static double bias_gamma(const void *ctx, double t)
 {
     (void)t;
-    return ((const bias_angle *)ctx)->g;
+    return *(const double *)ctx;
 }
 
 /* Cao Eq. 18 at every increment: the labs' reduction of the rig's own
@@ -54,7 +50,7 @@ typedef struct {
 typedef struct {
     const pf_bias_setup *s;
     pf_xhost *h;
-    bias_angle *a;
+    double *g;              /* the angle bias_gamma reads */
     int inc;
     double F, fsh;
 } bias_try;
@@ -74,7 +70,7 @@ static void bias_force(const pf_bias_setup *s, const pf_xhost_point *p, double g
 static int try_angle(bias_try *t, double g, char *err, size_t errlen)
 {
     const pf_xhost_point *p;
-    t->a->g = g;
+    *t->g = g;
     if (pf_xhost_try(t->h, t->inc, &p, err, errlen))
         return -1;
     bias_force(t->s, p, g, &t->F, &t->fsh);
@@ -147,7 +143,7 @@ static int bias_forces(const pf_material *m, const pf_rig_opts *opts, const pf_b
                        bias_rows *r, double *time, char *err, size_t errlen)
 {
     double T = s->d_max / s->speed;
-    bias_angle a = {pf_bias_kinematic_gamma(s, 0.0)};
+    double a = pf_bias_kinematic_gamma(s, 0.0);
     pf_trellis tr[2] = {{bias_gamma, &a, 1.0}, {bias_gamma, &a, 0.5}};
     pf_path paths[2];
     pf_trellis_path(&paths[0], &tr[0], T);
@@ -156,13 +152,13 @@ static int bias_forces(const pf_material *m, const pf_rig_opts *opts, const pf_b
     bias_try t = {s, NULL, &a, 0, 0.0, 0.0};
     if (pf_rig_host_open(m, opts, paths, 2, T, s->n, s->temp, &c, &t.h, err, errlen))
         return -1;
-    double g = a.g, Fmax;
+    double g = a, Fmax;
     time[0] = 0.0, r->d[0] = 0.0, r->g[0] = g;
     bias_force(s, pf_xhost_points(t.h), g, &r->F[0], &r->fsh[0]);
     Fmax = r->F[0];
     int rc = 0;
     for (int i = 1; i <= s->n && rc == 0; i++) {
-        time[i] = i == s->n ? T : i * (T / s->n), r->d[i] = s->speed * time[i], t.inc = i;
+        time[i] = pf_xhost_time(t.h, i), r->d[i] = s->speed * time[i], t.inc = i;
         rc = slip_angle(&t, g, Fmax, r->d[i], &g, err, errlen);
         if (rc == 0) {
             pf_xhost_accept(t.h);
