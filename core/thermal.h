@@ -23,6 +23,18 @@ static inline pf_status pf_thermal_x(double T, double tref, double tzero, double
     return pf_status_ok();
 }
 
+/* The props check every law with temperature props shares: when they shift
+ * anything (active), TREF + TZERO must be an absolute temperature; tref_prop
+ * is TREF's prop number (from 1) for the message. */
+static inline pf_status pf_thermal_check_ref(int active, double tref, double tzero,
+                                             int tref_prop)
+{
+    if (active && !(tref + tzero > 0.0))
+        return pf_status_make(PF_ERR_PROP, tref_prop, tref,
+                              "TREF + TZERO must be > 0 (absolute reference temperature)");
+    return pf_status_ok();
+}
+
 /* *v times the factor a_T = exp(q x) at temperature T (a viscosity, or 1
  * for the factor itself); an error naming T when T is out of range or the
  * product under- or overflows. */

@@ -201,7 +201,8 @@ static void test_bad_temperature_input(void **state)
                  "needs 15, got 14");
     expect_error("PF_BEND_VK", p, np, -280.0, "T + TZERO > 0", "-280");
     p[VK_THERMAL + 1] = -300.0;
-    expect_error("PF_BEND_VK", p, np, 240.0, "prop 14 (TREF", "-300");
+    expect_error("PF_BEND_VK", p, np, 240.0, "prop 14 (TREF) = -300",
+                 "TREF + TZERO must be > 0");
     p[VK_THERMAL + 1] = TREF, p[VK_THERMAL + 2] = -1.0;
     expect_error("PF_BEND_VK", p, np, 240.0, "prop 15 (TZERO", "-1");
     const double b[4] = {50.0, 50.0, 0.5, -0.5};

@@ -757,7 +757,9 @@ static void test_bad_props(void **st)
     p[7] = 1000.0;
     expect(run_bad(E_VUINTER, "PF_FRIC", p, 12, NSV, 0), "no temperature is passed");
     p[10] = -300.0;
-    expect(run_bad(E_VUINTER, "PF_FRIC", p, 12, NSV, 1), "prop 11 (TREF) = -300");
+    m = run_bad(E_VUINTER, "PF_FRIC", p, 12, NSV, 1);
+    expect(m, "prop 11 (TREF) = -300");
+    expect(m, "TREF + TZERO must be > 0");
     double q[14];
     memcpy(q, P14, sizeof q);
     expect(run_bad(E_VUINTER, "PF_FRIC", q, 13, NSV, 0), "needs 14, got 13");

@@ -356,7 +356,7 @@ static void test_bad_props(void **state)
     bad[21] = 273.15, bad[20] = -300.0;
     assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
     assert_non_null(strstr(err, "prop 21 (tref) = -300"));
-    assert_non_null(strstr(err, "tref + tzero must be > 0"));
+    assert_non_null(strstr(err, "TREF + TZERO must be > 0"));
     bad[20] = 293.15, bad[21] = 0.0;   /* Kelvin: the host's 0 is absolute zero */
     assert_int_equal(pf_xhost_run(&c, NULL, NULL, err, sizeof err), -1);
     assert_non_null(strstr(err, "T + TZERO > 0"));

@@ -51,10 +51,8 @@ static pf_status thermal_check(const pf_bend_law *law, const double *props, int 
         return st;
     }
     const double *q = props + t;
-    if (q[PF_BEND_T_Q] != 0.0 && !(q[PF_BEND_T_TREF] + q[PF_BEND_T_TZERO] > 0.0))
-        return pf_status_make(PF_ERR_PROP, t + PF_BEND_T_TREF + 1, q[PF_BEND_T_TREF],
-                              "TREF + TZERO must be > 0 (absolute reference temperature)");
-    return pf_status_ok();
+    return pf_thermal_check_ref(q[PF_BEND_T_Q] != 0.0, q[PF_BEND_T_TREF], q[PF_BEND_T_TZERO],
+                                t + PF_BEND_T_TREF + 1);
 }
 
 pf_status pf_bend_shift(const pf_bend_law *law, const double *props, int nprops, double T,

@@ -62,10 +62,7 @@ pf_status pf_fric_params_set(const double *props, int nprops, pf_fric_params *m)
     if (n == PF_FRIC_NPROPS)
         m->dmu = props[12], m->vs = props[13];
     m->thermal = (m->q_mu != 0.0 || m->q_eta != 0.0 || m->q_tau0 != 0.0);
-    if (m->thermal && !(m->t_ref + m->t_zero > 0.0))
-        return pf_status_make(PF_ERR_PROP, 11, m->t_ref,
-                              "TREF + TZERO must be > 0 (absolute reference temperature)");
-    return pf_status_ok();
+    return pf_thermal_check_ref(m->thermal, m->t_ref, m->t_zero, 11);
 }
 
 pf_status pf_fric_temperature(const pf_fric_params *m, double temp, double f[3])

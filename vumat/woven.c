@@ -76,10 +76,12 @@ static pf_status woven_check(const double *props, int nprops)
     if (nprops > PF_WOVEN_QV && nprops < PF_WOVEN_NPROPS_ALL)
         return pf_status_make(PF_ERR_NPROPS, PF_WOVEN_NPROPS_ALL, nprops,
                               "the temperature props qv, tref, tzero come together");
-    if (nprops >= PF_WOVEN_NPROPS_ALL && props[PF_WOVEN_QV] != 0.0 &&
-        !(props[PF_WOVEN_TREF] + props[PF_WOVEN_TZERO] > 0.0))
-        return pf_status_make(PF_ERR_PROP, PF_WOVEN_TREF + 1, props[PF_WOVEN_TREF],
-                              "tref + tzero must be > 0 (absolute reference temperature)");
+    if (nprops >= PF_WOVEN_NPROPS_ALL) {
+        pf_status st = pf_thermal_check_ref(props[PF_WOVEN_QV] != 0.0, props[PF_WOVEN_TREF],
+                                            props[PF_WOVEN_TZERO], PF_WOVEN_TREF + 1);
+        if (st.code != PF_OK)
+            return st;
+    }
     double nu21 = props[PF_WOVEN_NU12] * props[PF_WOVEN_E2] / props[PF_WOVEN_E1];
     if (!(props[PF_WOVEN_NU12] * nu21 < 1.0))
         return pf_status_make(PF_ERR_PROP, PF_WOVEN_NU12 + 1, props[PF_WOVEN_NU12],
