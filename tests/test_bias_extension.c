@@ -13,6 +13,7 @@
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
+#include <string.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -149,6 +150,60 @@ static void test_bias_extension(void **state)
     assert_false(pf_bias_valid(&s));
     s.dfslip = 0.02, s.eslip = 1.0;
     assert_false(pf_bias_valid(&s));
+}
+
+/* The seed's woven law with a shear stress that grows with time at any
+ * strain (AGEING MPa/s): a material whose force rises without shear, which
+ * the slip solve cannot bracket. */
+#define AGEING 0.01
+
+static void vumat_ageing(const int *nblock, const int *ndir, const int *nshr,
+                         const int *nstatev, const int *nfieldv, const int *nprops,
+                         const int *lanneal, const pf_real *stepTime, const pf_real *totalTime,
+                         const pf_real *dt, const char *cmname, const pf_real *coordMp,
+                         const pf_real *charLength, const pf_real *props_,
+                         const pf_real *density, pf_real *strainInc, const pf_real *relSpinInc,
+                         const pf_real *tempOld, const pf_real *stretchOld,
+                         const pf_real *defgradOld, const pf_real *fieldOld,
+                         const pf_real *stressOld, const pf_real *stateOld,
+                         const pf_real *enerInternOld, const pf_real *enerInelasOld,
+                         const pf_real *tempNew, const pf_real *stretchNew,
+                         const pf_real *defgradNew, const pf_real *fieldNew, pf_real *stressNew,
+                         pf_real *stateNew, pf_real *enerInternNew, pf_real *enerInelasNew,
+                         pf_strlen cmname_len)
+{
+    vumat_(nblock, ndir, nshr, nstatev, nfieldv, nprops, lanneal, stepTime, totalTime, dt,
+           cmname, coordMp, charLength, props_, density, strainInc, relSpinInc, tempOld,
+           stretchOld, defgradOld, fieldOld, stressOld, stateOld, enerInternOld, enerInelasOld,
+           tempNew, stretchNew, defgradNew, fieldNew, stressNew, stateNew, enerInternNew,
+           enerInelasNew, cmname_len);
+    for (int i = 0; i < *nblock; i++)   /* s12, the first shear slot */
+        stressNew[i + *nblock * *ndir] += AGEING * (*totalTime + *dt);
+}
+
+/* Such a law with slip is refused, naming the increment and the reason,
+ * and without slip it runs (its angle is the kinematic one). */
+static void test_slip_refused(void **state)
+{
+    (void)state;
+    pf_material m = {.props = props, .nprops = 13, .nstatev = 6, .density = 2.53e-9};
+    snprintf(m.name, sizeof m.name, "PF_WOVEN_GLASS_PP");
+    pf_entries e;
+    pf_entries_builtin(&e);
+    e.vumat = vumat_ageing;
+    pf_rig_opts o = {NULL, NULL, NULL, &e};
+    pf_bias_setup s = {.width = 115, .length = 230, .speed = 10 / 60.0, .h0 = H0,
+                       .d_max = 47, .n = 470, .every = 1, .eslip = 0.14, .fslip = 0.011,
+                       .dfslip = 0.02};
+    pf_rig_table t;
+    char err[512] = "";
+    assert_int_equal(pf_bias_run(&m, &o, &s, &t, err, sizeof err), -1);
+    print_message("  -> %s\n", err);
+    assert_non_null(strstr(err, "bias extension with slip, increment "));
+    assert_non_null(strstr(err, "not negative (the force rose without shear)"));
+    s.eslip = 0.0;
+    assert_int_equal(pf_bias_run(&m, &o, &s, &t, err, sizeof err), 0);
+    pf_rig_table_free(&t);
 }
 
 /* Cao's Eq. 18 inverts the rig's force formula exactly, given Fsh at g/2:
@@ -374,6 +429,7 @@ int main(void)
         cmocka_unit_test(test_bias_extension),
         cmocka_unit_test(test_viscous_slip),
         cmocka_unit_test(test_eq18),
+        cmocka_unit_test(test_slip_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
