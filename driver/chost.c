@@ -1,6 +1,7 @@
 #include "chost.h"
 
 #include "abqerr.h"
+#include "steptime.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -400,7 +401,7 @@ int pf_chost_run(const pf_chost_config *cfg, pf_chost_output_fn out, void *ctx, 
         goto done;
     double dt = cfg->step_time / cfg->nincrements;
     for (int n = 1; n <= cfg->nincrements; n++) {
-        double t1 = n == cfg->nincrements ? cfg->step_time : n * dt;
+        double t1 = pf_step_time(cfg->step_time, cfg->nincrements, n);
         for (int first = 0; first < cfg->npoints; first += cfg->nblock) {
             int nb = cfg->npoints - first < cfg->nblock ? cfg->npoints - first : cfg->nblock;
             if (!run_block(&h, first, nb, n, t1, dt, err, errlen)) {

@@ -2,6 +2,7 @@
 
 #include "../vugens/layout.h"
 #include "abqerr.h"
+#include "steptime.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -369,9 +370,9 @@ int pf_shost_run(const pf_shost_config *cfg, pf_shost_output_fn out, void *ctx, 
     if (out && (rc = out(ctx, 0, 0.0, np, h.pts)) != 0)
         goto done;
     rc = -1;
-    double dt = cfg->step_time / cfg->nincrements, t0 = 0.0;
+    double t0 = 0.0;
     for (int n = 1; n <= cfg->nincrements; n++) {
-        double t1 = n == cfg->nincrements ? cfg->step_time : n * dt;
+        double t1 = pf_step_time(cfg->step_time, cfg->nincrements, n);
         if (!inputs_at(cfg, t1, in1, err, errlen))
             goto done;
         if (cfg->entry == PF_SENTRY_VUGENS) {

@@ -4,6 +4,7 @@
 #include "../core/tensor.h"
 #include "../vumat/layout.h"
 #include "abqerr.h"
+#include "steptime.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -368,7 +369,7 @@ const pf_xhost_point *pf_xhost_points(const pf_xhost *h)
 double pf_xhost_time(const pf_xhost *h, int n)
 {
     const pf_xhost_config *c = h->cfg;
-    return n == c->nincrements ? c->step_time : n * (c->step_time / c->nincrements);
+    return pf_step_time(c->step_time, c->nincrements, n);
 }
 
 int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size_t errlen)
