@@ -27,7 +27,18 @@
  * hidden intra-ply slip (the rig's ESLIP, FSLIP, DFSLIP, drawn in the
  * ranges below) or none, the same lab factor and noise, menu {slip,
  * friction, friction + slip as the rung on top of slip}: the real plan's;
- * its false positives are reported apart and pooled. */
+ * its false positives are reported apart and pooled.
+ *
+ * A third, thermal design: every Fig. 28 and Fig. 39 curve also at 180,
+ * 200 and 220 C (fixtures/twins: the angle grids and setups, the
+ * temperature on each curve's setup and as its COND1), generated through
+ * gap_woven_thermal_temperature_*.inp with the viscosity drawn as for the
+ * rate twins and its activation temperature QV (prop 20, TREF 200 C)
+ * log-uniform in QV_LO..QV_HI, or QV = 0 (nothing hidden: an isothermal
+ * viscosity); base the isothermal viscous law (ETA, NV free), menu
+ * {temperature (QV free too), friction (TAUF free too: an isothermal
+ * rival)}.  Recovered: temperature the ladder's top; a false positive: any
+ * accepted with QV = 0.  Its size: the truth with and without QV. */
 #include "gap_int.h"
 
 #include "errbuf.h"
@@ -57,18 +68,25 @@
 #define FSLIP_HI 0.02
 #define DFSLIP_LO 0.01  /* DFSLIP log-uniform (N/mm) */
 #define DFSLIP_HI 0.05
+#define QV_LO 1500.0    /* K: the hidden activation temperature of the viscosity, */
+#define QV_HI 25000.0   /* log-uniform (a_T(180 C) 1.15 to 10.3 about TREF 200 C) */
 
 /* Hidden friction, nothing, friction off the menu, hidden matrix viscosity;
- * on the force-displacement design: hidden intra-ply slip, nothing. */
-typedef enum { WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_SLIP, WT_NONE_FD, WT_KINDS } wkind;
+ * on the force-displacement design: hidden intra-ply slip, nothing; on the
+ * thermal design: a hidden temperature dependence of the viscosity,
+ * nothing (an isothermal one). */
+typedef enum {
+    WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_SLIP, WT_NONE_FD, WT_THERMAL, WT_NONE_T, WT_KINDS
+} wkind;
 
-#define WT_FD(kind) ((kind) >= WT_SLIP)
+#define WT_FD(kind) ((kind) == WT_SLIP || (kind) == WT_NONE_FD)
+#define WT_T(kind) ((kind) >= WT_THERMAL)
 
 /* What a twin hides: props idx[0..n-1] = v, or rig parameters rig[0..nrig-1]
  * = rv; idx[0] (or rig[0]) sizes it (0 = without). */
 typedef struct {
-    int n, idx[2];
-    double v[2];
+    int n, idx[3];
+    double v[3];
     int nrig;
     const char *rig[3];
     double rv[3];
@@ -198,6 +216,11 @@ static int write_case(const char *fixture, const char *data, const char *out)
                "VALIDATE=friction_misalignment_be.inp, AFTER=friction, ADDS=misalignment\n"
 #define EFF_R "*EFFECT, NAME=rate, CASE=rate_pf.inp, VALIDATE=rate_be.inp\n"
 
+#define EFF_T "*EFFECT, NAME=temperature, CASE=thermal_temperature_pf.inp, " \
+              "VALIDATE=thermal_temperature_be.inp\n"
+#define EFF_TF "*EFFECT, NAME=friction, CASE=thermal_friction_pf.inp, " \
+               "VALIDATE=thermal_friction_be.inp\n"
+
 #define EFF_S "*EFFECT, NAME=slip, CASE=fd_slip.inp, RIG\n"
 #define EFF_SF "*EFFECT, NAME=friction, CASE=fd_friction.inp\n"
 #define EFF_FS "*EFFECT, NAME=friction + slip, CASE=fd_friction_slip.inp, AFTER=slip, " \
@@ -207,7 +230,8 @@ static int write_case(const char *fixture, const char *data, const char *out)
 static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
                                             EFF_F EFF_L EFF_M EFF_FM EFF_R, EFF_L,
                                             EFF_R EFF_F EFF_L EFF_M EFF_FM,
-                                            EFF_S EFF_SF EFF_FS, EFF_S EFF_SF EFF_FS};
+                                            EFF_S EFF_SF EFF_FS, EFF_S EFF_SF EFF_FS,
+                                            EFF_T EFF_TF, EFF_T EFF_TF};
 
 /* One test's twin: dir/NAME.csv generated through the fixture case
  * gap_woven_PRE GEN SUF.inp, and the fixture cases gap_woven_PRE KIND
@@ -233,6 +257,14 @@ static int write_test(const pf_entries *e, const char *fx, const char *dir, cons
     return 0;
 }
 
+/* An angle design's fixture cases gap_woven_PRE KIND_{pf,be}.inp: kinds[0]
+ * is the base, gen the generator of the twin's curves. */
+typedef struct {
+    const char *pre, *gen;
+    int nk;
+    const char *const *kinds;
+} design;
+
 /* The twin's data, cases and plan in dir; zbe gets the size's sums and the
  * judged truth (the bias extension's; both specimens' on the
  * force-displacement design, the Fig. 38 cases: one specimen held out at a
@@ -243,6 +275,7 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
 {
     static const char *const kinds[6] = {"seed", "friction", "locking", "misalignment",
                                          "friction_misalignment", "rate"};
+    static const char *const thermal[3] = {"rate", "temperature", "friction"};
     static const char *const fd[4] = {"seed", "slip", "friction", "friction_slip"};
     static const char *const tests[2] = {"pf", "be"};
     const char *fx = o->fixtures, *iv = pf_gap_selftest_interval(o, 1);
@@ -255,16 +288,20 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
                  "*BOOTSTRAP, B=200, SEED=1%s\n", menus[kind], iv);
         return pf_gap_twin_text(dir, "plan.inp", plan);
     }
+    design d = {"", kind == WT_RATE ? "rate" : "friction", 6, kinds};
+    if (WT_T(kind))
+        d = (design){"thermal_", "temperature", 3, thermal};
     sums zpf = {0};
     for (int t = 0; t < 2; t++) {
         snprintf(suf, sizeof suf, "_%s", tests[t]);
-        if (write_test(e, fx, dir, "", suf, tests[t], kind == WT_RATE ? "rate" : "friction",
-                       kinds, 6, h, rng, t ? zbe : &zpf, err, errlen))
+        if (write_test(e, fx, dir, d.pre, suf, tests[t], d.gen, d.kinds, d.nk, h, rng,
+                       t ? zbe : &zpf, err, errlen))
             return -1;
     }
-    snprintf(plan, sizeof plan, "*GAP, NAME=woven_twin\n*BASE, CASE=seed_pf.inp, "
-             "VALIDATE=seed_be.inp\n%s*REGIMES\n 1., 10., 20., 30., 40., 45.\n"
-             "*BOOTSTRAP, B=200, SEED=1%s\n", menus[kind], iv);
+    snprintf(plan, sizeof plan, "*GAP, NAME=woven_twin\n*BASE, CASE=%s%s_pf.inp, "
+             "VALIDATE=%s%s_be.inp\n%s*REGIMES\n 1., 10., 20., 30., 40., 45.\n"
+             "*BOOTSTRAP, B=200, SEED=1%s\n", d.pre, d.kinds[0], d.pre, d.kinds[0],
+             menus[kind], iv);
     return pf_gap_twin_text(dir, "plan.inp", plan);
 }
 
@@ -309,7 +346,7 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind ki
         return rc;
     double size = sqrt(z.se_effect / z.se_noise), truth = NAN;
     int top = pf_gap_top(&s);
-    if (kind == WT_NONE || kind == WT_NONE_FD)
+    if (kind == WT_NONE || kind == WT_NONE_FD || kind == WT_NONE_T)
         t->n[kind]++, t->hits[kind] += top >= 0;
     else if (kind == WT_OFFMENU)
         t->n[kind]++, t->hits[kind] += s.unexplained;
@@ -346,6 +383,13 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
                 h.n = 2, h.idx[0] = PF_WOVEN_ETA, h.idx[1] = PF_WOVEN_NV;
                 h.v[0] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&rng));
                 h.v[1] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(&rng);
+            } else if (WT_T(kind)) {
+                h.n = 3, h.idx[0] = PF_WOVEN_QV, h.idx[1] = PF_WOVEN_ETA, h.idx[2] = PF_WOVEN_NV;
+                h.v[0] = QV_LO * pow(QV_HI / QV_LO, pf_fit_uniform(&rng));
+                h.v[1] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&rng));
+                h.v[2] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(&rng);
+                if (kind == WT_NONE_T)
+                    h.v[0] = 0;   /* the same viscosity, isothermal */
             } else if (WT_FD(kind)) {
                 hidden fd = {.nrig = 3, .rig = {"ESLIP", "FSLIP", "DFSLIP"}};
                 h = fd;
@@ -360,26 +404,29 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
         }
     if (rc)
         return rc;
-    static const wkind fam[3] = {WT_HIDDEN, WT_RATE, WT_SLIP};
-    static const char *const fname[3] = {"friction", "rate", "slip"};
+    enum { NFAM = 4 };
+    static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL};
+    static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature"};
     /* The pooled coverage is the Fig. 39 design's: with two specimens the
      * slip twins' intervals rest on two clusters (coverage_slip apart). */
     int nh = 0, ns = 0, hits = 0, small_hits = 0, covered = 0;
-    for (int f = 0; f < 3; f++)
+    for (int f = 0; f < NFAM; f++)
         nh += t.n[fam[f]], ns += t.nsmall[fam[f]], hits += t.hits[fam[f]],
-        small_hits += t.small_hits[fam[f]], covered += f < 2 ? t.covered[fam[f]] : 0;
+        small_hits += t.small_hits[fam[f]], covered += fam[f] != WT_SLIP ? t.covered[fam[f]] : 0;
     double rec = pf_gap_rate(hits, nh), small = pf_gap_rate(small_hits, ns);
     double cov = pf_gap_rate(covered, nh - t.n[WT_SLIP]);
     double cov_all = pf_gap_rate(covered + t.covered[WT_SLIP], nh);
-    double fp = pf_gap_rate(t.hits[WT_NONE] + t.hits[WT_NONE_FD], t.n[WT_NONE] + t.n[WT_NONE_FD]);
+    double fp = pf_gap_rate(t.hits[WT_NONE] + t.hits[WT_NONE_FD] + t.hits[WT_NONE_T],
+                            t.n[WT_NONE] + t.n[WT_NONE_FD] + t.n[WT_NONE_T]);
     double fp_fd = pf_gap_rate(t.hits[WT_NONE_FD], t.n[WT_NONE_FD]);
+    double fp_t = pf_gap_rate(t.hits[WT_NONE_T], t.n[WT_NONE_T]);
     double off = pf_gap_rate(t.hits[WT_OFFMENU], t.n[WT_OFFMENU]);
     printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs%s)\n", ntwins,
            pf_gap_selftest_interval(o, 1));
     printf("  hidden effect recovered              %5.1f %%  (target >= 90; %d twins, sizes "
            "%.1f-%.1f x noise)\n", 100 * rec, nh, t.size_lo, t.size_hi);
-    for (int f = 0; f < 3; f++)
-        printf("    %-8s recovered %5.1f %% of %d, below three times the noise %5.1f %% of %d, "
+    for (int f = 0; f < NFAM; f++)
+        printf("    %-11s recovered %5.1f %% of %d, below three times the noise %5.1f %% of %d, "
                "coverage %5.1f %%\n", fname[f], 100 * pf_gap_rate(t.hits[fam[f]], t.n[fam[f]]),
                t.n[fam[f]], 100 * pf_gap_rate(t.small_hits[fam[f]], t.nsmall[fam[f]]),
                t.nsmall[fam[f]], 100 * pf_gap_rate(t.covered[fam[f]], t.n[fam[f]]));
@@ -387,8 +434,8 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
            100 * pf_gap_rate(t.rival, t.n[WT_HIDDEN]),
            100 * pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
     printf("  false positives, nothing hidden      %5.1f %%  (target <= 10; force-displacement "
-           "design %5.1f %%)\n", 100 * fp, 100 * fp_fd);
-    printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98; the Fig. 39 design; "
+           "design %5.1f %%, three temperatures %5.1f %%)\n", 100 * fp, 100 * fp_fd, 100 * fp_t);
+    printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98; the angle designs; "
            "with the slip twins %5.1f %%)\n", 100 * cov, 100 * cov_all);
     printf("  off-menu friction (menu: locking) reported unexplained %5.1f %%\n", 100 * off);
     pf_json j;
@@ -400,12 +447,13 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
     pf_json_number(&j, "hidden_scored", nh);
     pf_json_number(&j, "hidden_below_3x", ns);
     pf_json_number(&j, "recovery_rate_below_3x", small);
-    for (int f = 0; f < 3; f++)
+    for (int f = 0; f < NFAM; f++)
         pf_gap_json_family(&j, fname[f], t.hits[fam[f]], t.n[fam[f]], t.covered[fam[f]]);
     pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t.rival, t.n[WT_HIDDEN]));
     pf_json_number(&j, "misalignment_confounded_rate", pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
     pf_json_number(&j, "false_positive_rate", fp);
     pf_json_number(&j, "false_positive_rate_force_displacement", fp_fd);
+    pf_json_number(&j, "false_positive_rate_three_temperatures", fp_t);
     pf_json_number(&j, "coverage", cov);
     pf_json_number(&j, "coverage_with_slip", cov_all);
     pf_json_number(&j, "offmenu_detected", off);

@@ -306,18 +306,23 @@ static void test_selftest(void **state)
 
 /* The woven twins (calib/gap_selftest_woven.c) in a small configuration:
  * hidden inter-yarn friction and hidden matrix viscosity each recovered,
- * and hidden intra-ply slip on the force-displacement design,
- * friction's small-angle mimic (fibre tension from misalignment) reported
- * confounded with it, nothing accepted when nothing is hidden, friction off
- * the menu reported unexplained. */
+ * hidden intra-ply slip on the force-displacement design, and a hidden
+ * temperature dependence of the viscosity on the thermal design (every
+ * curve at 180, 200 and 220 C, base the isothermal viscous law), where
+ * nothing hidden must not be answered either; friction's small-angle mimic
+ * (fibre tension from misalignment) reported confounded with it, nothing
+ * accepted when nothing is hidden, friction off the menu reported
+ * unexplained. */
 static void test_selftest_woven(void **state)
 {
     (void)state;
     char buf[4096];
-    selftest_rates("--menu woven --twins 4", "w", 10, buf, sizeof buf);
+    selftest_rates("--menu woven --twins 4", "w", 13, buf, sizeof buf);
     family_recovered(buf, "friction", 2, "inter-yarn friction");
     family_recovered(buf, "rate", 4, "matrix viscosity");
     family_recovered(buf, "slip", 3, "intra-ply slip (force-displacement design)");
+    family_recovered(buf, "temperature", 3, "temperature (menu {temperature, friction})");
+    assert_true(key(buf, "false_positive_rate_three_temperatures") <= 0.1);
     double conf = key(buf, "misalignment_confounded_rate");
     print_message("  misalignment confounded with the hidden friction: %.2f\n", conf);
     assert_true(conf >= 0.9);
