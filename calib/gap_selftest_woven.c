@@ -364,6 +364,120 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind ki
     return rc;
 }
 
+/* What a twin of this kind hides, drawn from rng. */
+static hidden draw_hidden(wkind kind, unsigned long long *rng)
+{
+    hidden h = {.n = 1, .idx = {PF_WOVEN_TAUF}};
+    if (kind == WT_OFFMENU)
+        h.v[0] = OFF_TAUF;
+    else if (kind == WT_HIDDEN)
+        h.v[0] = TAUF_LO * pow(TAUF_HI / TAUF_LO, pf_fit_uniform(rng));
+    else if (kind == WT_RATE) {
+        h.n = 2, h.idx[0] = PF_WOVEN_ETA, h.idx[1] = PF_WOVEN_NV;
+        h.v[0] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(rng));
+        h.v[1] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(rng);
+    } else if (WT_T(kind)) {
+        h.n = 3, h.idx[0] = PF_WOVEN_QV, h.idx[1] = PF_WOVEN_ETA, h.idx[2] = PF_WOVEN_NV;
+        h.v[0] = QV_LO * pow(QV_HI / QV_LO, pf_fit_uniform(rng));
+        h.v[1] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(rng));
+        h.v[2] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(rng);
+        if (kind == WT_NONE_T)
+            h.v[0] = 0;   /* the same viscosity, isothermal */
+    } else if (WT_FD(kind)) {
+        hidden fd = {.nrig = 3, .rig = {"ESLIP", "FSLIP", "DFSLIP"}};
+        h = fd;
+        if (kind == WT_SLIP) {
+            h.rv[0] = ESLIP_LO * pow(ESLIP_HI / ESLIP_LO, pf_fit_uniform(rng));
+            h.rv[1] = FSLIP_LO + (FSLIP_HI - FSLIP_LO) * pf_fit_uniform(rng);
+            h.rv[2] = DFSLIP_LO * pow(DFSLIP_HI / DFSLIP_LO, pf_fit_uniform(rng));
+        } else
+            h.rv[2] = DFSLIP_LO;   /* ESLIP 0: nothing hidden */
+    }
+    return h;
+}
+
+enum { NFAM = 4 };
+static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL};
+static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature"};
+
+/* The pooled rates of a tally.  The pooled coverage is the angle designs'
+ * (Fig. 39 and thermal): with two specimens the slip twins' intervals rest
+ * on two clusters (coverage_slip apart). */
+typedef struct {
+    int nh, ns;
+    double rec, small, cov, cov_all, fp, fp_fd, fp_t, off;
+} wrates;
+
+static wrates pooled(const wtally *t)
+{
+    wrates r = {0};
+    int hits = 0, small_hits = 0, covered = 0;
+    for (int f = 0; f < NFAM; f++)
+        r.nh += t->n[fam[f]], r.ns += t->nsmall[fam[f]], hits += t->hits[fam[f]],
+        small_hits += t->small_hits[fam[f]],
+        covered += fam[f] != WT_SLIP ? t->covered[fam[f]] : 0;
+    r.rec = pf_gap_rate(hits, r.nh), r.small = pf_gap_rate(small_hits, r.ns);
+    r.cov = pf_gap_rate(covered, r.nh - t->n[WT_SLIP]);
+    r.cov_all = pf_gap_rate(covered + t->covered[WT_SLIP], r.nh);
+    r.fp = pf_gap_rate(t->hits[WT_NONE] + t->hits[WT_NONE_FD] + t->hits[WT_NONE_T],
+                       t->n[WT_NONE] + t->n[WT_NONE_FD] + t->n[WT_NONE_T]);
+    r.fp_fd = pf_gap_rate(t->hits[WT_NONE_FD], t->n[WT_NONE_FD]);
+    r.fp_t = pf_gap_rate(t->hits[WT_NONE_T], t->n[WT_NONE_T]);
+    r.off = pf_gap_rate(t->hits[WT_OFFMENU], t->n[WT_OFFMENU]);
+    return r;
+}
+
+static void print_rates(const wtally *t, const wrates *r, const pf_gap_selftest_opts *o)
+{
+    printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs%s)\n", o->ntwins,
+           pf_gap_selftest_interval(o, 1));
+    printf("  hidden effect recovered              %5.1f %%  (target >= 90; %d twins, sizes "
+           "%.1f-%.1f x noise)\n", 100 * r->rec, r->nh, t->size_lo, t->size_hi);
+    for (int f = 0; f < NFAM; f++)
+        printf("    %-11s recovered %5.1f %% of %d, below three times the noise %5.1f %% of %d, "
+               "coverage %5.1f %%\n", fname[f], 100 * pf_gap_rate(t->hits[fam[f]], t->n[fam[f]]),
+               t->n[fam[f]], 100 * pf_gap_rate(t->small_hits[fam[f]], t->nsmall[fam[f]]),
+               t->nsmall[fam[f]], 100 * pf_gap_rate(t->covered[fam[f]], t->n[fam[f]]));
+    printf("  ... misalignment accepted beside friction %5.1f %%, confounded with it %5.1f %%\n",
+           100 * pf_gap_rate(t->rival, t->n[WT_HIDDEN]),
+           100 * pf_gap_rate(t->confounded, t->n[WT_HIDDEN]));
+    printf("  false positives, nothing hidden      %5.1f %%  (target <= 10; force-displacement "
+           "design %5.1f %%, three temperatures %5.1f %%)\n", 100 * r->fp, 100 * r->fp_fd,
+           100 * r->fp_t);
+    printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98; the angle designs; "
+           "with the slip twins %5.1f %%)\n", 100 * r->cov, 100 * r->cov_all);
+    printf("  off-menu friction (menu: locking) reported unexplained %5.1f %%\n", 100 * r->off);
+}
+
+static int write_rates(const wtally *t, const wrates *r, const pf_gap_selftest_opts *o,
+                       char *err, size_t errlen)
+{
+    pf_json j;
+    pf_json_init(&j);
+    pf_json_begin_object(&j, NULL);
+    pf_json_string(&j, "menu", "woven");
+    pf_json_number(&j, "twins_per_scenario", o->ntwins);
+    pf_json_number(&j, "recovery_rate", r->rec);
+    pf_json_number(&j, "hidden_scored", r->nh);
+    pf_json_number(&j, "hidden_below_3x", r->ns);
+    pf_json_number(&j, "recovery_rate_below_3x", r->small);
+    for (int f = 0; f < NFAM; f++)
+        pf_gap_json_family(&j, fname[f], t->hits[fam[f]], t->n[fam[f]], t->covered[fam[f]]);
+    pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t->rival, t->n[WT_HIDDEN]));
+    pf_json_number(&j, "misalignment_confounded_rate",
+                   pf_gap_rate(t->confounded, t->n[WT_HIDDEN]));
+    pf_json_number(&j, "false_positive_rate", r->fp);
+    pf_json_number(&j, "false_positive_rate_force_displacement", r->fp_fd);
+    pf_json_number(&j, "false_positive_rate_three_temperatures", r->fp_t);
+    pf_json_number(&j, "coverage", r->cov);
+    pf_json_number(&j, "coverage_with_slip", r->cov_all);
+    pf_json_number(&j, "offmenu_detected", r->off);
+    pf_json_end_object(&j);
+    int rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
+    pf_json_free(&j);
+    return rc;
+}
+
 int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
                           size_t errlen)
 {
@@ -374,91 +488,12 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
             /* the first two kinds keep the seeds of the two-scenario version */
             unsigned long long rng = 0x9E3779B97F4A7C15ULL *
                 (unsigned long long)(kind < 2 ? 2 * k + kind + 1 : kind * ntwins + k + 1);
-            hidden h = {.n = 1, .idx = {PF_WOVEN_TAUF}};
-            if (kind == WT_OFFMENU)
-                h.v[0] = OFF_TAUF;
-            else if (kind == WT_HIDDEN)
-                h.v[0] = TAUF_LO * pow(TAUF_HI / TAUF_LO, pf_fit_uniform(&rng));
-            else if (kind == WT_RATE) {
-                h.n = 2, h.idx[0] = PF_WOVEN_ETA, h.idx[1] = PF_WOVEN_NV;
-                h.v[0] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&rng));
-                h.v[1] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(&rng);
-            } else if (WT_T(kind)) {
-                h.n = 3, h.idx[0] = PF_WOVEN_QV, h.idx[1] = PF_WOVEN_ETA, h.idx[2] = PF_WOVEN_NV;
-                h.v[0] = QV_LO * pow(QV_HI / QV_LO, pf_fit_uniform(&rng));
-                h.v[1] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&rng));
-                h.v[2] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(&rng);
-                if (kind == WT_NONE_T)
-                    h.v[0] = 0;   /* the same viscosity, isothermal */
-            } else if (WT_FD(kind)) {
-                hidden fd = {.nrig = 3, .rig = {"ESLIP", "FSLIP", "DFSLIP"}};
-                h = fd;
-                if (kind == WT_SLIP) {
-                    h.rv[0] = ESLIP_LO * pow(ESLIP_HI / ESLIP_LO, pf_fit_uniform(&rng));
-                    h.rv[1] = FSLIP_LO + (FSLIP_HI - FSLIP_LO) * pf_fit_uniform(&rng);
-                    h.rv[2] = DFSLIP_LO * pow(DFSLIP_HI / DFSLIP_LO, pf_fit_uniform(&rng));
-                } else
-                    h.rv[2] = DFSLIP_LO;   /* ESLIP 0: nothing hidden */
-            }
+            hidden h = draw_hidden((wkind)kind, &rng);
             rc = one_twin(e, o, (wkind)kind, &h, &rng, &t, err, errlen);
         }
     if (rc)
         return rc;
-    enum { NFAM = 4 };
-    static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL};
-    static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature"};
-    /* The pooled coverage is the Fig. 39 design's: with two specimens the
-     * slip twins' intervals rest on two clusters (coverage_slip apart). */
-    int nh = 0, ns = 0, hits = 0, small_hits = 0, covered = 0;
-    for (int f = 0; f < NFAM; f++)
-        nh += t.n[fam[f]], ns += t.nsmall[fam[f]], hits += t.hits[fam[f]],
-        small_hits += t.small_hits[fam[f]], covered += fam[f] != WT_SLIP ? t.covered[fam[f]] : 0;
-    double rec = pf_gap_rate(hits, nh), small = pf_gap_rate(small_hits, ns);
-    double cov = pf_gap_rate(covered, nh - t.n[WT_SLIP]);
-    double cov_all = pf_gap_rate(covered + t.covered[WT_SLIP], nh);
-    double fp = pf_gap_rate(t.hits[WT_NONE] + t.hits[WT_NONE_FD] + t.hits[WT_NONE_T],
-                            t.n[WT_NONE] + t.n[WT_NONE_FD] + t.n[WT_NONE_T]);
-    double fp_fd = pf_gap_rate(t.hits[WT_NONE_FD], t.n[WT_NONE_FD]);
-    double fp_t = pf_gap_rate(t.hits[WT_NONE_T], t.n[WT_NONE_T]);
-    double off = pf_gap_rate(t.hits[WT_OFFMENU], t.n[WT_OFFMENU]);
-    printf("plyform gap self-test: %d twins per scenario (woven, Cao 2008 rigs%s)\n", ntwins,
-           pf_gap_selftest_interval(o, 1));
-    printf("  hidden effect recovered              %5.1f %%  (target >= 90; %d twins, sizes "
-           "%.1f-%.1f x noise)\n", 100 * rec, nh, t.size_lo, t.size_hi);
-    for (int f = 0; f < NFAM; f++)
-        printf("    %-11s recovered %5.1f %% of %d, below three times the noise %5.1f %% of %d, "
-               "coverage %5.1f %%\n", fname[f], 100 * pf_gap_rate(t.hits[fam[f]], t.n[fam[f]]),
-               t.n[fam[f]], 100 * pf_gap_rate(t.small_hits[fam[f]], t.nsmall[fam[f]]),
-               t.nsmall[fam[f]], 100 * pf_gap_rate(t.covered[fam[f]], t.n[fam[f]]));
-    printf("  ... misalignment accepted beside friction %5.1f %%, confounded with it %5.1f %%\n",
-           100 * pf_gap_rate(t.rival, t.n[WT_HIDDEN]),
-           100 * pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
-    printf("  false positives, nothing hidden      %5.1f %%  (target <= 10; force-displacement "
-           "design %5.1f %%, three temperatures %5.1f %%)\n", 100 * fp, 100 * fp_fd, 100 * fp_t);
-    printf("  shrink intervals holding the truth   %5.1f %%  (target 90-98; the angle designs; "
-           "with the slip twins %5.1f %%)\n", 100 * cov, 100 * cov_all);
-    printf("  off-menu friction (menu: locking) reported unexplained %5.1f %%\n", 100 * off);
-    pf_json j;
-    pf_json_init(&j);
-    pf_json_begin_object(&j, NULL);
-    pf_json_string(&j, "menu", "woven");
-    pf_json_number(&j, "twins_per_scenario", ntwins);
-    pf_json_number(&j, "recovery_rate", rec);
-    pf_json_number(&j, "hidden_scored", nh);
-    pf_json_number(&j, "hidden_below_3x", ns);
-    pf_json_number(&j, "recovery_rate_below_3x", small);
-    for (int f = 0; f < NFAM; f++)
-        pf_gap_json_family(&j, fname[f], t.hits[fam[f]], t.n[fam[f]], t.covered[fam[f]]);
-    pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t.rival, t.n[WT_HIDDEN]));
-    pf_json_number(&j, "misalignment_confounded_rate", pf_gap_rate(t.confounded, t.n[WT_HIDDEN]));
-    pf_json_number(&j, "false_positive_rate", fp);
-    pf_json_number(&j, "false_positive_rate_force_displacement", fp_fd);
-    pf_json_number(&j, "false_positive_rate_three_temperatures", fp_t);
-    pf_json_number(&j, "coverage", cov);
-    pf_json_number(&j, "coverage_with_slip", cov_all);
-    pf_json_number(&j, "offmenu_detected", off);
-    pf_json_end_object(&j);
-    rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
-    pf_json_free(&j);
-    return rc;
+    wrates r = pooled(&t);
+    print_rates(&t, &r, o);
+    return write_rates(&t, &r, o, err, errlen);
 }
