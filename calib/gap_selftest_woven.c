@@ -81,6 +81,7 @@ typedef enum {
 
 #define WT_FD(kind) ((kind) == WT_SLIP || (kind) == WT_NONE_FD)
 #define WT_T(kind) ((kind) >= WT_THERMAL)
+#define WT_NOTHING(kind) ((kind) == WT_NONE || (kind) == WT_NONE_FD || (kind) == WT_NONE_T)
 
 /* What a twin hides: props idx[0..n-1] = v, or rig parameters rig[0..nrig-1]
  * = rv; idx[0] (or rig[0]) sizes it (0 = without). */
@@ -346,7 +347,7 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind ki
         return rc;
     double size = sqrt(z.se_effect / z.se_noise), truth = NAN;
     int top = pf_gap_top(&s);
-    if (kind == WT_NONE || kind == WT_NONE_FD || kind == WT_NONE_T)
+    if (WT_NOTHING(kind))
         t->n[kind]++, t->hits[kind] += top >= 0;
     else if (kind == WT_OFFMENU)
         t->n[kind]++, t->hits[kind] += s.unexplained;
@@ -419,8 +420,11 @@ static wrates pooled(const wtally *t)
     r.rec = pf_gap_rate(hits, r.nh), r.small = pf_gap_rate(small_hits, r.ns);
     r.cov = pf_gap_rate(covered, r.nh - t->n[WT_SLIP]);
     r.cov_all = pf_gap_rate(covered + t->covered[WT_SLIP], r.nh);
-    r.fp = pf_gap_rate(t->hits[WT_NONE] + t->hits[WT_NONE_FD] + t->hits[WT_NONE_T],
-                       t->n[WT_NONE] + t->n[WT_NONE_FD] + t->n[WT_NONE_T]);
+    int fp_hits = 0, fp_n = 0;
+    for (int k = 0; k < WT_KINDS; k++)
+        if (WT_NOTHING(k))
+            fp_hits += t->hits[k], fp_n += t->n[k];
+    r.fp = pf_gap_rate(fp_hits, fp_n);
     r.fp_fd = pf_gap_rate(t->hits[WT_NONE_FD], t->n[WT_NONE_FD]);
     r.fp_t = pf_gap_rate(t->hits[WT_NONE_T], t->n[WT_NONE_T]);
     r.off = pf_gap_rate(t->hits[WT_OFFMENU], t->n[WT_OFFMENU]);
