@@ -10,6 +10,7 @@
 #include "entry.h"
 #include "inp.h"
 #include "material.h"
+#include "sectioncase.h"
 #include "rigs/rigrun.h"
 
 typedef struct {
@@ -41,6 +42,15 @@ extern const pf_fit_model *const pf_fit_models[];
 /* The membrane rigs (model_membrane.c), in the registry. */
 extern const pf_fit_model pf_fit_model_picture_frame, pf_fit_model_bias_extension,
     pf_fit_model_bias_force;
+/* The rotation-bending rig and its drive alone (model_rotbend.c). */
+extern const pf_fit_model pf_fit_model_rotation_bending, pf_fit_model_rotation_drive;
+
+/* A section law (*SHELL GENERAL SECTION, ELSET= the rig's) as the fitted
+ * law, and its keyword lines (the models on section rigs). */
+int pf_fit_section_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, char *err,
+                       size_t errlen);
+void pf_fit_section_head(const pf_section_case *sec, const pf_material *m, char *buf,
+                         size_t n);
 
 /* Linear interpolation of (x, y), x ascending, at a; the end values outside. */
 double pf_fit_interp(const double *x, const double *y, int n, double a);

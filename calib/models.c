@@ -2,7 +2,7 @@
 #include "interp.h"
 
 #include "errbuf.h"
-#include "rigs/rotation_bending.h"
+#include "sectioncase.h"
 #include "rigs/sled.h"
 
 #include <stdio.h>
@@ -23,26 +23,10 @@ void pf_fit_table_interp(const pf_rig_table *t, int xc, int yc, const pf_curve *
                          PF_INTERP_CLAMP);
 }
 
-/* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */
-
-#define RB_CACHE 16   /* a design of 3 speeds x 3 temperatures fits */
-
-typedef struct {
-    pf_section_case sec;    /* the section; its props overwritten per trial */
-    pf_rotbend_setup s;
-    const pf_entries *e;
-    int temperature;        /* the curves have a second condition: the temperature */
-    /* One rig run per speed (and temperature) serves every replicate there. */
-    int ncache, next;
-    double rpm[RB_CACHE], temp[RB_CACHE];
-    double rig[RB_CACHE][6];     /* the free-able rig parameters of each run */
-    double *props[RB_CACHE];
-    pf_rig_table t[RB_CACHE];
-    int xc, yc;                  /* the rig table's columns the data are */
-} rotbend_model;
+/* ---- the section laws (rotation bending, moment curvature) ---- */
 
 /* The section is the law: its props are what is fitted. */
-static int rotbend_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, char *err,
+int pf_fit_section_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, char *err,
                        size_t errlen)
 {
     pf_section_case sec = {0};
@@ -62,156 +46,12 @@ static int rotbend_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, 
 }
 
 /* The section's keyword line and its thickness line. */
-static void section_head(const pf_section_case *sec, const pf_material *m, char *buf,
+void pf_fit_section_head(const pf_section_case *sec, const pf_material *m, char *buf,
                          size_t n)
 {
     snprintf(buf, n, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=%d, VARIABLES=%d\n"
              " %.10g\n", m->name, m->nprops, m->nstatev, sec->thickness);
 }
-
-static void rotbend_head(const void *ctx, const pf_material *m, char *buf, size_t n)
-{
-    section_head(&((const rotbend_model *)ctx)->sec, m, buf, n);
-}
-
-static int rotbend_open_cols(const pf_inp *inp, const pf_inp_kw *rig, const pf_entries *e,
-                             int xc, int yc, void **ctx, char *err, size_t errlen)
-{
-    rotbend_model *rm = calloc(1, sizeof *rm);
-    if (!rm)
-        return -1;
-    *ctx = rm;
-    rm->e = e, rm->xc = xc, rm->yc = yc;
-    if (pf_rotbend_case(rig, &rm->s, err, errlen) ||
-        pf_section_read(inp, pf_inp_param(rig, "ELSET"), &rm->sec, err, errlen))
-        return -1;
-    rm->s.every = 1;
-    return 0;
-}
-
-/* The moment at the measured rotation (rig columns rotation, moment), at
- * the curve's speed (first condition) and, when the curves have a second
- * condition, at that temperature (passed to the section as TEMP). */
-static int rotbend_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                        const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
-                        size_t errlen)
-{
-    (void)m;
-    int rc = rotbend_open_cols(inp, rig, e, 1, 3, ctx, err, errlen);
-    if (rc == 0)
-        ((rotbend_model *)*ctx)->temperature = cs->ncond >= 2;
-    return rc;
-}
-
-/* The rotation at the measured time (columns time, rotation): the drive
- * alone, for the servo's WN and ZETA from the records' time column. */
-static int drive_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
-                      const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
-                      size_t errlen)
-{
-    (void)m, (void)cs;
-    return rotbend_open_cols(inp, rig, e, 0, 1, ctx, err, errlen);
-}
-
-/* The run at the curve's speed (its first condition, when there is one)
- * with these props: from the cache, or the rig to the case's ROTATION. */
-static void rig_values(const pf_rotbend_setup *s, double v[6])
-{
-    v[0] = s->wn, v[1] = s->zeta, v[2] = s->J, v[3] = s->mf, v[4] = s->phi_f, v[5] = s->offset;
-}
-
-static const pf_rig_table *rotbend_table(rotbend_model *rm, const double *props, double rpm,
-                                         double temp, char *err, size_t errlen)
-{
-    size_t bytes = (size_t)rm->sec.nprops * sizeof(double);
-    double rig[6];
-    rig_values(&rm->s, rig);
-    for (int i = 0; i < rm->ncache; i++)
-        if (rm->rpm[i] == rpm && rm->temp[i] == temp && memcmp(rm->props[i], props, bytes) == 0 &&
-            memcmp(rm->rig[i], rig, sizeof rig) == 0)
-            return &rm->t[i];
-    int k = rm->next;
-    rm->next = (rm->next + 1) % RB_CACHE;
-    if (k < rm->ncache)
-        pf_rig_table_free(&rm->t[k]);
-    else
-        rm->ncache++;
-    rm->props[k] = rm->props[k] ? rm->props[k] : calloc((size_t)rm->sec.nprops + 1, sizeof(double));
-    pf_rotbend_setup s = rm->s;
-    s.rpm = rpm, s.temperature = temp;
-    memcpy(rm->sec.props, props, bytes);
-    rm->rpm[k] = NAN;   /* invalid until the run succeeds */
-    if (!rm->props[k] || pf_rotbend_run(&rm->sec, rm->e, &s, &rm->t[k], err, errlen)) {
-        memset(&rm->t[k], 0, sizeof rm->t[k]);
-        return NULL;
-    }
-    memcpy(rm->props[k], props, bytes);
-    memcpy(rm->rig[k], rig, sizeof rig);
-    rm->rpm[k] = rpm, rm->temp[k] = temp;
-    return &rm->t[k];
-}
-
-static int rotbend_eval(void *ctx, const double *props, const pf_curve *c, double *y,
-                        char *err, size_t errlen)
-{
-    rotbend_model *rm = ctx;
-    const pf_rig_table *t = rotbend_table(rm, props, c->cond[0] > 0 ? c->cond[0] : rm->s.rpm,
-                                          rm->temperature ? c->cond[1] : rm->s.temperature,
-                                          err, errlen);
-    if (!t)
-        return -1;
-    pf_fit_table_interp(t, rm->xc, rm->yc, c, y);
-    return 0;
-}
-
-/* The fixture-effect parameters (docs/rotation-bending.md). */
-static double *rig_param(rotbend_model *rm, const char *name)
-{
-    static const char *const names[6] = {"WN", "ZETA", "J", "MF", "PHIF", "OFFSET"};
-    double *slots[6] = {&rm->s.wn, &rm->s.zeta, &rm->s.J, &rm->s.mf, &rm->s.phi_f,
-                        &rm->s.offset};
-    for (int i = 0; i < 6; i++)
-        if (strcasecmp(name, names[i]) == 0)
-            return slots[i];
-    return NULL;
-}
-
-static int rotbend_rig_get(void *ctx, const char *name, double *v)
-{
-    double *p = rig_param(ctx, name);
-    if (p)
-        *v = *p;
-    return p ? 0 : -1;
-}
-
-static int rotbend_rig_set(void *ctx, const char *name, double v)
-{
-    double *p = rig_param(ctx, name);
-    if (p)
-        *p = v;
-    return p ? 0 : -1;
-}
-
-static void rotbend_close(void *ctx)
-{
-    rotbend_model *rm = ctx;
-    for (int i = 0; i < RB_CACHE; i++) {
-        pf_rig_table_free(&rm->t[i]);
-        free(rm->props[i]);
-    }
-    pf_section_case_free(&rm->sec);
-    free(rm);
-}
-
-static const pf_fit_model rotbend = {
-    "ROTATION BENDING", "rotation (rad)", "moment (N mm)", rotbend_law, rotbend_open,
-    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, rotbend_head,
-};
-
-static const pf_fit_model rotbend_drive = {
-    "ROTATION BENDING DRIVE", "time (s)", "rotation (rad)", rotbend_law, drive_open,
-    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, rotbend_head,
-};
 
 /* ---- moment curvature: section moment vs curvature at one section point --- */
 
@@ -329,12 +169,12 @@ static void mcurv_close(void *ctx)
 
 static void mcurv_head(const void *ctx, const pf_material *m, char *buf, size_t n)
 {
-    section_head(&((const mcurv_model *)ctx)->sec, m, buf, n);
+    pf_fit_section_head(&((const mcurv_model *)ctx)->sec, m, buf, n);
 }
 
 static const pf_fit_model mcurv = {
     "MOMENT CURVATURE", "curvature (1/m; UNITS=MM: 1/mm)",
-    "moment per unit width (N m/m; UNITS=MM: N mm/mm)", rotbend_law, mcurv_open, mcurv_eval,
+    "moment per unit width (N m/m; UNITS=MM: N mm/mm)", pf_fit_section_law, mcurv_open, mcurv_eval,
     mcurv_close, NULL, NULL, mcurv_head,
 };
 
@@ -427,8 +267,8 @@ const pf_fit_model *const pf_fit_models[] = {
     &pf_fit_model_picture_frame,
     &pf_fit_model_bias_extension,
     &pf_fit_model_bias_force,
-    &rotbend,
-    &rotbend_drive,
+    &pf_fit_model_rotation_bending,
+    &pf_fit_model_rotation_drive,
     &mcurv,
     &sled,
     NULL,

@@ -52,6 +52,70 @@ static void kinematics(rotbend *r)
     }
 }
 
+/* The record's slope of rows j..j+1. */
+static double chord(const pf_rotbend_setup *s, int j)
+{
+    return (s->rec_phi[j + 1] - s->rec_phi[j]) / (s->rec_t[j + 1] - s->rec_t[j]);
+}
+
+/* The record's rate at row j: the slopes either side weighted by the other
+ * side's spacing (second order on uneven rows), one-sided at the ends. */
+static double record_rate(const pf_rotbend_setup *s, int j)
+{
+    const double *t = s->rec_t;
+    int k = j < 1 ? 1 : (j > s->rec_n - 2 ? s->rec_n - 2 : j);
+    double h0 = t[k] - t[k - 1], h1 = t[k + 1] - t[k], c0 = chord(s, k - 1), c1 = chord(s, k);
+    double mid = (c0 * h1 + c1 * h0) / (h0 + h1);
+    if (j == 0)
+        return c0 - h0 * (c1 - c0) / (h0 + h1);
+    return j == s->rec_n - 1 ? c1 + h1 * (c1 - c0) / (h0 + h1) : mid;
+}
+
+/* The record's acceleration at an inner row k: the difference of the slopes
+ * either side over the half span. */
+static double accel3(const pf_rotbend_setup *s, int k)
+{
+    return 2.0 * (chord(s, k) - chord(s, k - 1)) / (s->rec_t[k + 1] - s->rec_t[k - 1]);
+}
+
+/* ... and at any row: the end rows extrapolated linearly from the two inner
+ * rows next to them (second order, as inside), or their neighbour's on a
+ * three-row record. */
+static double record_accel(const pf_rotbend_setup *s, int j)
+{
+    int n = s->rec_n;
+    const double *t = s->rec_t;
+    if (j > 0 && j < n - 1)
+        return accel3(s, j);
+    if (n < 4)
+        return accel3(s, 1);
+    int a = j == 0 ? 1 : n - 2, b = j == 0 ? 2 : n - 3;
+    return accel3(s, a) + (t[j] - t[a]) * (accel3(s, b) - accel3(s, a)) / (t[b] - t[a]);
+}
+
+/* The measured drive: the record interpolated by cubic Hermite segments
+ * through the rows' rates, so that the section sees a rate second order in
+ * the spacing (a piecewise-linear record would hand it the chord slopes,
+ * first order, and bias J); the acceleration interpolated between rows. */
+static void recorded(rotbend *r)
+{
+    const pf_rotbend_setup *s = r->s;
+    const double *tr = s->rec_t, *pr = s->rec_phi;
+    int j = 0;
+    for (int i = 0; i <= r->n; i++) {
+        double t = i < r->n ? i * (r->T / r->n) : r->T;
+        while (j < s->rec_n - 2 && t >= tr[j + 1])
+            j++;
+        double h = tr[j + 1] - tr[j], u = (t - tr[j]) / h, u2 = u * u, u3 = u2 * u;
+        double m0 = h * record_rate(s, j), m1 = h * record_rate(s, j + 1);
+        r->phi[i] = (2 * u3 - 3 * u2 + 1) * pr[j] + (u3 - 2 * u2 + u) * m0 +
+                    (3 * u2 - 2 * u3) * pr[j + 1] + (u3 - u2) * m1;
+        r->dphi[i] = ((6 * u2 - 6 * u) * (pr[j] - pr[j + 1]) + (3 * u2 - 4 * u + 1) * m0 +
+                      (3 * u2 - 2 * u) * m1) / h;
+        r->ddphi[i] = record_accel(s, j) + u * (record_accel(s, j + 1) - record_accel(s, j));
+    }
+}
+
 static double at(const rotbend *r, const double *v, double t)
 {
     double x = t / r->T * r->n;
@@ -99,15 +163,23 @@ int pf_rotbend_run(const pf_section_case *sec, const pf_entries *e, const pf_rot
                    pf_rig_table *out, char *err, size_t errlen)
 {
     static const char *const cols[] = {"time", "rotation", "curvature", "moment", "SM1"};
-    rotbend r = {s, s->n, s->phi_max / (s->rpm * 2.0 * M_PI / 60.0),
-                 s->length + (s->pivot ? s->offset : 0.0), NULL, NULL, NULL};
+    if (s->record && !(s->rec_n >= 3 && s->rec_t && s->rec_phi && s->rec_t[0] == 0.0)) {
+        pf_errbuf(err, errlen, "rotation bending DRIVE=RECORD needs a record of at least 3 "
+                  "rows from time 0");
+        return -1;
+    }
+    double T = s->record ? s->rec_t[s->rec_n - 1] : s->phi_max / (s->rpm * 2.0 * M_PI / 60.0);
+    rotbend r = {s, s->n, T, s->length + (s->pivot ? s->offset : 0.0), NULL, NULL, NULL};
     r.phi = calloc((size_t)(3 * (s->n + 1)), sizeof(double));
     if (!r.phi) {
         pf_errbuf(err, errlen, "out of memory");
         return -1;
     }
     r.dphi = r.phi + s->n + 1, r.ddphi = r.dphi + s->n + 1;
-    kinematics(&r);
+    if (s->record)
+        recorded(&r);
+    else
+        kinematics(&r);
     pf_shost_config c = {
         .entry = s->entry, .section = sec->elset, .props = sec->props, .nprops = sec->nprops,
         .jprops = sec->jprops, .njprops = sec->njprops, .nstatev = sec->nstatev,
@@ -132,9 +204,9 @@ int pf_rotbend_case(const pf_inp_kw *kw, pf_rotbend_setup *s, char *err, size_t 
     static const char *const allowed[] = {
         "TYPE", "ELSET", "RPM", "LENGTH", "WIDTH", "ROTATION", "TEMPERATURE", "INC",
         "FREQUENCY", "ENTRY", "INERTIA", "WN", "ZETA", "J", "FRICTION", "MF", "PHIF",
-        "PIVOT", "OFFSET", NULL};
+        "PIVOT", "OFFSET", "DRIVE", "TIME", NULL};
     memset(s, 0, sizeof *s);
-    const char *entry = pf_inp_param(kw, "ENTRY");
+    const char *entry = pf_inp_param(kw, "ENTRY"), *drive = pf_inp_param(kw, "DRIVE");
     if (pf_inp_check_params(kw, allowed, err, errlen) ||
         pf_inp_param_double(kw, "RPM", 1.0, &s->rpm, err, errlen) ||
         pf_inp_param_double(kw, "LENGTH", 20.0, &s->length, err, errlen) ||
@@ -153,14 +225,23 @@ int pf_rotbend_case(const pf_inp_kw *kw, pf_rotbend_setup *s, char *err, size_t 
     s->inertia = pf_inp_param(kw, "INERTIA") != NULL;
     s->friction = pf_inp_param(kw, "FRICTION") != NULL;
     s->pivot = pf_inp_param(kw, "PIVOT") != NULL;
+    s->record = drive && strcasecmp(drive, "RECORD") == 0;
+    if ((drive && !s->record && strcasecmp(drive, "COMMAND") != 0) ||
+        (s->record && !pf_inp_param(kw, "TIME"))) {
+        pf_errbuf(err, errlen, "%s:%d: rotation bending DRIVE=COMMAND (the default) or "
+                  "DRIVE=RECORD with TIME= the data's time column, not DRIVE=%s%s",
+                  pf_inp_file(kw), pf_inp_line(kw), drive, s->record ? " without TIME=" : "");
+        return -1;
+    }
     s->entry = (entry && strcasecmp(entry, "VUGENS") == 0) ? PF_SENTRY_VUGENS : PF_SENTRY_UGENS;
     if ((entry && strcasecmp(entry, "UGENS") != 0 && strcasecmp(entry, "VUGENS") != 0) ||
         !(s->rpm > 0) || !(s->length > 0) || !(s->width > 0) || !(s->phi_max > 0) ||
-        s->n < 1 || s->every < 1 || (s->inertia && !(s->wn > 0 && s->zeta >= 0)) ||
+        s->n < 1 || s->every < 1 ||
+        (s->inertia && !s->record && !(s->wn > 0 && s->zeta >= 0)) ||
         (s->friction && !(s->phi_f > 0)) || (s->pivot && !(s->length + s->offset > 0))) {
         pf_errbuf(err, errlen, "%s:%d: rotation bending needs RPM, LENGTH, WIDTH, ROTATION > 0, "
-                  "INC >= 1, ENTRY=UGENS|VUGENS; INERTIA with WN > 0, ZETA >= 0; FRICTION with "
-                  "PHIF > 0", pf_inp_file(kw), pf_inp_line(kw));
+                  "INC >= 1, ENTRY=UGENS|VUGENS; INERTIA with WN > 0, ZETA >= 0 (unless "
+                  "DRIVE=RECORD); FRICTION with PHIF > 0", pf_inp_file(kw), pf_inp_line(kw));
         return -1;
     }
     return 0;
@@ -171,8 +252,15 @@ static int rotbend_rig(const pf_inp *inp, const pf_inp_kw *kw, const pf_rig_opts
 {
     pf_rotbend_setup s;
     pf_section_case sec = {0};
-    if (pf_rotbend_case(kw, &s, err, errlen) ||
-        pf_section_read(inp, pf_inp_param(kw, "ELSET"), &sec, err, errlen)) {
+    if (pf_rotbend_case(kw, &s, err, errlen))
+        return -1;
+    if (s.record) {
+        pf_errbuf(err, errlen, "%s:%d: DRIVE=RECORD follows a data curve's measured rotation: "
+                  "it is for `plyform fit` (the curves of *FIT, DATA=), not `plyform rig`",
+                  pf_inp_file(kw), pf_inp_line(kw));
+        return -1;
+    }
+    if (pf_section_read(inp, pf_inp_param(kw, "ELSET"), &sec, err, errlen)) {
         pf_section_case_free(&sec);
         return -1;
     }

@@ -12,7 +12,13 @@
  * - fixture friction at large rotation: a torque mf (phi - phi_f) / phi_f
  *   opposing the motion once phi > phi_f (the specimen rubbing on the
  *   fixture);
- * - pivot offset: the effective bending length is L_b + offset. */
+ * - pivot offset: the effective bending length is L_b + offset.
+ *
+ * Measured drive (DRIVE=RECORD, a fit option): the rotation follows a lab
+ * record (time, rotation) instead of the command, through cubic Hermite
+ * segments on the rows' three-point rates, so the section sees the record's
+ * rate and, with INERTIA, the shaft moment includes J phi'' on the record's
+ * acceleration (three-point differences); WN and ZETA play no part. */
 #ifndef PF_DRIVER_RIGS_ROTATION_BENDING_H
 #define PF_DRIVER_RIGS_ROTATION_BENDING_H
 
@@ -35,13 +41,17 @@ typedef struct {
     double mf, phi_f;       /* N mm, rad */
     int pivot;
     double offset;          /* mm */
+    int record;             /* DRIVE=RECORD: rec_t / rec_phi drive the rig */
+    int rec_n;              /* rows of the record (>= 3, time ascending) */
+    const double *rec_t, *rec_phi;   /* not owned */
 } pf_rotbend_setup;
 
 /* Reads *RIG, TYPE=ROTATION BENDING (file:line messages). */
 int pf_rotbend_case(const pf_inp_kw *kw, pf_rotbend_setup *s, char *err, size_t errlen);
 
 /* Columns: time, rotation (rad, measured), curvature (1/mm), moment (N mm,
- * shaft), SM1 (N mm/mm, section). */
+ * shaft), SM1 (N mm/mm, section).  With s->record the run spans the record
+ * (rec_t[0] = 0 to its last time) in s->n increments. */
 int pf_rotbend_run(const pf_section_case *sec, const pf_entries *e, const pf_rotbend_setup *s,
                    pf_rig_table *out, char *err, size_t errlen);
 

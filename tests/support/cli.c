@@ -50,12 +50,18 @@ int cli_plyform(const char *args, char *err, size_t errlen)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-void cli_write(const char *name, const char *text)
+FILE *cli_open(const char *name)
 {
     char path[256];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     FILE *f = fopen(path, "w");
     assert_non_null(f);
+    return f;
+}
+
+void cli_write(const char *name, const char *text)
+{
+    FILE *f = cli_open(name);
     fputs(text, f);
     fclose(f);
 }

@@ -4,6 +4,7 @@
 #define PF_TESTS_CLI_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "csvout.h"
 
@@ -18,7 +19,8 @@ const char *cli_dir(void);
  * AddressSanitizer's ODR check reports in SAN=1 builds: that check is off.) */
 int cli_plyform(const char *args, char *err, size_t errlen);
 
-/* Files in the folder. */
+/* Files in the folder; cli_open: for writing (fails the test if it cannot). */
+FILE *cli_open(const char *name);
 void cli_write(const char *name, const char *text);
 int cli_exists(const char *name);
 void cli_load(const char *name, pf_table *t);   /* fails the test on error */

@@ -1,0 +1,262 @@
+#include "fitcase.h"
+#include "fitmodel.h"
+#include "interp.h"
+
+#include "errbuf.h"
+#include "rigs/rotation_bending.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */
+
+#define RB_CACHE 16   /* a design of 3 speeds x 3 temperatures fits */
+
+typedef struct {
+    pf_section_case sec;    /* the section; its props overwritten per trial */
+    pf_rotbend_setup s;
+    const pf_entries *e;
+    int temperature;        /* the curves have a second condition: the temperature */
+    pf_curves rec;          /* DRIVE=RECORD: each curve's whole (time, rotation) record */
+    /* One rig run per speed (and temperature) serves every replicate there;
+     * with DRIVE=RECORD one run per curve (rec: its record, else -1). */
+    int ncache, next;
+    double rpm[RB_CACHE], temp[RB_CACHE];
+    int rec_of[RB_CACHE];
+    double rig[RB_CACHE][6];     /* the free-able rig parameters of each run */
+    double *props[RB_CACHE];
+    pf_rig_table t[RB_CACHE];
+    int xc, yc;                  /* the rig table's columns the data are */
+} rotbend_model;
+
+static void rotbend_head(const void *ctx, const pf_material *m, char *buf, size_t n)
+{
+    pf_fit_section_head(&((const rotbend_model *)ctx)->sec, m, buf, n);
+}
+
+static int rotbend_open_cols(const pf_inp *inp, const pf_inp_kw *rig, const pf_entries *e,
+                             int xc, int yc, void **ctx, char *err, size_t errlen)
+{
+    rotbend_model *rm = calloc(1, sizeof *rm);
+    if (!rm)
+        return -1;
+    *ctx = rm;
+    rm->e = e, rm->xc = xc, rm->yc = yc;
+    if (pf_rotbend_case(rig, &rm->s, err, errlen) ||
+        pf_section_read(inp, pf_inp_param(rig, "ELSET"), &rm->sec, err, errlen))
+        return -1;
+    rm->s.every = 1;
+    return 0;
+}
+
+/* DRIVE=RECORD: every curve's record (TIME=, the fit's X) read again from
+ * the fit's data without its window, since the drive needs the start-up the
+ * window leaves out; times from 0, increasing. */
+static int load_records(const pf_inp *inp, const pf_inp_kw *rig, rotbend_model *rm,
+                        char *err, size_t errlen)
+{
+    const pf_inp_kw *fit = pf_inp_kw_at(inp, pf_inp_find(inp, "FIT", -1));
+    const char *data = fit ? pf_inp_param(fit, "DATA") : NULL;
+    const char *x = fit ? pf_inp_param(fit, "X") : NULL, *tc = pf_inp_param(rig, "TIME");
+    if (!data || !x) {
+        pf_errbuf(err, errlen, "%s:%d: DRIVE=RECORD reads the records from *FIT, DATA= "
+                  "(X= the rotation)", pf_inp_file(rig), pf_inp_line(rig));
+        return -1;
+    }
+    char path[1024];
+    pf_fit_case_resolve(pf_inp_file(fit), data, path, sizeof path);
+    pf_window all = {-HUGE_VAL, HUGE_VAL, -HUGE_VAL};
+    if (pf_curves_load(path, pf_inp_param(fit, "CURVE"), tc, x, NULL, 0, &all, &rm->rec, err,
+                       errlen))
+        return -1;
+    for (int k = 0; k < rm->rec.ncurves; k++) {
+        const pf_curve *c = &rm->rec.c[k];
+        int bad = c->n < 3 || c->x[0] != 0.0;
+        for (int i = 1; i < c->n && !bad; i++)
+            if (!(c->x[i] > c->x[i - 1])) {
+                pf_errbuf(err, errlen, "%s: curve '%s': DRIVE=RECORD needs %s increasing; "
+                          "point %d is at %g after %g", path, c->id, tc, i + 1, c->x[i],
+                          c->x[i - 1]);
+                return -1;
+            }
+        if (bad) {
+            pf_errbuf(err, errlen, "%s: curve '%s': DRIVE=RECORD needs at least 3 points, "
+                      "%s from 0 (it has %d, from %g)", path, c->id, tc, c->n, c->x[0]);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* The moment at the measured rotation (rig columns rotation, moment), at
+ * the curve's speed (first condition) and, when the curves have a second
+ * condition, at that temperature (passed to the section as TEMP). */
+static int rotbend_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                        const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
+                        size_t errlen)
+{
+    (void)m;
+    int rc = rotbend_open_cols(inp, rig, e, 1, 3, ctx, err, errlen);
+    rotbend_model *rm = *ctx;
+    if (rc == 0)
+        rm->temperature = cs->ncond >= 2;
+    return rc == 0 && rm->s.record ? load_records(inp, rig, rm, err, errlen) : rc;
+}
+
+/* The rotation at the measured time (columns time, rotation): the drive
+ * alone, for the servo's WN and ZETA from the records' time column. */
+static int drive_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material *m,
+                      const pf_entries *e, const pf_curves *cs, void **ctx, char *err,
+                      size_t errlen)
+{
+    (void)m, (void)cs;
+    int rc = rotbend_open_cols(inp, rig, e, 0, 1, ctx, err, errlen);
+    if (rc == 0 && ((rotbend_model *)*ctx)->s.record) {
+        pf_errbuf(err, errlen, "%s:%d: ROTATION BENDING DRIVE fits the servo to the records; "
+                  "DRIVE=RECORD has no servo to fit", pf_inp_file(rig), pf_inp_line(rig));
+        rc = -1;
+    }
+    return rc;
+}
+
+/* The run at the curve's speed (its first condition, when there is one)
+ * with these props: from the cache, or the rig to the case's ROTATION. */
+static void rig_values(const pf_rotbend_setup *s, double v[6])
+{
+    v[0] = s->wn, v[1] = s->zeta, v[2] = s->J, v[3] = s->mf, v[4] = s->phi_f, v[5] = s->offset;
+}
+
+static const pf_rig_table *rotbend_table(rotbend_model *rm, const double *props, double rpm,
+                                         double temp, int rec, char *err, size_t errlen)
+{
+    size_t bytes = (size_t)rm->sec.nprops * sizeof(double);
+    double rig[6];
+    rig_values(&rm->s, rig);
+    for (int i = 0; i < rm->ncache; i++)
+        if (rm->rpm[i] == rpm && rm->temp[i] == temp && rm->rec_of[i] == rec && memcmp(rm->props[i], props, bytes) == 0 &&
+            memcmp(rm->rig[i], rig, sizeof rig) == 0)
+            return &rm->t[i];
+    int k = rm->next;
+    rm->next = (rm->next + 1) % RB_CACHE;
+    if (k < rm->ncache)
+        pf_rig_table_free(&rm->t[k]);
+    else
+        rm->ncache++;
+    rm->props[k] = rm->props[k] ? rm->props[k] : calloc((size_t)rm->sec.nprops + 1, sizeof(double));
+    pf_rotbend_setup s = rm->s;
+    s.rpm = rpm, s.temperature = temp;
+    if (rec >= 0)
+        s.rec_t = rm->rec.c[rec].x, s.rec_phi = rm->rec.c[rec].y, s.rec_n = rm->rec.c[rec].n;
+    memcpy(rm->sec.props, props, bytes);
+    rm->rpm[k] = NAN;   /* invalid until the run succeeds */
+    if (!rm->props[k] || pf_rotbend_run(&rm->sec, rm->e, &s, &rm->t[k], err, errlen)) {
+        memset(&rm->t[k], 0, sizeof rm->t[k]);
+        return NULL;
+    }
+    memcpy(rm->props[k], props, bytes);
+    memcpy(rm->rig[k], rig, sizeof rig);
+    rm->rpm[k] = rpm, rm->temp[k] = temp, rm->rec_of[k] = rec;
+    return &rm->t[k];
+}
+
+/* The curve's record, by id; -1 without DRIVE=RECORD. */
+static int record_of(const rotbend_model *rm, const pf_curve *c)
+{
+    for (int k = 0; rm->s.record && k < rm->rec.ncurves; k++)
+        if (strcmp(rm->rec.c[k].id, c->id) == 0)
+            return k;
+    return -1;
+}
+
+/* DRIVE=RECORD: the moment at each point's time in the record (the point
+ * found by its rotation, the same text read twice), so that a rotation that
+ * goes back in a record is no trouble. */
+static int record_interp(const pf_rig_table *t, const pf_curve *rec, const pf_curve *c,
+                         double *y, char *err, size_t errlen)
+{
+    for (int i = 0, j = 0; i < c->n; i++, j++) {
+        while (j < rec->n && rec->y[j] != c->x[i])
+            j++;
+        if (j == rec->n) {
+            pf_errbuf(err, errlen, "curve '%s': rotation %g is not in its record", c->id,
+                      c->x[i]);
+            return -1;
+        }
+        y[i] = pf_interp(t->v, t->v + 3, (size_t)t->ncols, t->nrows, rec->x[j],
+                         PF_INTERP_CLAMP);
+    }
+    return 0;
+}
+
+static int rotbend_eval(void *ctx, const double *props, const pf_curve *c, double *y,
+                        char *err, size_t errlen)
+{
+    rotbend_model *rm = ctx;
+    int rec = record_of(rm, c);
+    if (rm->s.record && rec < 0) {
+        pf_errbuf(err, errlen, "curve '%s' has no record (DRIVE=RECORD)", c->id);
+        return -1;
+    }
+    const pf_rig_table *t = rotbend_table(rm, props, c->cond[0] > 0 ? c->cond[0] : rm->s.rpm,
+                                          rm->temperature ? c->cond[1] : rm->s.temperature,
+                                          rec, err, errlen);
+    if (!t)
+        return -1;
+    if (rec >= 0)
+        return record_interp(t, &rm->rec.c[rec], c, y, err, errlen);
+    pf_fit_table_interp(t, rm->xc, rm->yc, c, y);
+    return 0;
+}
+
+/* The fixture-effect parameters (docs/rotation-bending.md). */
+static double *rig_param(rotbend_model *rm, const char *name)
+{
+    static const char *const names[6] = {"WN", "ZETA", "J", "MF", "PHIF", "OFFSET"};
+    double *slots[6] = {&rm->s.wn, &rm->s.zeta, &rm->s.J, &rm->s.mf, &rm->s.phi_f,
+                        &rm->s.offset};
+    for (int i = 0; i < 6; i++)
+        if (strcasecmp(name, names[i]) == 0)
+            return slots[i];
+    return NULL;
+}
+
+static int rotbend_rig_get(void *ctx, const char *name, double *v)
+{
+    double *p = rig_param(ctx, name);
+    if (p)
+        *v = *p;
+    return p ? 0 : -1;
+}
+
+static int rotbend_rig_set(void *ctx, const char *name, double v)
+{
+    double *p = rig_param(ctx, name);
+    if (p)
+        *p = v;
+    return p ? 0 : -1;
+}
+
+static void rotbend_close(void *ctx)
+{
+    rotbend_model *rm = ctx;
+    for (int i = 0; i < RB_CACHE; i++) {
+        pf_rig_table_free(&rm->t[i]);
+        free(rm->props[i]);
+    }
+    pf_section_case_free(&rm->sec);
+    pf_curves_free(&rm->rec);
+    free(rm);
+}
+
+const pf_fit_model pf_fit_model_rotation_bending = {
+    "ROTATION BENDING", "rotation (rad)", "moment (N mm)", pf_fit_section_law, rotbend_open,
+    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, rotbend_head,
+};
+
+const pf_fit_model pf_fit_model_rotation_drive = {
+    "ROTATION BENDING DRIVE", "time (s)", "rotation (rad)", pf_fit_section_law, drive_open,
+    rotbend_eval, rotbend_close, rotbend_rig_get, rotbend_rig_set, rotbend_head,
+};
