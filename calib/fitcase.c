@@ -170,8 +170,8 @@ static int nonzero_data(const pf_inp_kw *kw, const pf_fit_case *fc, char *err, s
     return 0;
 }
 
-static int read_fit(const pf_inp_kw *kw, const char *case_path, pf_fit_case *fc, char *err,
-                    size_t errlen)
+static int read_fit(const pf_inp_kw *kw, const char *case_path, const pf_window *over,
+                    pf_fit_case *fc, char *err, size_t errlen)
 {
     static const char *const allowed[] = {"DATA", "CURVE", "X", "Y", "COND1", "COND2",
                                           "COND3", "COND4", "MEASURE", "SIGMA", "XMIN",
@@ -192,6 +192,8 @@ static int read_fit(const pf_inp_kw *kw, const char *case_path, pf_fit_case *fc,
         pf_inp_param_double(kw, "TOL", 0, &fc->opt.tol, err, errlen))
         return -1;
     fc->opt.seed = (unsigned long)seed;
+    if (over)
+        w = *over;
     int m = ms ? pf_measure_parse(ms) : PF_MEASURE_RSSN;
     int lm = op && strncasecmp(op, "LEV", 3) == 0;
     if (!data || !x || !y || m < 0 || m == PF_MEASURE_WLS ||
@@ -221,6 +223,12 @@ static int read_fit(const pf_inp_kw *kw, const char *case_path, pf_fit_case *fc,
 int pf_fit_case_read(const char *path, const pf_entries *e, pf_fit_case *fc, char *err,
                      size_t errlen)
 {
+    return pf_fit_case_read_window(path, e, NULL, fc, err, errlen);
+}
+
+int pf_fit_case_read_window(const char *path, const pf_entries *e, const pf_window *w,
+                            pf_fit_case *fc, char *err, size_t errlen)
+{
     memset(fc, 0, sizeof *fc);
     pf_inp *inp = pf_inp_read(path, err, errlen);
     if (!inp)
@@ -242,7 +250,7 @@ int pf_fit_case_read(const char *path, const pf_entries *e, pf_fit_case *fc, cha
     } else if (fc->model->law(inp, rig, &fc->mat, err, errlen) == 0 &&
              (fc->mat.nprops <= 256 ||
               (pf_errbuf(err, errlen, "%s: more than 256 props", path), 0)) &&
-             read_fit(fit, path, fc, err, errlen) == 0 &&
+             read_fit(fit, path, w, fc, err, errlen) == 0 &&
              fc->model->open(inp, rig, &fc->mat, e, &fc->curves, &fc->model_ctx, err,
                              errlen) == 0 &&
              read_free(inp, fc, err, errlen) == 0) {

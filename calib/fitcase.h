@@ -54,6 +54,10 @@ void pf_fit_case_resolve(const char *case_path, const char *data, char *out, siz
 /* Reads the case and opens the rig model on the given entry points. */
 int pf_fit_case_read(const char *path, const pf_entries *e, pf_fit_case *fc, char *err,
                      size_t errlen);
+/* The same with the window w instead of the case's XMIN, XMAX, SKIP (a gap
+ * plan's *WINDOW); w NULL: the case's. */
+int pf_fit_case_read_window(const char *path, const pf_entries *e, const pf_window *w,
+                            pf_fit_case *fc, char *err, size_t errlen);
 void pf_fit_case_free(pf_fit_case *fc);
 
 typedef struct {

@@ -37,7 +37,7 @@ static void *fit_worker(void *arg)
         const pf_gap_model *pm = &fp->g->plan->effects[i];
         if (!fp->quiet)
             fprintf(stderr, "plyform gap: held-out fits with %s ...\n", pm->name);
-        int rc = pf_gap_open(&fp->g->eff[i], pm, fp->e, err, sizeof err);
+        int rc = pf_gap_open(&fp->g->eff[i], pm, fp->g->plan, fp->e, err, sizeof err);
         if (rc == 0)
             rc = pf_gap_heldout(&fp->g->eff[i], err, sizeof err);
         if (rc == 0)
@@ -372,7 +372,7 @@ int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output
         return -1;
     g->work = *plan;
     g->plan = &g->work;
-    int rc = pf_gap_open(&g->base, &plan->base, e, err, errlen);
+    int rc = pf_gap_open(&g->base, &plan->base, plan, e, err, errlen);
     g->ncond = rc ? 0 : pf_gap_conditions(&g->base.fc.curves, g->cond, PF_GAP_MAX_COND);
     if (rc == 0 && !quiet)
         fprintf(stderr, "plyform gap: where, and the base's held-out fits ...\n");

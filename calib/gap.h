@@ -11,7 +11,8 @@
  *   *EFFECT, NAME=rate dependence (Voigt-Kelvin), CASE=fit_vk.inp
  *   *EFFECT, NAME=vk + friction, CASE=..., AFTER=rate dependence (Voigt-Kelvin),
  *            ADDS=fixture friction, SEPARATE=text     (a second rung)
- *   held out: one value of COND1 at a time; or, with VALIDATE=case on
+ *   held out: one value of COND1 at a time (*GAP, HOLDOUT=SPECIMEN: one
+ *   curve at a time); or, with VALIDATE=case on
  *   *BASE and every *EFFECT, fitted on CASE's data and judged on VALIDATE's
  *   (another test: same law and props, another rig and data)
  *   *REGIMES                       phase edges of the abscissa
@@ -19,6 +20,7 @@
  *   *BOOTSTRAP, B=200, SEED=1, REFIT=0   cluster bootstrap over curves; REFIT=n:
  *                                  pooled intervals from n refits instead
  *   *NOISE, FLOOR=x                optional: a stated uncertainty
+ *   *WINDOW, XMIN=, XMAX=, SKIP=   optional: every CASE's window replaced
  *
  * WHERE: with the base model fitted on all curves, per condition and phase:
  * bias, RMSE, RMSE over the noise floor (the replicate scatter: the standard
@@ -37,6 +39,7 @@
 #include <stddef.h>
 
 #include "entry.h"
+#include "measure.h"
 
 #define PF_GAP_MAX_EFFECTS 12
 #define PF_GAP_MAX_PHASES 12
@@ -64,6 +67,9 @@ typedef struct {
     double noise_floor;                    /* > 0: stated, else from replicates */
     int pool_noise;                        /* POOL=NOISE: pooled errors in noise units */
     int boot_t;                            /* INTERVAL=T: bootstrap-t on log S, else percentile */
+    int windowed;                          /* *WINDOW: replaces every CASE's window */
+    pf_window window;
+    int by_specimen;                       /* HOLDOUT=SPECIMEN: one curve out at a time */
 } pf_gap_plan;
 
 int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errlen);

@@ -17,6 +17,7 @@ typedef struct {
     pf_fit_case fc;
     pf_fit_case vfc;        /* validation case (VALIDATE=), when given */
     int validate;
+    int by_specimen;        /* held out one curve at a time (else one condition) */
     const pf_curves *hc;    /* the held-out curves: fc's, or vfc's */
     double **pred;          /* per held-out curve: the prediction at its x */
     double rmse;            /* held-out, all points */
@@ -76,7 +77,8 @@ typedef struct {
 } pf_gap_state;
 
 /* gap_models.c */
-int pf_gap_open(pf_gap_fitted *m, const pf_gap_model *pm, const pf_entries *e, char *err,
+int pf_gap_open(pf_gap_fitted *m, const pf_gap_model *pm, const pf_gap_plan *plan,
+                const pf_entries *e, char *err,
                 size_t errlen);
 void pf_gap_close(pf_gap_fitted *m);
 /* Fits fc on the curves with cond != c (only == c when only is set; every

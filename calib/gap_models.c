@@ -9,11 +9,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-int pf_gap_open(pf_gap_fitted *m, const pf_gap_model *pm, const pf_entries *e, char *err,
-                size_t errlen)
+int pf_gap_open(pf_gap_fitted *m, const pf_gap_model *pm, const pf_gap_plan *plan,
+                const pf_entries *e, char *err, size_t errlen)
 {
     memset(m, 0, sizeof *m);
-    int rc = pf_fit_case_read(pm->case_path, e, &m->fc, err, errlen);
+    m->by_specimen = plan->by_specimen;
+    int rc = pf_fit_case_read_window(pm->case_path, e, plan->windowed ? &plan->window : NULL,
+                                     &m->fc, err, errlen);
     if (rc == 0 && pm->validate_path[0]) {
         rc = pf_fit_case_read(pm->validate_path, e, &m->vfc, err, errlen);
         m->validate = rc == 0;
@@ -32,8 +34,10 @@ void pf_gap_close(pf_gap_fitted *m)
         pf_fit_case_free(&m->vfc);
 }
 
-int pf_gap_fit_subset(pf_fit_case *fc, double c, int only, pf_fit_result *res, char *err,
-                      size_t errlen)
+/* Fits fc on its curves but curve `without` (-1: none) and, unless c is
+ * NAN, only those whose condition is c (only) or is not (!only). */
+static int fit_some(pf_fit_case *fc, double c, int only, int without, pf_fit_result *res,
+                    char *err, size_t errlen)
 {
     pf_fit_outcome o;
     pf_curves all = fc->curves, sub = all;
@@ -42,7 +46,7 @@ int pf_gap_fit_subset(pf_fit_case *fc, double c, int only, pf_fit_result *res, c
         return -1;
     sub.ncurves = 0;
     for (int k = 0; k < all.ncurves; k++)
-        if (isnan(c) || (all.c[k].cond[0] == c) == only)
+        if (k != without && (isnan(c) || (all.c[k].cond[0] == c) == only))
             sub.c[sub.ncurves++] = all.c[k];
     fc->curves = sub;
     int rc = pf_fit_case_run(fc, 1, &o, err, errlen);
@@ -51,6 +55,12 @@ int pf_gap_fit_subset(pf_fit_case *fc, double c, int only, pf_fit_result *res, c
     fc->curves = all;
     free(sub.c);
     return rc;
+}
+
+int pf_gap_fit_subset(pf_fit_case *fc, double c, int only, pf_fit_result *res, char *err,
+                      size_t errlen)
+{
+    return fit_some(fc, c, only, -1, res, err, errlen);
 }
 
 static double pred_sse(const double *m, const pf_curve *c)
@@ -125,6 +135,24 @@ static int loco(pf_gap_fitted *m, char *err, size_t errlen)
     return m->pred ? 0 : -1;
 }
 
+/* Leave one specimen out: every curve predicted by a fit to all the others,
+ * so that an effect seen in one condition only (a start-up inertia at the
+ * fastest speed) is judged on that condition's replicates. */
+static int loso(pf_gap_fitted *m, char *err, size_t errlen)
+{
+    const pf_curves *cs = m->hc = &m->fc.curves;
+    m->pred = calloc((size_t)cs->ncurves, sizeof *m->pred);
+    for (int j = 0; m->pred && j < cs->ncurves; j++) {
+        pf_fit_result r;
+        if (fit_some(&m->fc, NAN, 0, j, &r, err, errlen))
+            return -1;
+        fold(m, &r);
+        if (predict(m, &m->fc, r.p, j, err, errlen))
+            return -1;
+    }
+    return m->pred ? 0 : -1;
+}
+
 /* Stable: every param within +-25 % of its mean over the folds. */
 static int stable(const pf_gap_fitted *m)
 {
@@ -158,7 +186,8 @@ static int information(pf_gap_fitted *m, char *err, size_t errlen)
 int pf_gap_heldout(pf_gap_fitted *m, char *err, size_t errlen)
 {
     m->identifiable = 1;
-    if ((m->validate ? validated(m, err, errlen) : loco(m, err, errlen)) ||
+    if ((m->validate ? validated(m, err, errlen)
+                     : m->by_specimen ? loso(m, err, errlen) : loco(m, err, errlen)) ||
         information(m, err, errlen))
         return -1;
     double s = 0;

@@ -148,8 +148,9 @@ static void plots(const pf_gap_state *g, const char *dir)
     FILE *p = popen("gnuplot 2>/dev/null", "w");
     if (!p)
         return;
+    /* columnhead: the header line is not a data row (it shifted the 0:... plots by one) */
     fprintf(p, "set terminal pngcairo size 1000,600 noenhanced\nset datafile separator ','\n"
-               "set grid\nset key top left\n");
+               "set key autotitle columnhead\nset grid\nset key top left\n");
     fprintf(p, "set output '%s/where.png'\nset title 'WHERE: base RMSE over the noise per "
                "regime (2 = gap)'\nset style data histograms\nset style fill solid 0.6\n"
                "set xtics rotate by -40\nset ylabel 'RMSE / noise'\nset yrange [0:*]\n"
@@ -157,10 +158,11 @@ static void plots(const pf_gap_state *g, const char *dir)
                "title 'rmse/noise', 2 with lines lw 2 title 'gap threshold'\n", dir, dir);
     fprintf(p, "set output '%s/effects.png'\nset title 'WHICH: held-out shrink with 90%% "
                "intervals (1 = no gain)'\nunset style\nset style data points\n"
-               "set ylabel 'shrink'\nset xrange [-0.5:%g]\n"
+               "set ylabel 'shrink'\nset xrange [-0.5:%g]\nunset key\n"
                "plot '%s/effects.csv' using 0:5:6:7:xtic(14) with yerrorbars pt 7 ps 1.5 "
                "title 'shrink', 1 with lines dt 2 title ''\n", dir, g->neff - 0.5, dir);
-    fprintf(p, "unset xrange\nunset yrange\nset xtics norotate\nset output '%s/heldout.png'\n"
+    fprintf(p, "unset xrange\nunset yrange\nset key top left\nset xtics norotate\n"
+               "set output '%s/heldout.png'\n"
                "set title 'HOW FAR: held-out data, base and top of the ladder'\n"
                "set xlabel 'x'\nset ylabel 'response'\n"
                "plot '%s/heldout.csv' using 3:4 with points pt 7 ps 0.3 title 'data', "

@@ -4,6 +4,7 @@
 #include "errbuf.h"
 #include "inp.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,10 +45,31 @@ static int read_model(const pf_inp_kw *kw, const char *plan, pf_gap_model *m, ch
     return 0;
 }
 
+/* *WINDOW: one window for every model's case, so that a plan can look at
+ * another range of the same cases (the start-up, say) without copies. */
+static int read_window(const pf_inp_kw *kw, pf_gap_plan *plan, char *err, size_t errlen)
+{
+    static const char *const allowed[] = {"XMIN", "XMAX", "SKIP", NULL};
+    pf_window w;
+    if (pf_inp_check_params(kw, allowed, err, errlen) ||
+        pf_inp_param_double(kw, "XMIN", -HUGE_VAL, &w.x_min, err, errlen) ||
+        pf_inp_param_double(kw, "XMAX", HUGE_VAL, &w.x_max, err, errlen) ||
+        pf_inp_param_double(kw, "SKIP", -HUGE_VAL, &w.skip_below, err, errlen))
+        return -1;
+    if (!(w.x_min <= w.x_max)) {
+        pf_errbuf(err, errlen, "%s:%d: *WINDOW needs XMIN <= XMAX (%g, %g)", pf_inp_file(kw),
+                  pf_inp_line(kw), w.x_min, w.x_max);
+        return -1;
+    }
+    plan->windowed = 1, plan->window = w;
+    return 0;
+}
+
 static int read_gap(const pf_inp_kw *kw, pf_gap_plan *plan, char *err, size_t errlen)
 {
-    static const char *const allowed[] = {"NAME", "POOL", NULL};
+    static const char *const allowed[] = {"NAME", "POOL", "HOLDOUT", NULL};
     const char *n = pf_inp_param(kw, "NAME"), *pool = pf_inp_param(kw, "POOL");
+    const char *h = pf_inp_param(kw, "HOLDOUT");
     if (pf_inp_check_params(kw, allowed, err, errlen))
         return -1;
     snprintf(plan->name, sizeof plan->name, "%s", n ? n : "gap");
@@ -57,6 +79,12 @@ static int read_gap(const pf_inp_kw *kw, pf_gap_plan *plan, char *err, size_t er
         return -1;
     }
     plan->pool_noise = pool && strcasecmp(pool, "NOISE") == 0;
+    plan->by_specimen = h && strcasecmp(h, "SPECIMEN") == 0;
+    if (h && !plan->by_specimen && strcasecmp(h, "CONDITION") != 0) {
+        pf_errbuf(err, errlen, "%s:%d: *GAP, HOLDOUT=%s: expected CONDITION or SPECIMEN",
+                  pf_inp_file(kw), pf_inp_line(kw), h);
+        return -1;
+    }
     return 0;
 }
 
@@ -110,9 +138,12 @@ int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errl
     if ((kw = pf_inp_kw_at(inp, pf_inp_find(inp, "NOISE", -1))) &&
         pf_inp_param_double(kw, "FLOOR", 0, &plan->noise_floor, err, errlen))
         goto done;
-    if (plan->refit < 0 || (plan->refit > 0 && plan->pool_noise)) {
-        pf_errbuf(err, errlen, "%s: *BOOTSTRAP, REFIT=%d: need REFIT >= 0, and POOL=DATA "
-                  "with REFIT > 0", path, plan->refit);
+    if ((kw = pf_inp_kw_at(inp, pf_inp_find(inp, "WINDOW", -1))) &&
+        read_window(kw, plan, err, errlen))
+        goto done;
+    if (plan->refit < 0 || (plan->refit > 0 && (plan->pool_noise || plan->by_specimen))) {
+        pf_errbuf(err, errlen, "%s: *BOOTSTRAP, REFIT=%d: need REFIT >= 0, and POOL=DATA, "
+                  "HOLDOUT=CONDITION with REFIT > 0", path, plan->refit);
         goto done;
     }
     if (plan->nedges < 2) {

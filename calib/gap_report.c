@@ -68,6 +68,14 @@ static const char *ref_name(const pf_gap_state *g, int ref)
 }
 
 /* How the pooled intervals were made, in t. */
+/* How the effects were judged: the plan's hold-out scheme. */
+static const char *holdout_text(const pf_gap_state *g)
+{
+    return g->base.validate ? "fitted on the case's data, judged on the validation case's"
+           : g->base.by_specimen ? "leave one specimen (curve) out"
+                                 : "leave one condition out";
+}
+
 static const char *interval_text(const pf_gap_plan *p, char *t, size_t n)
 {
     if (p->refit)
@@ -88,8 +96,7 @@ void pf_gap_report(const pf_gap_state *g)
     char how[160];
     printf("\nWHICH / HOW FAR (%s; shrink = held-out RMSE of the model judged against / the "
            "effect's,\n90%% %s; dAIC, dBIC of the fit to every curve against the base)\n",
-           g->base.validate ? "fitted on the case's data, judged on the validation case's"
-                            : "leave one condition out", interval_text(p, how, sizeof how));
+           holdout_text(g), interval_text(p, how, sizeof how));
     printf("  %-38s %4s %4s %10s %7s %17s %7s %8s %5s %6s  %s\n", "effect", "rung", "prop",
            "rmse held", "shrink", "interval", "removed", "dAIC", "ident", "stable", "verdict");
     printf("  %-38s %4s %4d %10.4g\n", "(base)", "", g->base.nparams, g->base.rmse);
@@ -215,11 +222,17 @@ void pf_gap_json(const pf_gap_state *g, pf_json *j)
     for (int i = 0; i < p->neffects; i++)
         pf_json_string(j, NULL, p->effects[i].name);
     pf_json_end_array(j);
-    pf_json_string(j, "holdout", g->base.validate ? "validation case (another test)"
-                                                  : "leave one condition out");
+    pf_json_string(j, "holdout", holdout_text(g));
     pf_json_number(j, "bootstrap", p->bootstrap);
     pf_json_number(j, "refit", p->refit);
     pf_json_number(j, "seed", (double)p->seed);
+    if (p->windowed) {   /* null: no bound */
+        pf_json_begin_object(j, "window");
+        pf_json_number(j, "xmin", p->window.x_min);
+        pf_json_number(j, "xmax", p->window.x_max);
+        pf_json_number(j, "skip", p->window.skip_below);
+        pf_json_end_object(j);
+    }
     pf_json_end_object(j);
     pf_json_number(j, "noise", sqrt(g->noise2));
     json_regimes(j, "where", g->reg, g->nreg);

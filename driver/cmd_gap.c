@@ -1,7 +1,9 @@
 /* plyform gap PLAN.inp [--json OUT.json] [--out DIR] [--lib PATH] [--quiet] */
 #include <stdio.h>
 #include <stdlib.h>
+#include <errno.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <strings.h>
 
 #include "../calib/gap.h"
@@ -92,6 +94,9 @@ int pf_cmd_gap(int argc, char **argv)
         rc = pf_gap_selftest_interface(&e, &so, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest)
         snprintf(err, sizeof err, "--menu %s: expected bending, woven or interface", menu);
+    else if (dir && mkdir(dir, 0777) != 0 && errno != EEXIST)
+        /* said before the run, not after its minutes */
+        snprintf(err, sizeof err, "--out %s: cannot create the folder: %s", dir, strerror(errno));
     else if (pf_gap_plan_read(plan_path, &plan, err, sizeof err) == 0 &&
              pf_gap_run(&plan, &e, &out, err, sizeof err) == 0)
         rc = 0;

@@ -18,16 +18,25 @@
 #include "gap_int.h"
 #include "rigs/rotation_bending.h"
 
+/* The twins' VK section (E = 125 MPa) of thickness t, eta in MPa s. */
+static pf_section_case twin_section(double t, double eta)
+{
+    pf_section_case sec = {0};
+    snprintf(sec.elset, sizeof sec.elset, "PF_BEND_VK_TWIN");
+    sec.thickness = t, sec.nprops = 12, sec.nstatev = 7;
+    double p[12] = {t, 1, 0, 90, 1, 1, 0, 125, eta, 0, 0, 1};
+    sec.props = malloc(sizeof p);
+    memcpy(sec.props, p, sizeof p);
+    return sec;
+}
+
 /* eta in MPa s; friction: the rig's fixture friction on too (MF 0.02 N mm
  * beyond 0.2 rad). */
 static void write_twin(double eta, int friction)
 {
     pf_entries e;
     pf_entries_builtin(&e);
-    char path[512];
-    snprintf(path, sizeof path, "%s/twin.csv", cli_dir());
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
+    FILE *f = cli_open("twin.csv");
     fprintf(f, "# twin: rig%s + VK section (E = 125 MPa, eta = %g MPa s), thickness +-2 %%, "
                "0.5 %% noise\ncurve,rate_rpm,angle_rad,moment_Nmm\n",
             friction ? " with fixture friction" : "", eta);
@@ -35,13 +44,7 @@ static void write_twin(double eta, int friction)
     int k = 0;
     for (int i = 0; i < 3; i++)
         for (int r = 0; r < 3; r++) {
-            double t = 0.2 * (1 + dt[r]);
-            pf_section_case sec = {0};
-            snprintf(sec.elset, sizeof sec.elset, "PF_BEND_VK_TWIN");
-            sec.thickness = t, sec.nprops = 12, sec.nstatev = 7;
-            double p[12] = {t, 1, 0, 90, 1, 1, 0, 125, eta, 0, 0, 1};
-            sec.props = malloc(sizeof p);
-            memcpy(sec.props, p, sizeof p);
+            pf_section_case sec = twin_section(0.2 * (1 + dt[r]), eta);
             pf_rotbend_setup s = {.rpm = rpm[i], .length = 20, .width = 25, .phi_max = 0.5,
                                   .n = 50, .every = 1, .entry = PF_SENTRY_UGENS,
                                   .friction = friction, .mf = 0.02, .phi_f = 0.2};
@@ -403,6 +406,130 @@ static void test_interval_few_curves(void **state)
     assert_true(v3.lo < v3.shrink && v3.hi > v3.shrink);
 }
 
+/* *WINDOW replaces every case's window: with SKIP=0.25 the base sees no
+ * point of the 0.05-0.25 phase the cases' own SKIP=0.05 keeps; XMIN > XMAX
+ * is refused naming file:line. */
+static void test_plan_window(void **state)
+{
+    (void)state;
+    write_twin(100, 0);
+    write_cases();
+    char err[4096];
+    for (int w = 0; w < 2; w++) {
+        char plan[512], out[32];
+        snprintf(plan, sizeof plan, "*GAP, NAME=window\n*BASE, CASE=elastic.inp\n"
+                 "*EFFECT, NAME=vk, CASE=vk.inp\n%s*REGIMES\n 0.05, 0.25, 0.5\n"
+                 "*BOOTSTRAP, B=20, SEED=3\n", w ? "*WINDOW, SKIP=0.25, XMAX=0.5\n" : "");
+        cli_write("window.inp", plan);
+        snprintf(out, sizeof out, "win%d", w);
+        char args[128];
+        snprintf(args, sizeof args, "gap %%s/window.inp --out %%s/%s --json %%s/%s.json --quiet "
+                 "> /dev/null", out, out);
+        assert_int_equal(cli_plyform(args, err, sizeof err), 0);
+        char name[64];
+        snprintf(name, sizeof name, "%s/where.csv", out);
+        pf_table t;
+        cli_load(name, &t);
+        int low = 0, high = 0;
+        for (int r = 0; r < t.nrows; r++)
+            *(cli_cell(&t, r, "phase_lo") < 0.2 ? &low : &high) += (int)cli_cell(&t, r, "n");
+        print_message("  %s: %d points below 0.25 rad, %d above\n",
+                      w ? "*WINDOW, SKIP=0.25" : "the cases' SKIP=0.05", low, high);
+        assert_true(high > 0 && (w ? low == 0 : low > 0));
+        pf_table_free(&t);
+        if (w) {   /* the plan's window is recorded */
+            char buf[16384];
+            cli_slurp("win1.json", buf, sizeof buf);
+            const char *win = strstr(buf, "\"window\": {");
+            assert_non_null(win);
+            assert_non_null(strstr(win, "\"xmin\": null"));
+            assert_non_null(strstr(win, "\"xmax\": 0.5"));
+            assert_non_null(strstr(win, "\"skip\": 0.25"));
+        }
+    }
+    cli_write("badwin.inp", "*GAP, NAME=bad\n*BASE, CASE=elastic.inp\n*WINDOW, XMIN=0.4, "
+                            "XMAX=0.2\n*REGIMES\n 0., 1.\n");
+    assert_int_equal(cli_plyform("gap %s/badwin.inp > %s/b.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "badwin.inp:3: *WINDOW needs XMIN <= XMAX (0.4, 0.2)"));
+}
+
+/* A start-up twin: the rig's servo (WN 60 rad/s, ZETA 0.3) with drive
+ * inertia J = 0.003 N mm s^2 and a VK section (E 125, eta 100), 3 speeds x 3
+ * replicates (thickness +-2 %, 0.5 % noise), each curve's measured time and
+ * rotation written with its moment.  Base: VK driven by the records; effect:
+ * the same plus J phi'' (J free).  Held out one specimen at a time, the
+ * inertia is accepted and J fitted near the truth. */
+static void write_startup_twin(void)
+{
+    pf_entries e;
+    pf_entries_builtin(&e);
+    FILE *f = cli_open("startup.csv");
+    fprintf(f, "# twin: servo WN 60, ZETA 0.3, J 0.003 + VK section (E 125, eta 100), "
+               "thickness +-2 %%, 0.5 %% noise\ncurve,rate_rpm,time_s,angle_rad,moment_Nmm\n");
+    const double rpm[3] = {0.1, 1, 10}, dt[3] = {-0.02, 0.0, 0.02};
+    int k = 0;
+    for (int i = 0; i < 3; i++)
+        for (int r = 0; r < 3; r++) {
+            pf_section_case sec = twin_section(0.2 * (1 + dt[r]), 100);
+            pf_rotbend_setup s = {.rpm = rpm[i], .length = 20, .width = 25, .phi_max = 0.5,
+                                  .n = 100, .every = 1, .entry = PF_SENTRY_UGENS,
+                                  .inertia = 1, .wn = 60, .zeta = 0.3, .J = 0.003};
+            pf_rig_table tb;
+            char err[512];
+            assert_int_equal(pf_rotbend_run(&sec, &e, &s, &tb, err, sizeof err), 0);
+            for (int j = 0; j < tb.nrows; j++, k++) {
+                double noise = 0.005 * fmod(sin(78.233 * (k + 1)) * 43758.5453, 1.0);
+                const double *row = tb.v + (size_t)j * tb.ncols;
+                fprintf(f, "s%g_%d,%g,%.17g,%.17g,%.17g\n", rpm[i], r, rpm[i], row[0], row[1],
+                        row[3] * (1 + noise));
+            }
+            pf_rig_table_free(&tb);
+            pf_section_case_free(&sec);
+        }
+    fclose(f);
+}
+
+#define STARTUP_CASE(rig, free) \
+    "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=12, VARIABLES=7\n" \
+    " 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n 500., 0., 0., 1.\n" \
+    "*RIG, TYPE=ROTATION BENDING, LENGTH=20, WIDTH=25, INC=200, DRIVE=RECORD, TIME=time_s" \
+    rig "\n*FIT, DATA=startup.csv, CURVE=curve, X=angle_rad, Y=moment_Nmm, COND1=rate_rpm, " \
+    "XMAX=0.5, SKIP=0.001, OPTIMIZER=LEVENBERG MARQUARDT\n*FREE\n 8, 1., 10000.\n" \
+    " 9, 1., 100000.\n" free
+
+static void test_holdout_specimen(void **state)
+{
+    (void)state;
+    write_startup_twin();
+    cli_write("su_base.inp", STARTUP_CASE("", ""));
+    cli_write("su_inertia.inp", STARTUP_CASE(", INERTIA, J=0.001", "*FREE, RIG\n J, 0., 0.05\n"));
+    cli_write("su_plan.inp", "*GAP, NAME=startup, HOLDOUT=SPECIMEN\n*BASE, CASE=su_base.inp\n"
+                             "*EFFECT, NAME=drive inertia, CASE=su_inertia.inp, RIG\n"
+                             "*REGIMES\n 0.001, 0.1, 0.5\n*BOOTSTRAP, B=100, SEED=3\n");
+    char err[8192];
+    assert_int_equal(cli_plyform("gap %s/su_plan.inp --json %s/su.json --quiet > %s/su.txt",
+                                 err, sizeof err), 0);
+    char buf[16384];
+    cli_slurp("su.json", buf, sizeof buf);
+    assert_non_null(strstr(buf, "\"holdout\": \"leave one specimen (curve) out\""));
+    char *eff = strstr(buf, "\"name\": \"drive inertia\"");
+    assert_non_null(eff);
+    double shrink = atof(strstr(eff, "\"shrink\": ") + 10);
+    print_message("start-up twin, one specimen out: drive inertia shrink %.2f\n", shrink);
+    assert_true(strncmp(strstr(eff, "\"verdict\": \"") + 12, "accepted", 8) == 0);
+    assert_true(shrink > 1.2);
+    cli_write("su_bad.inp", "*GAP, NAME=bad, HOLDOUT=LAB\n*BASE, CASE=su_base.inp\n"
+                            "*REGIMES\n 0., 1.\n");
+    assert_int_equal(cli_plyform("gap %s/su_bad.inp > %s/b.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "su_bad.inp:1: *GAP, HOLDOUT=LAB: expected CONDITION or "
+                                "SPECIMEN"));
+    cli_write("su_bad.inp", "*GAP, NAME=bad, HOLDOUT=SPECIMEN\n*BASE, CASE=su_base.inp\n"
+                            "*REGIMES\n 0., 1.\n*BOOTSTRAP, B=10, REFIT=5\n");
+    assert_int_equal(cli_plyform("gap %s/su_bad.inp > %s/b.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "need REFIT >= 0, and POOL=DATA, HOLDOUT=CONDITION with "
+                                "REFIT > 0"));
+}
+
 /* An interval method the plan cannot use is refused, naming file:line. */
 static void test_bad_interval(void **state)
 {
@@ -446,6 +573,8 @@ int main(void)
         cmocka_unit_test(test_refit),
         cmocka_unit_test(test_selftest),
         cmocka_unit_test(test_bad_interval),
+        cmocka_unit_test(test_plan_window),
+        cmocka_unit_test(test_holdout_specimen),
         cmocka_unit_test(test_interval_few_curves),
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
