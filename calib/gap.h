@@ -121,6 +121,10 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
                           size_t errlen);
 /* The interface twins (gap_selftest_interface.c, friction sled): the same
  * keys as the bending self-test and the recovery per hidden effect. */
+/* The start-up twins (gap_selftest_startup.c): hidden drive inertia on the
+ * measured drive, one specimen held out at a time; the same keys. */
+int pf_gap_selftest_startup(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
+                            size_t errlen);
 int pf_gap_selftest_interface(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
                               size_t errlen);
 /* The *BOOTSTRAP option a twin plan gets for o->interval (the menu's own

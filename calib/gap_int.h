@@ -9,7 +9,8 @@
 #include "gap.h"
 #include "json.h"
 
-#define PF_GAP_MAX_FOLDS 16
+/* Stability is judged on the first 64 folds (HOLDOUT=SPECIMEN: one a curve). */
+#define PF_GAP_MAX_FOLDS 64
 #define PF_GAP_MAX_COND 64
 
 /* A model of the plan, fitted and predicting its held-out curves. */

@@ -136,8 +136,8 @@ static const pf_rig_table *rotbend_table(rotbend_model *rm, const double *props,
     double rig[6];
     rig_values(&rm->s, rig);
     for (int i = 0; i < rm->ncache; i++)
-        if (rm->rpm[i] == rpm && rm->temp[i] == temp && rm->rec_of[i] == rec && memcmp(rm->props[i], props, bytes) == 0 &&
-            memcmp(rm->rig[i], rig, sizeof rig) == 0)
+        if (rm->rpm[i] == rpm && rm->temp[i] == temp && rm->rec_of[i] == rec &&
+            memcmp(rm->props[i], props, bytes) == 0 && memcmp(rm->rig[i], rig, sizeof rig) == 0)
             return &rm->t[i];
     int k = rm->next;
     rm->next = (rm->next + 1) % RB_CACHE;

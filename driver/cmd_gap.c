@@ -66,7 +66,7 @@ int pf_cmd_gap(int argc, char **argv)
     }
     if (!plan_path) {
         fprintf(stderr, "usage: plyform gap PLAN.inp [--json OUT.json] [--out DIR] [--lib PATH] [--quiet]\n"
-                        "       plyform gap --selftest [--menu bending|woven|interface] [--twins N] [--pool-noise]\n"
+                        "       plyform gap --selftest [--menu bending|woven|interface|startup] [--twins N] [--pool-noise]\n"
                         "                      [--refit N] [--interval percentile|t] [--fixtures DIR]\n"
                         "                      [--json OUT.json]\n");
         return 2;
@@ -92,8 +92,10 @@ int pf_cmd_gap(int argc, char **argv)
         rc = pf_gap_selftest(&e, &so, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest && strcmp(menu, "interface") == 0)
         rc = pf_gap_selftest_interface(&e, &so, err, sizeof err) == 0 ? 0 : 2;
+    else if (selftest && strcmp(menu, "startup") == 0)
+        rc = pf_gap_selftest_startup(&e, &so, err, sizeof err) == 0 ? 0 : 2;
     else if (selftest)
-        snprintf(err, sizeof err, "--menu %s: expected bending, woven or interface", menu);
+        snprintf(err, sizeof err, "--menu %s: expected bending, woven, interface or startup", menu);
     else if (dir && mkdir(dir, 0777) != 0 && errno != EEXIST)
         /* said before the run, not after its minutes */
         snprintf(err, sizeof err, "--out %s: cannot create the folder: %s", dir, strerror(errno));

@@ -338,6 +338,19 @@ static void test_selftest_woven(void **state)
  * {temperature, viscous, adhesion, Stribeck}); nothing accepted when nothing
  * is hidden (at one temperature and at three), adhesion off the menu
  * reported unexplained. */
+/* The start-up twins: hidden drive inertia on the measured drive, one
+ * specimen out (HOLDOUT=SPECIMEN); --refit is refused for them. */
+static void test_selftest_startup(void **state)
+{
+    (void)state;
+    char buf[4096], err[4096];
+    selftest_rates("--menu startup --twins 8", "su", 4, buf, sizeof buf);
+    assert_true(key(buf, "hidden_size_min") >= 3.0);
+    assert_int_equal(cli_plyform("gap --selftest --menu startup --refit 5 > %s/r.txt", err,
+                                 sizeof err), 2);
+    assert_non_null(strstr(err, "--refit 5: the start-up twins hold out one specimen"));
+}
+
 static void test_selftest_interface(void **state)
 {
     (void)state;
@@ -579,6 +592,7 @@ int main(void)
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
         cmocka_unit_test(test_selftest_interface),
+        cmocka_unit_test(test_selftest_startup),
         cmocka_unit_test(test_selftest_bad_counts),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);
