@@ -43,7 +43,7 @@
 #define T0 0.2            /* mm, nominal thickness */
 #define WN 60.0           /* rad/s, the servo */
 #define ZETA 0.3
-#define J_LO 3e-4         /* N mm s^2: sizes about 0.3 to 30 */
+#define J_LO 3e-4         /* N mm s^2: sizes about 0.5 to 80 (60 twins: 37 of 60 >= 3) */
 #define J_HI 0.05
 #define MF_OFF 0.08       /* N mm beyond PHIF_OFF: the off-menu friction, size about 5 */
 #define PHIF_OFF 0.2
