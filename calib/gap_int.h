@@ -131,6 +131,10 @@ double pf_gap_rate(int hits, int n);
 /* A self-test's keys for one hidden effect: recovery_rate_NAME, NAME_scored,
  * coverage_NAME. */
 void pf_gap_json_family(pf_json *j, const char *name, int hits, int n, int covered);
+/* A self-test's JSON object closed, written to o->json when asked, freed:
+ * 0, or -1 with a message. */
+int pf_gap_selftest_json_end(pf_json *j, const pf_gap_selftest_opts *o, char *err,
+                             size_t errlen);
 /* DIR/twin.csv opened with its comment line and column names (NULL with a
  * message); closed with the close's failure folded into rc. */
 FILE *pf_gap_twin_csv(const char *dir, const char *columns, char *err, size_t errlen);

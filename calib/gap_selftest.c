@@ -560,6 +560,15 @@ void pf_gap_json_family(pf_json *j, const char *name, int hits, int n, int cover
     pf_json_number(j, key, pf_gap_rate(covered, n));
 }
 
+int pf_gap_selftest_json_end(pf_json *j, const pf_gap_selftest_opts *o, char *err,
+                             size_t errlen)
+{
+    pf_json_end_object(j);
+    int rc = o->json ? pf_json_write(j, o->json, err, errlen) : 0;
+    pf_json_free(j);
+    return rc;
+}
+
 const char *pf_gap_selftest_interval(const pf_gap_selftest_opts *o, int default_t)
 {
     /* PERCENTILE is the plans' default: written as nothing, so a plan
@@ -672,8 +681,5 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
     pf_json_number(&j, "coverage_procedure", pf_gap_rate(t.covered_proc, t.n[0]));
     pf_json_number(&j, "refit", o->refit);
     pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[TWIN_OFFMENU], t.n[TWIN_OFFMENU]));
-    pf_json_end_object(&j);
-    rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
-    pf_json_free(&j);
-    return rc;
+    return pf_gap_selftest_json_end(&j, o, err, errlen);
 }

@@ -385,8 +385,5 @@ int pf_gap_selftest_interface(const pf_entries *e, const pf_gap_selftest_opts *o
     pf_json_number(&j, "coverage", pf_gap_rate(hidden_total(t.covered), nh));
     pf_json_number(&j, "refit", o->refit);
     pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[IT_OFFMENU], t.n[IT_OFFMENU]));
-    pf_json_end_object(&j);
-    rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
-    pf_json_free(&j);
-    return rc;
+    return pf_gap_selftest_json_end(&j, o, err, errlen);
 }

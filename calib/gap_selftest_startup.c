@@ -304,8 +304,5 @@ int pf_gap_selftest_startup(const pf_entries *e, const pf_gap_selftest_opts *o, 
     pf_json_number(&j, "false_positive_rate", pf_gap_rate(t.hits[ST_NONE], t.n[ST_NONE]));
     pf_json_number(&j, "coverage", pf_gap_rate(t.covered, t.n[ST_INERTIA]));
     pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[ST_OFFMENU], t.n[ST_OFFMENU]));
-    pf_json_end_object(&j);
-    rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
-    pf_json_free(&j);
-    return rc;
+    return pf_gap_selftest_json_end(&j, o, err, errlen);
 }

@@ -476,10 +476,7 @@ static int write_rates(const wtally *t, const wrates *r, const pf_gap_selftest_o
     pf_json_number(&j, "coverage", r->cov);
     pf_json_number(&j, "coverage_with_slip", r->cov_all);
     pf_json_number(&j, "offmenu_detected", r->off);
-    pf_json_end_object(&j);
-    int rc = o->json ? pf_json_write(&j, o->json, err, errlen) : 0;
-    pf_json_free(&j);
-    return rc;
+    return pf_gap_selftest_json_end(&j, o, err, errlen);
 }
 
 int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
