@@ -172,12 +172,15 @@ $(BUILD)/plyform: $(CLI_OBJ) $(HOST_ARS)
 	$(call say,LD,$@)
 	$(Q)$(CC) $(SANFLAGS) -rdynamic -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LIBS)
 
-$(BUILD)/tests/%: $(BUILD)/obj/tests/%.o $(TEST_SUPPORT_OBJ) $(HOST_ARS)
+# Order-only plyform: many tests run the command, so a test built alone still runs.
+$(BUILD)/tests/%: $(BUILD)/obj/tests/%.o $(TEST_SUPPORT_OBJ) $(HOST_ARS) | $(BUILD)/plyform
 	@mkdir -p $(dir $@)
 	$(call say,LD,$@)
 	$(Q)$(CC) $(SANFLAGS) -rdynamic -o $@ -Wl,--start-group $^ -Wl,--end-group -lcmocka $(HOST_LIBS)
 # test_options walks the commands' option tables: the CLI but its main().
 $(BUILD)/tests/test_options: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJ))
+# test_cli runs a Fortran VUMAT through --lib: built with it, so the test runs on its own.
+$(BUILD)/tests/test_cli: | $(BUILD)/fortran/libfvumat_iso.so
 
 # Fortran ABI fixtures: a user VUMAT compiled against the shipped
 # vaba_param.inc, Fortran programs calling plyform's C entries (double, and

@@ -167,7 +167,7 @@ int pf_inp_number(const char *s, double *out)
     char small[64];
     char *buf = i < sizeof small ? small : malloc(i + 1);
     if (buf == NULL)
-        return -1;
+        return PF_INP_NOMEM;
     const char *dp = localeconv()->decimal_point;
     char point = (dp != NULL && dp[0] != '\0' && dp[1] == '\0') ? dp[0] : '.';
     for (size_t k = 0; k < i; k++) {
@@ -734,7 +734,13 @@ int pf_inp_data_double(const pf_inp_kw *kw, int line, int field, double *out, ch
         *out = 0.0;
         return 0;
     }
-    if (pf_inp_number(f, out) != 0) {
+    int rc = pf_inp_number(f, out);
+    if (rc == PF_INP_NOMEM) {
+        pf_errbuf(err, errlen, "%s:%d: field %d: out of memory reading a %zu-character number",
+                  kw->file, kw->data[line].line, field + 1, strlen(f));
+        return -1;
+    }
+    if (rc != 0) {
         pf_errbuf(err, errlen, "%s:%d: field %d '%s' is not a number", kw->file,
                kw->data[line].line, field + 1, f);
         return -1;

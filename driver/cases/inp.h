@@ -94,7 +94,10 @@ int pf_inp_data_doubles(const pf_inp_kw *kw, double **vals, int *n, char *err,
 /* A real in Fortran list style: [+-] digits [. [digits]] or [+-] . digits,
  * then optionally [eEdD] [+-] digits (`210000.`, `.3`, `1.e-3`, `1.5D+02`,
  * `1d-3`); no blanks, hex, inf or nan.  0 on success, -1 if s is not such a
- * number or overflows a double.  Decimal point '.' whatever the locale. */
+ * number or overflows a double, PF_INP_NOMEM if a numeral longer than 63
+ * characters found no memory for its copy (so the caller does not call a
+ * well-formed number "not a number").  Decimal point '.' whatever the locale. */
+#define PF_INP_NOMEM (-2)
 int pf_inp_number(const char *s, double *out);
 
 #endif

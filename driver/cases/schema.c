@@ -134,9 +134,11 @@ static int int_value(const pf_inp_kw *kw, const pf_param_spec *ps, const char *v
 static int real_value(const pf_inp_kw *kw, const pf_param_spec *ps, const char *v, double *out,
                       char *err, size_t errlen)
 {
-    if (pf_inp_number(v, out) != 0) {
-        pf_errbuf(err, errlen, "%s:%d: parameter %s=%s is not a number", pf_inp_file(kw),
-                  pf_inp_line(kw), ps->name, v);
+    int rc = pf_inp_number(v, out);
+    if (rc != 0) {
+        pf_errbuf(err, errlen, "%s:%d: parameter %s=%s %s", pf_inp_file(kw), pf_inp_line(kw),
+                  ps->name, v, rc == PF_INP_NOMEM ? "found no memory to be read"
+                                                  : "is not a number");
         return -1;
     }
     return in_range(ps, *out) ? 0 : out_of_range(kw, ps, v, err, errlen);

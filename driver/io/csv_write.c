@@ -133,7 +133,8 @@ int pf_csv_header(pf_csv *csv, int ncols, const char *const *names)
     }
     csv->names = calloc((size_t)ncols, sizeof *csv->names);
     if (csv->names == NULL)
-        return csv_fail(csv, "out of memory");
+        return csv_fail(csv, "out of memory for the names of %d columns (%zu bytes)", ncols,
+                        (size_t)ncols * sizeof *csv->names);
     /* ncols is set only once names[] is complete, so csv_free stays right. */
     for (int i = 0; i < ncols; i++) {
         csv->names[i] = strdup(names[i]);
@@ -142,7 +143,7 @@ int pf_csv_header(pf_csv *csv, int ncols, const char *const *names)
                 free(csv->names[j]);
             free(csv->names);
             csv->names = NULL;
-            return csv_fail(csv, "out of memory");
+            return csv_fail(csv, "out of memory for column %d's name '%s'", i + 1, names[i]);
         }
     }
     csv->ncols = ncols;
