@@ -320,9 +320,13 @@ study-hemisphere: all
 study-buckle: $(BUILD)/tests/test_form_buckle
 	@PF_BUCKLE_STUDY=1 $(BUILD)/tests/test_form_buckle
 
-bench: all $(BUILD)/tests/bench_vumat $(BUILD)/tests/bench_vuinter $(BUILD)/tests/bench_form
+# BENCH_JSON=FILE: the membrane laws' figures in FILE, the section laws' in
+# FILE.vugens.json, PF_FRIC's in FILE.vuinter.json.
+bench: all $(BUILD)/tests/bench_vumat $(BUILD)/tests/bench_vugens $(BUILD)/tests/bench_vuinter \
+       $(BUILD)/tests/bench_form
 	@$(BUILD)/tests/bench_vumat $(BENCH_JSON)
-	@$(BUILD)/tests/bench_vuinter
+	@$(BUILD)/tests/bench_vugens $(if $(BENCH_JSON),$(BENCH_JSON).vugens.json)
+	@$(BUILD)/tests/bench_vuinter $(if $(BENCH_JSON),$(BENCH_JSON).vuinter.json)
 	@$(BUILD)/tests/bench_form
 
 # The manual page, from the commands' option tables (cli/cmd_*.c) as their

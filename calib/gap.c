@@ -300,15 +300,15 @@ static void judge_regimes(pf_gap_state *g, int i, const pf_gap_fitted *ref)
     }
 }
 
-/* The effects of one rung, judged against ref; returns the one accepted to
- * climb on (-1 if none). */
-static int rung(pf_gap_state *g, int level, int ref)
+/* The effects of one rung that name ref in AFTER= (none: rung 1, against
+ * the base), judged against it. */
+static void rung(pf_gap_state *g, int level, int ref)
 {
     const pf_gap_plan *p = g->plan;
     const char *after = ref < 0 ? "" : p->effects[ref].name;
     double gap_base = fmax(0.0, g->base.rmse * g->base.rmse - g->noise2);
     for (int i = 0; i < g->neff; i++) {
-        if (strcasecmp(p->effects[i].after, after) != 0)
+        if (g->ge[i].rung || strcasecmp(p->effects[i].after, after) != 0)
             continue;
         pf_gap_effect *e = &g->ge[i];
         e->rung = level, e->ref = ref;
@@ -325,18 +325,50 @@ static int rung(pf_gap_state *g, int level, int ref)
         if (accepted(e) && !g->eff[i].identifiable)
             e->verdict = "not identifiable";
     }
-    /* Prefer simpler: a simpler accepted effect reaching this one's shrink. */
+}
+
+/* Prefer simpler: a simpler accepted effect of the rung, judged against the
+ * same model, reaching this one's shrink. */
+static void prefer_simpler(pf_gap_state *g, int level)
+{
     for (int i = 0; i < g->neff; i++)
         for (int j = 0; g->ge[i].rung == level && accepted(&g->ge[i]) && j < g->neff; j++)
-            if (j != i && g->ge[j].rung == level && accepted(&g->ge[j]) &&
-                g->eff[j].nparams < g->eff[i].nparams && g->ge[j].hi >= g->ge[i].shrink)
+            if (j != i && g->ge[j].rung == level && g->ge[j].ref == g->ge[i].ref &&
+                accepted(&g->ge[j]) && g->eff[j].nparams < g->eff[i].nparams &&
+                g->ge[j].hi >= g->ge[i].shrink)
                 g->ge[i].verdict = "prefer simpler";
-    int best = -1;
-    for (int i = 0; i < g->neff; i++)
-        if (g->ge[i].rung == level && accepted(&g->ge[i]) &&
-            (best < 0 || g->eff[i].rmse < g->eff[best].rmse))
-            best = i;
-    return best;
+}
+
+/* The paths the search keeps: the accepted effects of the rung that the
+ * held-out curves cannot tell from the best one (its shrink against them
+ * has an interval reaching 1), at most PF_GAP_PATHS, best first, into
+ * beam; their count.  A near tie is not settled by the order of a greedy
+ * climb: a modifier may help the runner-up more (docs/gap.md). */
+static int keep_paths(const pf_gap_state *g, int level, int beam[PF_GAP_PATHS])
+{
+    int n = 0;
+    for (int i = 0; i < g->neff; i++) {
+        if (g->ge[i].rung != level || !accepted(&g->ge[i]))
+            continue;
+        int k = n < PF_GAP_PATHS ? n++ : PF_GAP_PATHS;
+        for (; k > 0 && g->eff[i].rmse < g->eff[beam[k - 1]].rmse; k--)
+            if (k < PF_GAP_PATHS)
+                beam[k] = beam[k - 1];
+        if (k < PF_GAP_PATHS)
+            beam[k] = i;
+    }
+    int kept = n ? 1 : 0;
+    for (int k = 1; k < n; k++) {
+        pf_gap_effect *tie = malloc(sizeof *tie);   /* its regimes are large */
+        if (!tie)
+            break;   /* the greedy path alone */
+        pf_gap_shrink(&g->eff[beam[k]], &g->eff[beam[0]], g->plan->bootstrap, g->plan->boot_t,
+                      g->plan->seed + 31u * (unsigned)beam[k], g->w, tie);
+        if (!(tie->lo > 1.0))
+            beam[kept++] = beam[k];
+        free(tie);
+    }
+    return kept;
 }
 
 /* Why an effect is not supported: too small for the design to tell, or
@@ -401,9 +433,9 @@ static int planned(const pf_gap_plan *p, const char *after, const char *adds)
     return 0;
 }
 
-/* The next rung's compositions: the climbed effect b plus every rig effect
- * of rung 1 not already on the ladder nor written in the plan; returns the
- * index of the first new effect. */
+/* The next rung's compositions on a path the search keeps: its effect b
+ * plus every modifier (RIG) of rung 1 not already on b's path nor written
+ * in the plan; returns the index of the first new effect. */
 static int compose_rung(pf_gap_state *g, int b, char *err, size_t errlen)
 {
     pf_gap_plan *p = &g->work;
@@ -411,9 +443,9 @@ static int compose_rung(pf_gap_state *g, int b, char *err, size_t errlen)
     const pf_gap_model climbed = p->effects[b], *bm = &climbed;   /* a copy: m is written */
     for (int r = 0; r < first; r++) {
         const pf_gap_model *rm = &p->effects[r];
-        int on = r == b;
-        for (int k = 0; k < g->nladder; k++)
-            on |= strcasecmp(p->effects[g->ladder[k]].adds, rm->name) == 0 || g->ladder[k] == r;
+        int on = 0;   /* on b's path already: b or a rung below it */
+        for (int k = b; k >= 0; k = g->ge[k].ref)
+            on |= k == r || strcasecmp(p->effects[k].adds, rm->name) == 0;
         if (!rm->rig || rm->after[0] || on || planned(p, bm->name, rm->name))
             continue;
         if (p->neffects == PF_GAP_MAX_EFFECTS) {
@@ -439,10 +471,16 @@ static int compose_rung(pf_gap_state *g, int b, char *err, size_t errlen)
             snprintf(m->validate_path, sizeof m->validate_path, "%s/composed%d_validate.inp",
                      g->tmpdir, p->neffects);
         p->neffects++;   /* its files are removed at the end, made or not */
-        if (pf_gap_compose(bm->case_path, rm->case_path, m->case_path, err, errlen) ||
-            (m->validate_path[0] && pf_gap_compose(bm->validate_path, rm->validate_path,
-                                                   m->validate_path, err, errlen)))
+        int rc = pf_gap_compose(bm->case_path, rm->case_path, m->case_path, err, errlen);
+        if (rc == 0 && m->validate_path[0])
+            rc = pf_gap_compose(bm->validate_path, rm->validate_path, m->validate_path, err,
+                                errlen);
+        if (rc < 0)
             return -1;
+        if (rc == 1) {   /* a temperature modifier this law cannot take */
+            unlink(m->case_path);
+            p->neffects--;
+        }
     }
     return first;
 }
@@ -461,6 +499,61 @@ static void clean_tmpdir(pf_gap_state *g)
     rmdir(g->tmpdir);
 }
 
+/* The path from the base to effect top, rung 1 first, as the ladder. */
+static void ladder_to(pf_gap_state *g, int top)
+{
+    g->nladder = 0;
+    for (int k = top; k >= 0; k = g->ge[k].ref)
+        g->nladder++;
+    int n = g->nladder;
+    for (int k = top; k >= 0; k = g->ge[k].ref)
+        g->ladder[--n] = k;
+}
+
+/* The judged models of lowest held-out error: among the accepted ones (the
+ * top of the ladder, -1: none) and among all (g->best). */
+static int lowest(pf_gap_state *g)
+{
+    int top = -1;
+    g->best = -1;
+    for (int i = 0; i < g->neff; i++) {
+        if (g->ge[i].rung == 0)
+            continue;
+        if (g->best < 0 || g->eff[i].rmse < g->eff[g->best].rmse)
+            g->best = i;
+        if (accepted(&g->ge[i]) && (top < 0 || g->eff[i].rmse < g->eff[top].rmse))
+            top = i;
+    }
+    return top;
+}
+
+/* The search: rung by rung, every effect judged against the path it names
+ * (AFTER=), the PF_GAP_PATHS best accepted of a rung kept and each given
+ * the modifiers it lacks (compose_rung), until a rung accepts nothing; the
+ * ladder is the path to the accepted model of lowest held-out error. */
+static int search(pf_gap_state *g, const pf_entries *en, char *err, size_t errlen)
+{
+    int beam[PF_GAP_PATHS] = {-1}, nbeam = 1;
+    for (int level = 1; nbeam > 0 && level <= g->neff; level++) {
+        for (int k = 0; k < nbeam; k++)
+            rung(g, level, beam[k]);
+        prefer_simpler(g, level);
+        nbeam = keep_paths(g, level, beam);
+        int first = g->work.neffects;
+        for (int k = 0; k < nbeam; k++)
+            if (compose_rung(g, beam[k], err, errlen) < 0)
+                return -2;
+        if (first < g->work.neffects && fit_models(g, en, 0, first, err, errlen))
+            return -2;
+        for (int i = first; i < g->neff; i++)
+            g->ge[i].verdict = "not reached (its rung was not climbed)", g->ge[i].ref = -1;
+    }
+    int top = lowest(g);
+    if (top >= 0)
+        ladder_to(g, top);
+    return top;   /* -1: nothing accepted */
+}
+
 static int judge(pf_gap_state *g, const pf_entries *en, char *err, size_t errlen)
 {
     if (g->base.validate)
@@ -470,20 +563,9 @@ static int judge(pf_gap_state *g, const pf_entries *en, char *err, size_t errlen
         return -1;
     for (int i = 0; i < g->neff; i++)
         g->ge[i].verdict = "not reached (its rung was not climbed)", g->ge[i].ref = -1;
-    int ref = -1;
-    for (int level = 1; level <= g->neff; level++) {
-        int best = rung(g, level, ref);
-        if (best < 0)
-            break;
-        g->ladder[g->nladder++] = best;
-        ref = best;
-        int first = compose_rung(g, best, err, errlen);
-        if (first < 0 || (first < g->work.neffects &&
-                          fit_models(g, en, 0, first, err, errlen)))
-            return -1;
-        for (int i = first; i < g->neff; i++)
-            g->ge[i].verdict = "not reached (its rung was not climbed)", g->ge[i].ref = -1;
-    }
+    int ref = search(g, en, err, errlen);
+    if (ref < -1)
+        return -1;
     confounding(g);
     for (int i = 0; i < g->neff; i++)
         note_regimes(g, i), detection(g, i);
@@ -516,25 +598,13 @@ static void summarise(const pf_gap_state *g, pf_gap_summary *sum)
         }
 }
 
-int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output *out,
-               char *err, size_t errlen)
+/* One diagnosis of g's plan: the base, WHERE, every model's held-out fits,
+ * the search. */
+static int diagnose(pf_gap_state *g, const pf_entries *e, char *err, size_t errlen)
 {
-    int quiet = out->quiet;
-    pf_gap_state *g = calloc(1, sizeof *g);
-    if (!g) {
-        pf_errbuf(err, errlen, "gap: out of memory for the diagnosis state (%zu bytes)",
-                  sizeof *g);
-        return -1;
-    }
-    g->work = *plan;
-    g->plan = &g->work;
-    /* the time left is estimated from the fits so far: the ladder's
-     * compositions, decided on the way, add theirs when they are made */
-    pf_progress_begin(&g->meter.line, "plyform gap", "held-out fits", 0, quiet);
-    pthread_mutex_init(&g->meter.lock, NULL);
-    int rc = open_model(g, &g->base, &plan->base, e, err, errlen);
+    int rc = open_model(g, &g->base, &g->plan->base, e, err, errlen);
     g->ncond = rc ? 0 : pf_gap_conditions(&g->base.fc.curves, g->cond, PF_GAP_MAX_COND);
-    g->meter.line.total = model_fits(g);
+    g->meter.line.total += model_fits(g);
     if (rc == 0)
         pf_gap_noise_regimes(g);
     if (rc == 0)
@@ -545,6 +615,86 @@ int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output
         pf_gap_where_validation(g);
     if (rc == 0)
         rc = judge(g, e, err, errlen);
+    return rc;
+}
+
+static pf_gap_state *state_new(const pf_gap_plan *plan, char *err, size_t errlen)
+{
+    pf_gap_state *g = calloc(1, sizeof *g);
+    if (!g) {
+        pf_errbuf(err, errlen, "gap: out of memory for the diagnosis state (%zu bytes)",
+                  sizeof *g);
+        return NULL;
+    }
+    g->work = *plan;
+    g->plan = &g->work;
+    pthread_mutex_init(&g->meter.lock, NULL);
+    return g;
+}
+
+static void state_free(pf_gap_state *g)
+{
+    if (!g)
+        return;
+    state_free(g->other);
+    free_weights(g);   /* before the base: its curves count the weights */
+    pf_gap_close(&g->base);
+    for (int i = 0; i < g->work.neffects; i++)
+        pf_gap_close(&g->eff[i]);
+    clean_tmpdir(g);
+    pthread_mutex_destroy(&g->meter.lock);
+    free(g);
+}
+
+/* A plan with two fabrics (OTHER=): the same menu diagnosed on the other
+ * fabric's cases (each judged by the plan's hold-out on its own data), so
+ * that the report can say whether the ladder's attributions carry there. */
+static int other_fabric(pf_gap_state *g, const pf_entries *e, char *err, size_t errlen)
+{
+    const pf_gap_plan *p = g->plan;
+    if (!p->base.other_path[0])
+        return 0;
+    pf_gap_plan *o = malloc(sizeof *o);
+    if (!o) {
+        pf_errbuf(err, errlen, "gap: out of memory for the other fabric's plan (%zu bytes)",
+                  sizeof *o);
+        return -1;
+    }
+    *o = *p;
+    o->base.validate_path[0] = '\0';
+    memcpy(o->base.case_path, p->base.other_path, sizeof o->base.case_path);
+    o->neffects = 0;
+    for (int i = 0; i < p->neffects; i++)   /* the search's compositions have none */
+        if (p->effects[i].other_path[0]) {
+            pf_gap_model *m = &o->effects[o->neffects++];
+            *m = p->effects[i];
+            m->validate_path[0] = '\0';
+            memcpy(m->case_path, m->other_path, sizeof m->case_path);
+        }
+    g->other = state_new(o, err, errlen);
+    free(o);
+    if (!g->other)
+        return -1;
+    char why[1024] = "";
+    if (diagnose(g->other, e, why, sizeof why) == 0)
+        return 0;
+    pf_errbuf(err, errlen, "the other fabric (%s): %s", p->other_name, why);
+    return -1;
+}
+
+int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output *out,
+               char *err, size_t errlen)
+{
+    int quiet = out->quiet;
+    pf_gap_state *g = state_new(plan, err, errlen);
+    if (!g)
+        return -1;
+    /* the time left is estimated from the fits so far: the ladder's
+     * compositions, decided on the way, add theirs when they are made */
+    pf_progress_begin(&g->meter.line, "plyform gap", "held-out fits", 0, quiet);
+    int rc = diagnose(g, e, err, errlen);
+    if (rc == 0)
+        rc = other_fabric(g, e, err, errlen);
     pf_progress_end(&g->meter.line);
     if (rc == 0) {
         if (quiet < 2)
@@ -553,12 +703,6 @@ int pf_gap_run(const pf_gap_plan *plan, const pf_entries *e, const pf_gap_output
             summarise(g, out->sum);
         rc = pf_gap_write(g, out->json, out->dir, err, errlen);
     }
-    free_weights(g);   /* before the base: its curves count the weights */
-    pf_gap_close(&g->base);
-    for (int i = 0; i < g->work.neffects; i++)
-        pf_gap_close(&g->eff[i]);
-    clean_tmpdir(g);
-    pthread_mutex_destroy(&g->meter.lock);
-    free(g);
+    state_free(g);
     return rc;
 }

@@ -43,7 +43,9 @@
 #include "driver/cases/schema.h"
 #include "driver/io/progress.h"
 
-#define PF_GAP_MAX_EFFECTS 12
+#define PF_GAP_PLAN_EFFECTS 12   /* *EFFECT lines of a plan */
+#define PF_GAP_MAX_EFFECTS 24    /* with the compositions the search makes */
+#define PF_GAP_PATHS 3           /* paths the search keeps at a rung (near ties) */
 #define PF_GAP_MAX_PHASES 12
 
 typedef struct {
@@ -53,7 +55,8 @@ typedef struct {
     char after[128];            /* a rung above this effect: judged against that effect */
     char adds[128];             /* the rung-1 effect this one adds (confounding check) */
     char separate[160];         /* the experiment that would tell two effects apart */
-    int rig;                    /* a rig effect: the ladder composes it onto the climbed case */
+    int rig;                    /* a modifier (RIG or MODIFIER): composed onto the laws climbed */
+    char other_path[1024];      /* "" or the same model on the plan's other fabric */
 } pf_gap_model;
 
 typedef struct {
@@ -72,6 +75,7 @@ typedef struct {
     int windowed;                          /* *WINDOW: replaces every CASE's window */
     pf_window window;
     int by_specimen;                       /* HOLDOUT=SPECIMEN: one curve out at a time */
+    char fabric_name[64], other_name[64];  /* a plan with two fabrics (OTHER= cases) */
 } pf_gap_plan;
 
 /* The plan checked against pf_gap_plan_schema and read; every case it

@@ -43,6 +43,8 @@ typedef struct {
     int stable;             /* every param within +-25 % of its mean across folds */
     double aic, bic;        /* of the fit to every curve of its case */
     pf_fit_result all;      /* that fit: the params reported, with standard errors */
+    double lev[PF_GAP_MAX_FOLDS];   /* HOLDOUT=SPECIMEN: each curve's leverage on its fit */
+    int nlev;               /* curves in lev (0: none, the curve bootstrap uncorrected) */
     double *refit;          /* held-out squared errors of each refit resample */
     int nrefit;
 } pf_gap_fitted;
@@ -70,7 +72,7 @@ typedef struct {
     pf_gap_interval regime[PF_GAP_MAX_COND * PF_GAP_MAX_PHASES];   /* as g->hreg */
 } pf_gap_effect;
 
-typedef struct {
+typedef struct pf_gap_state {
     const pf_gap_plan *plan;   /* = &work once the ladder may add composed effects */
     pf_gap_plan work;
     char tmpdir[64];           /* the composed cases, removed at the end */
@@ -89,7 +91,9 @@ typedef struct {
     double cond[PF_GAP_MAX_COND];
     int ncond;
     pf_fit_result drift[PF_GAP_MAX_COND];
-    int ladder[PF_GAP_MAX_EFFECTS];   /* accepted effects, rung by rung */
+    int ladder[PF_GAP_MAX_EFFECTS];   /* the path to the best accepted model, rung by rung */
+    int best;                  /* the judged model of lowest held-out RMSE (-1: none) */
+    struct pf_gap_state *other;   /* a plan with two fabrics: the other one's, else NULL */
     double floor_pooled;       /* the fitted curves' pooled noise: RSSN's floor elsewhere */
     long nfloored, nfloor;     /* RSSN: the base's points whose |data| the noise floors */
     int nladder;
@@ -129,6 +133,12 @@ void pf_gap_heldout_end(pf_gap_fitted *m);
  * condition, e.g. the pressure, within the first). */
 int pf_gap_replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b);
 
+/* The curves the bootstrap-t needs: with n a resample holds at most two
+ * distinct ones with chance (n + C(n,2) (2^n - 2)) / n^n, 34 % for four,
+ * 9.8 % for five, 2.0 % for six, the first below the 5 % tail it reads;
+ * with fewer its interval bounds nothing (NaN, and the effect's note). */
+#define PF_GAP_T_MIN 6
+
 /* gap_interval.c: shrink of eff against ref on the held-out curves, 90 %
  * interval (the plan's method); w (per held-out curve and point) weights the squared
  * errors, NULL: none (errors in the data's units). */
@@ -139,6 +149,11 @@ void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, in
 void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, int t_interval,
                       unsigned long seed, const pf_gap_regime *q, double *const *w,
                       pf_gap_interval *out);
+
+/* HOLDOUT=SPECIMEN, once m's fits are done: each held-out curve's leverage
+ * on the fit to every curve (m->lev), for the curve bootstrap's cross-fold
+ * correction; none (m->nlev = 0) when a prediction fails. */
+void pf_gap_leverage(pf_gap_fitted *m);
 
 /* The 5 and 95 % points of n values (sorted in place). */
 void pf_gap_percentiles(double *s, int n, double *lo, double *hi);

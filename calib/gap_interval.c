@@ -3,13 +3,19 @@
  * shrinks or (INTERVAL=T) as a bootstrap-t on log S with a jackknife
  * standard error, which holds when a few curves carry the pooled error.  It
  * holds the test-data sampling of the shrink only, not the refits'
- * (docs/gap.md, "Intervals").  One curve gives no interval (NaN: nothing
- * is accepted on it); the bootstrap-t needs three (with two, every resample
- * of distinct curves is the data itself, t* = 0 and the interval a point),
- * so below three it is the percentile interval. */
+ * (docs/gap.md, "Intervals").  With one curve held out at a time the
+ * held-out curves trained the other folds, a coupling the resampling does
+ * not see: the percentile interval's spread of log S is widened by the
+ * factor the curves' leverages give (cross_factor).  One curve gives no
+ * interval (NaN: nothing is accepted on it); the bootstrap-t needs
+ * PF_GAP_T_MIN curves (with fewer, a twentieth of the resamples or more
+ * hold one or two distinct curves, whose jackknife error is near zero, so
+ * the t* tails run off: [0.44, 32043] on four or five curves) and below
+ * that bounds nothing: NaN, and the effect's note says so. */
 #include "calib/gap_int.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -97,6 +103,48 @@ static void boot_t(const double *c, int nc, int B, unsigned long long st, double
     out->lo = exp(l0 - thi * se0), out->hi = exp(l0 - tlo * se0);
 }
 
+/* HOLDOUT=SPECIMEN: the factor by which the percentile spread of log S
+ * falls short.  Curve k, of leverage h (the share of its residual the fit
+ * follows), carries e^2 + 2 e d of error, d the fold's error from the other
+ * curves' scatter.  The cross terms of two curves are correlated (each
+ * trained the other's fold), which the resampling misses: in a linear
+ * model the variance it sees falls short by (1 - h)(1 + 3 h) (h capped at
+ * 1/3, where that stops growing), and, as for any plug-in bootstrap, by
+ * (n - 1)/n.  A model's shortfall is its curves' weighted by their squared
+ * errors; the larger of the two models' is taken.  1 without leverages. */
+static double cross_factor(const pf_gap_fitted *ref, const pf_gap_fitted *eff, const double *c,
+                           const int *idx, int nc)
+{
+    const pf_gap_fitted *m[2] = {ref, eff};
+    double g2 = 1.0;
+    for (int i = 0; i < 2; i++) {
+        double r = 0, q = 0;
+        if (idx[nc - 1] >= m[i]->nlev)
+            return 1.0;
+        for (int k = 0; k < nc; k++) {
+            double x = c[i * nc + k], h = fmin(fmax(m[i]->lev[idx[k]], 0.0), 1.0 / 3);
+            r += x * x * (1 - h) * (1 + 3 * h), q += x * x;
+        }
+        g2 = q > 0 ? fmax(g2, r / q) : g2;
+    }
+    return sqrt(g2 * nc / (nc - 1.0));
+}
+
+/* The percentile interval: B resamples of the curves, each resampled
+ * shrink's deviation from S in log widened by f. */
+static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
+                       double *s, pf_gap_interval *out)
+{
+    for (int b = 0; b < B; b++) {
+        double br, be;
+        draw(c, nc, &st, NULL, NULL, &br, &be);
+        s[b] = be > 0 ? sqrt(br / be) : HUGE_VAL;
+        if (f != 1.0 && s[b] > 0 && isfinite(s[b]))
+            s[b] = S * pow(s[b] / S, f);
+    }
+    pf_gap_percentiles(s, B, &out->lo, &out->hi);
+}
+
 static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, int t_interval,
                     unsigned long long st, const pf_gap_regime *q, double *const *w,
                     const int *idx, int nc, pf_gap_interval *out)
@@ -111,19 +159,13 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         c[k] = sse_in(ref->pred[idx[k]], &ref->hc->c[idx[k]], wk, q->lo, q->hi, &n);
         c[nc + k] = sse_in(eff->pred[idx[k]], &eff->hc->c[idx[k]], wk, q->lo, q->hi, &n);
     }
-    if (nc < 2) {
+    if (nc < 2 || (t_interval && nc < PF_GAP_T_MIN))
         out->lo = out->hi = NAN;
-    } else if (t_interval && nc >= 3) {
+    else if (t_interval)
         boot_t(c, nc, B, st, c + 2 * nc, out);
-    } else {
-        double *s = c + 2 * nc;
-        for (int b = 0; b < B; b++) {
-            double br, be;
-            draw(c, nc, &st, NULL, NULL, &br, &be);
-            s[b] = be > 0 ? sqrt(br / be) : HUGE_VAL;
-        }
-        pf_gap_percentiles(s, B, &out->lo, &out->hi);
-    }
+    else
+        percentile(c, nc, B, st, out->shrink, cross_factor(ref, eff, c, idx, nc), c + 2 * nc,
+                   out);
     free(c);
 }
 
@@ -157,5 +199,37 @@ void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, in
     pf_gap_interval v;
     pf_gap_shrink_in(ref, eff, B, t_interval, seed, &all, w, &v);
     g->lo = v.lo, g->hi = v.hi;
+    int nc = 0;
+    for (int k = 0; k < ref->hc->ncurves; k++)
+        nc += ref->hc->c[k].n > 0;
+    if (t_interval && nc >= 2 && nc < PF_GAP_T_MIN)
+        snprintf(g->note, sizeof g->note, "too few held-out curves (%d) to bound the shrink: "
+                 "INTERVAL=T needs %d", nc, PF_GAP_T_MIN);
     g->shrink = w ? v.shrink : ref->rmse / eff->rmse;
+}
+
+void pf_gap_leverage(pf_gap_fitted *m)
+{
+    m->nlev = 0;
+    if (!m->by_specimen || m->validate || m->hc->ncurves > PF_GAP_MAX_FOLDS)
+        return;
+    double props[256];
+    char err[256];
+    for (int j = 0; j < m->hc->ncurves; j++) {
+        const pf_curve *c = &m->hc->c[j];
+        const double *p = m->pred[j];
+        double *y = malloc(((size_t)c->n + 1) * sizeof *y), num = 0, den = 0;
+        pf_gap_props_on(&m->fc, &m->fc, m->all.p, c, props);
+        if (!y || !p || m->fc.model->eval(m->fc.model_ctx, props, c, y, err, sizeof err)) {
+            free(y);
+            return;
+        }
+        /* pall - ploo = P_kk (y - ploo) for a linear fit of hat P: the
+         * share of the held-out residual the fit to every curve follows */
+        for (int i = 0; i < c->n; i++)
+            num += (y[i] - p[i]) * (c->y[i] - p[i]), den += (c->y[i] - p[i]) * (c->y[i] - p[i]);
+        m->lev[j] = den > 0 ? num / den : 0.0;
+        free(y);
+    }
+    m->nlev = m->hc->ncurves;
 }

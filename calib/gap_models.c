@@ -201,4 +201,5 @@ void pf_gap_heldout_end(pf_gap_fitted *m)
     m->rmse = sqrt(s / np);
     m->nparams = m->fc.nfree;
     m->stable = stable(m);
+    pf_gap_leverage(m);
 }

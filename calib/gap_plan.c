@@ -20,6 +20,10 @@ static const pf_param_spec gap_params[] = {
                 "DATA", "NOISE"),
     PF_P_CHOICE("HOLDOUT", "CONDITION", "held out in turn: one COND1 value, or one curve "
                 "(SPECIMEN)", "CONDITION", "SPECIMEN"),
+    {"FABRIC", PF_PARAM_STRING, 1, 63, 0, NULL, "this fabric", 0,
+     "a plan with two fabrics: the name of the one CASE= reads"},
+    {"OTHER FABRIC", PF_PARAM_STRING, 1, 63, 0, NULL, "the other fabric", 0,
+     "a plan with two fabrics: the name of the one OTHER= reads"},
     {0},
 };
 /* *BASE and *EFFECT: a model is a fit case. */
@@ -35,7 +39,11 @@ static const pf_param_spec model_params[] = {
      "the rung-1 effect this one adds (the confounding check)"},
     {"SEPARATE", PF_PARAM_STRING, 1, 159, 0, NULL, NULL, 0,
      "the experiment that would tell two effects apart"},
-    PF_P_FLAG("RIG", "a rig effect: the ladder composes it onto the case it climbs on"),
+    PF_P_TEXT("OTHER", NULL, "the same model on another fabric's data (every model of the "
+              "plan or none): whether the attributions carry over"),
+    PF_P_FLAG("RIG", "a rig effect: the search composes it onto every law it climbs on"),
+    PF_P_FLAG("MODIFIER", "a modifier of any law (a section law's temperature props, or rig "
+              "params): composed like RIG"),
     {0},
 };
 static const pf_param_spec bootstrap_params[] = {
@@ -61,7 +69,7 @@ static const pf_kw_spec plan_kws[] = {
     {.name = "BASE", .meaning = "the base model", .required = 1,
      .params = PF_PARAMS(model_params)},
     {.name = "EFFECT", .meaning = "a candidate effect: a fit case extending the base",
-     .repeat = PF_GAP_MAX_EFFECTS, .params = PF_PARAMS(model_params)},
+     .repeat = PF_GAP_PLAN_EFFECTS, .params = PF_PARAMS(model_params)},
     {.name = "REGIMES", .meaning = "the phase edges of the abscissa", .required = 1,
      .data = PF_DATA_MANY, .columns = "2 to 13 edges, any number per line"},
     {.name = "BOOTSTRAP", .meaning = "the shrink factors' intervals",
@@ -104,20 +112,26 @@ static int text(const pf_inp_kw *kw, const char *param, char *buf, size_t n, cha
 static int read_model(const pf_inp_kw *kw, const char *plan, pf_gap_model *m, char *err,
                       size_t errlen)
 {
-    char c[1024], v[1024];
-    if (text(kw, "CASE", c, sizeof c, err, errlen) ||
+    char c[1024], v[1024], o[1024];
+    int modifier = 0;
+    if (text(kw, "CASE", c, sizeof c, err, errlen) || text(kw, "OTHER", o, sizeof o, err, errlen) ||
         text(kw, "NAME", m->name, sizeof m->name, err, errlen) ||
         text(kw, "VALIDATE", v, sizeof v, err, errlen) ||
         text(kw, "AFTER", m->after, sizeof m->after, err, errlen) ||
         text(kw, "ADDS", m->adds, sizeof m->adds, err, errlen) ||
         text(kw, "SEPARATE", m->separate, sizeof m->separate, err, errlen) ||
-        pf_kw_flag(&plan_piece, kw, "RIG", &m->rig, err, errlen))
+        pf_kw_flag(&plan_piece, kw, "RIG", &m->rig, err, errlen) ||
+        pf_kw_flag(&plan_piece, kw, "MODIFIER", &modifier, err, errlen))
         return -1;
+    m->rig |= modifier;
     case_path(plan, c, m->case_path, sizeof m->case_path);
     if (v[0])
         case_path(plan, v, m->validate_path, sizeof m->validate_path);
+    if (o[0])
+        case_path(plan, o, m->other_path, sizeof m->other_path);
     return pf_fit_case_check(m->case_path, err, errlen) ||
-                   (m->validate_path[0] && pf_fit_case_check(m->validate_path, err, errlen))
+                   (m->validate_path[0] && pf_fit_case_check(m->validate_path, err, errlen)) ||
+                   (m->other_path[0] && pf_fit_case_check(m->other_path, err, errlen))
                ? -1
                : 0;
 }
@@ -141,7 +155,12 @@ static int read_window(const pf_inp_kw *kw, pf_gap_plan *plan, char *err, size_t
 static int read_gap(const pf_inp_kw *kw, pf_gap_plan *plan, char *err, size_t errlen)
 {
     snprintf(plan->name, sizeof plan->name, "gap");
+    snprintf(plan->fabric_name, sizeof plan->fabric_name, "this fabric");
+    snprintf(plan->other_name, sizeof plan->other_name, "the other fabric");
     return kw && (text(kw, "NAME", plan->name, sizeof plan->name, err, errlen) ||
+                  text(kw, "FABRIC", plan->fabric_name, sizeof plan->fabric_name, err, errlen) ||
+                  text(kw, "OTHER FABRIC", plan->other_name, sizeof plan->other_name, err,
+                       errlen) ||
                   pf_kw_choice(&plan_piece, kw, "POOL", &plan->pool_noise, err, errlen) ||
                   pf_kw_choice(&plan_piece, kw, "HOLDOUT", &plan->by_specimen, err, errlen))
                ? -1
@@ -229,6 +248,23 @@ static int check_refs(const pf_inp *inp, const pf_gap_plan *plan, char *err, siz
     return 0;
 }
 
+/* OTHER= on every model of the plan or on none: a menu half on the other
+ * fabric would judge its effects against a ladder it cannot climb. */
+static int check_others(const pf_inp *inp, const pf_gap_plan *plan, char *err, size_t errlen)
+{
+    int want = plan->base.other_path[0] != '\0', k = 0;
+    for (int i = pf_inp_find(inp, "EFFECT", -1); i >= 0; i = pf_inp_find(inp, "EFFECT", i), k++)
+        if ((plan->effects[k].other_path[0] != '\0') != want) {
+            const pf_inp_kw *kw = pf_inp_kw_at(inp, i);
+            pf_errbuf(err, errlen, "%s:%d: *EFFECT, NAME=%s: OTHER= %s (a plan with two "
+                      "fabrics names the other fabric's case on every model)", pf_inp_file(kw),
+                      pf_inp_line(kw), plan->effects[k].name,
+                      want ? "is missing, and *BASE has one" : "is given, and *BASE has none");
+            return -1;
+        }
+    return 0;
+}
+
 static const pf_inp_kw *first(const pf_inp *inp, const char *name)
 {
     return pf_inp_kw_at(inp, pf_inp_find(inp, name, -1));
@@ -250,7 +286,7 @@ int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errl
         if (read_model(pf_inp_kw_at(inp, i), path, &plan->effects[plan->neffects++], err,
                        errlen))
             goto done;
-    if (check_refs(inp, plan, err, errlen) ||
+    if (check_refs(inp, plan, err, errlen) || check_others(inp, plan, err, errlen) ||
         read_regimes(first(inp, "REGIMES"), plan, err, errlen) ||
         read_bootstrap(first(inp, "BOOTSTRAP"), plan, err, errlen) ||
         (noise && pf_kw_real(&plan_piece, noise, "FLOOR", &plan->noise_floor, err, errlen)) ||

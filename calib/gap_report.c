@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 /* "1 curve", "7 curves". */
 static const char *counted(char *buf, size_t n, long count, const char *noun)
@@ -222,6 +223,77 @@ static void print_effects(const pf_gap_state *g)
     }
 }
 
+/* Rung 1's accepted effect of lowest held-out error: the greedy climb's
+ * first step (-1: none). */
+static int greedy_first(const pf_gap_state *g)
+{
+    int f = -1;
+    for (int i = 0; i < g->neff; i++)
+        if (g->ge[i].rung == 1 && strcmp(g->ge[i].verdict, "accepted") == 0 &&
+            (f < 0 || g->eff[i].rmse < g->eff[f].rmse))
+            f = i;
+    return f;
+}
+
+static int best_on_ladder(const pf_gap_state *g)
+{
+    return g->nladder && g->best == g->ladder[g->nladder - 1];
+}
+
+/* The best model judged, on the ladder or not, and where the ladder left
+ * the greedy climb's first step. */
+static void print_best(const pf_gap_state *g)
+{
+    const pf_gap_plan *p = g->plan;
+    if (g->best < 0)
+        return;
+    printf("\n  best judged: %s (held-out RMSE %.4g, %s)%s", p->effects[g->best].name,
+           g->eff[g->best].rmse, g->ge[g->best].verdict,
+           best_on_ladder(g) ? ": the top of the ladder" : ": off the ladder");
+    int f = greedy_first(g);
+    if (g->nladder && f >= 0 && f != g->ladder[0])
+        printf("\n  not the greedy climb: rung 1's lowest held-out RMSE was %s (%.4g), a near "
+               "tie kept as a second path", p->effects[f].name, g->eff[f].rmse);
+}
+
+/* The effect of the other fabric's diagnosis with the name of effect i of
+ * g (-1: none). */
+static int other_of(const pf_gap_state *g, int i)
+{
+    for (int j = 0; j < g->other->neff; j++)
+        if (strcasecmp(g->other->plan->effects[j].name, g->plan->effects[i].name) == 0)
+            return j;
+    return -1;
+}
+
+/* A plan with two fabrics: the other fabric's ladder, and whether each
+ * attribution of this one's carries there. */
+static void print_other(const pf_gap_state *g)
+{
+    const pf_gap_state *o = g->other;
+    if (!o)
+        return;
+    const pf_gap_plan *p = g->plan;
+    printf("\n  on %s (the OTHER= cases, the same menu): ladder: base", p->other_name);
+    for (int k = 0; k < o->nladder; k++)
+        printf(" -> %s", o->plan->effects[o->ladder[k]].name);
+    for (int k = 0; k < g->nladder; k++) {
+        int i = g->ladder[k], j = other_of(g, i);
+        const char *name = p->effects[i].name;
+        if (j < 0 || o->ge[j].rung == 0)
+            printf("\n  %s (on %s) was not judged on %s: its rung was not climbed there", name,
+                   p->fabric_name, p->other_name);
+        else if (strcmp(o->ge[j].verdict, "accepted") == 0)
+            printf("\n  %s (on %s) carries to %s: accepted there too, shrink %.3f [%.3f, %.3f]",
+                   name, p->fabric_name, p->other_name, o->ge[j].shrink, o->ge[j].lo,
+                   o->ge[j].hi);
+        else
+            printf("\n  the attribution to %s made on %s does NOT carry to %s: %s there, "
+                   "shrink %.3f [%.3f, %.3f]", name, p->fabric_name, p->other_name,
+                   o->ge[j].verdict, o->ge[j].shrink, o->ge[j].lo, o->ge[j].hi);
+    }
+}
+
 void pf_gap_report(const pf_gap_state *g)
 {
     const pf_gap_plan *p = g->plan;
@@ -245,6 +317,8 @@ void pf_gap_report(const pf_gap_state *g)
     printf("\n  ladder: base");
     for (int k = 0; k < g->nladder; k++)
         printf(" -> %s", p->effects[g->ladder[k]].name);
+    print_best(g);
+    print_other(g);
     printf("\n  pooled noise %.4g; %s\n", sqrt(g->noise2),
            g->unexplained ? "a gap above twice the noise remains: NOT fully explained by the "
                             "menu"
@@ -370,6 +444,55 @@ static void json_measure(pf_json *j, const pf_gap_state *g)
     pf_json_end_object(j);
 }
 
+/* "best": the judged model of lowest held-out error (null: none judged). */
+static void json_best(pf_json *j, const pf_gap_state *g)
+{
+    if (g->best < 0) {
+        pf_json_string(j, "best", NULL);
+        return;
+    }
+    int f = greedy_first(g);
+    pf_json_begin_object(j, "best");
+    pf_json_string(j, "name", g->plan->effects[g->best].name);
+    pf_json_number(j, "rmse_heldout", g->eff[g->best].rmse);
+    pf_json_string(j, "verdict", g->ge[g->best].verdict);
+    pf_json_bool(j, "on_ladder", best_on_ladder(g));
+    pf_json_string(j, "greedy_first", f >= 0 ? g->plan->effects[f].name : NULL);
+    pf_json_end_object(j);
+}
+
+/* "other_fabric": a plan with two fabrics' other diagnosis, its ladder and
+ * each attribution of this one's judged there (null: one fabric). */
+static void json_other(pf_json *j, const pf_gap_state *g)
+{
+    const pf_gap_state *o = g->other;
+    if (!o) {
+        pf_json_string(j, "other_fabric", NULL);
+        return;
+    }
+    pf_json_begin_object(j, "other_fabric");
+    pf_json_string(j, "name", g->plan->other_name);
+    pf_json_begin_array(j, "ladder");
+    for (int k = 0; k < o->nladder; k++)
+        pf_json_string(j, NULL, o->plan->effects[o->ladder[k]].name);
+    pf_json_end_array(j);
+    pf_json_begin_array(j, "carry");
+    for (int k = 0; k < g->nladder; k++) {
+        int i = g->ladder[k], jo = other_of(g, i);
+        int judged = jo >= 0 && o->ge[jo].rung > 0;
+        pf_json_begin_object(j, NULL);
+        pf_json_string(j, "effect", g->plan->effects[i].name);
+        pf_json_string(j, "verdict", judged ? o->ge[jo].verdict : NULL);
+        pf_json_number(j, "shrink", judged ? o->ge[jo].shrink : NAN);
+        pf_json_number(j, "shrink_lo", judged ? o->ge[jo].lo : NAN);
+        pf_json_number(j, "shrink_hi", judged ? o->ge[jo].hi : NAN);
+        pf_json_bool(j, "carries", judged && strcmp(o->ge[jo].verdict, "accepted") == 0);
+        pf_json_end_object(j);
+    }
+    pf_json_end_array(j);
+    pf_json_end_object(j);
+}
+
 void pf_gap_json(const pf_gap_state *g, pf_json *j)
 {
     const pf_gap_plan *p = g->plan;
@@ -407,6 +530,8 @@ void pf_gap_json(const pf_gap_state *g, pf_json *j)
     for (int k = 0; k < g->nladder; k++)
         pf_json_string(j, NULL, p->effects[g->ladder[k]].name);
     pf_json_end_array(j);
+    json_best(j, g);
+    json_other(j, g);
     pf_json_bool(j, "unexplained", g->unexplained);
     pf_json_begin_array(j, "unexplained_regimes");
     for (int r = 0; r < g->nhreg; r++)

@@ -1,7 +1,17 @@
 /* The membrane rigs as fit models: picture frame (Fnorm) and bias extension
  * (Fsh), both against the shear angle in degrees, and the bias extension's
  * force against the crosshead displacement, the one that can see intra-ply
- * slip (its ESLIP, FSLIP, DFSLIP free as *FREE, RIG).  In the ideal kinematics a
+ * slip (its ESLIP, FSLIP, DFSLIP free as *FREE, RIG).  Every membrane model
+ * also offers a modifier of the woven law (PF_WOVEN) that no prop of the law
+ * has: the temperature dependence of the shear stiffness itself and of the
+ * locking angle, at each setup's temperature T (*CURVE SETUPS' TEMPERATURE):
+ *   c0..c5 times exp(QG x),  x = 1/(T + TZERO) - 1/(TREF + TZERO),
+ *   GLOCK + DGLOCK (T - TREF)   (deg),
+ * TREF, TZERO the law's own (props 21-22, the matrix viscosity's reference);
+ * QG (K) and DGLOCK (deg per degree) are 0 (off) until a *FREE, RIG line
+ * frees them, so the gap menu composes them onto any woven case like a rig
+ * effect.  The law is run with the scaled props; the kernel is unchanged.
+ * In the ideal kinematics a
  * rate-independent law gives one normalised curve for every lab and specimen,
  * so one rig run serves all curves.  A rate-dependent one does not: with
  * *CURVE SETUPS each curve runs on its own lab's frame, specimen and speed. */
@@ -11,6 +21,8 @@
 #include "driver/io/errbuf.h"
 #include "calib/fitcase.h"
 #include "driver/rigs/membrane_rigs.h"
+#include "core/thermal.h"
+#include "laws/membrane/woven.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -36,6 +48,7 @@ typedef struct {
     membrane_setup setup[MEMBRANE_MAX_SETUPS];
     char (*ids)[64];        /* curve ids and their setups (with *CURVE SETUPS) */
     int *of_curve;
+    double qg, dglock;      /* the woven stiffness' temperature modifier (0: off) */
 } membrane_model;
 
 static int membrane_law(const pf_inp *inp, const pf_inp_kw *rig, pf_material *m, char *err,
@@ -242,6 +255,34 @@ static membrane_setup *setup_for(membrane_model *mm, const pf_curve *c, char *er
     return NULL;
 }
 
+/* The woven stiffness' temperature modifier on the trial props q (mm->m's)
+ * at the setup's temperature T: 0, or -1 naming what is missing. */
+static int stiffness_at(const membrane_model *mm, double T, double *q, char *err,
+                        size_t errlen)
+{
+    if (mm->qg == 0.0 && mm->dglock == 0.0)
+        return 0;
+    const char *woven = pf_woven_law.prefix;
+    if (strncasecmp(mm->m.name, woven, strlen(woven)) != 0 ||
+        mm->m.nprops < PF_WOVEN_NPROPS_ALL) {
+        pf_errbuf(err, errlen, "material %s: QG and DGLOCK (the shear stiffness' temperature) "
+                  "modify %s with its TREF and TZERO (props %d-%d); it has %d props",
+                  mm->m.name, woven, PF_WOVEN_TREF + 1, PF_WOVEN_TZERO + 1, mm->m.nprops);
+        return -1;
+    }
+    double f = 1.0;
+    pf_status st = pf_thermal_scale(mm->qg, T, q[PF_WOVEN_TREF], q[PF_WOVEN_TZERO], &f);
+    if (st.code != PF_OK) {
+        pf_errbuf(err, errlen, "material %s, QG = %g at %g: %s", mm->m.name, mm->qg, T,
+                  st.what);
+        return -1;
+    }
+    for (int k = 0; k < 6; k++)
+        q[PF_WOVEN_C0 + k] *= f;
+    q[PF_WOVEN_GLOCK] += mm->dglock * (T - q[PF_WOVEN_TREF]);
+    return 0;
+}
+
 /* The setup's rig run for the props, cached. */
 static int membrane_eval(void *ctx, const double *props, const pf_curve *c, double *y,
                          char *err, size_t errlen)
@@ -254,6 +295,8 @@ static int membrane_eval(void *ctx, const double *props, const pf_curve *c, doub
     if (!s->t.v || memcmp(props, s->last, bytes) != 0) {
         pf_rig_table_free(&s->t);
         memcpy(mm->m.props, props, bytes);
+        if (stiffness_at(mm, mm->bias ? s->be.temp : s->pf.temp, mm->m.props, err, errlen))
+            return -1;
         if (mm->bias ? pf_bias_run(&mm->m, &mm->opts, &s->be, &s->t, err, errlen)
                      : pf_pframe_run(&mm->m, &mm->opts, &s->pf, &s->t, err, errlen))
             return -1;
@@ -275,24 +318,49 @@ static double *slip_param(pf_bias_setup *be, const char *name)
     return NULL;
 }
 
-static int force_rig_get(void *ctx, const char *name, double *v)
+/* The modifier's parameters, of the model (every setup's runs dropped when
+ * one changes). */
+static double *modifier_param(membrane_model *mm, const char *name)
+{
+    return strcasecmp(name, "QG") == 0 ? &mm->qg : strcasecmp(name, "DGLOCK") == 0 ? &mm->dglock
+                                                                                 : NULL;
+}
+
+static int is_force(const membrane_model *mm)
+{
+    return mm->bias && mm->yc == PF_BIAS_FORCE;
+}
+
+static int membrane_rig_get(void *ctx, const char *name, double *v)
 {
     membrane_model *mm = ctx;
-    double *p = slip_param(&mm->setup[0].be, name);
+    double *p = modifier_param(mm, name);
+    if (!p && is_force(mm))
+        p = slip_param(&mm->setup[0].be, name);
     if (p)
         *v = *p;
     return p ? 0 : -1;
 }
 
-static int force_rig_set(void *ctx, const char *name, double v)
+/* A changed value drops the runs it changes: every setup's for the
+ * modifier, a setup's own for its slip. */
+static int membrane_rig_set(void *ctx, const char *name, double v)
 {
     membrane_model *mm = ctx;
+    double *p = modifier_param(mm, name);
+    if (p && *p != v)
+        for (int k = 0; k < mm->nsetups; k++)
+            pf_rig_table_free(&mm->setup[k].t);
+    if (p) {
+        *p = v;
+        return 0;
+    }
     for (int k = 0; k < mm->nsetups; k++) {
-        double *p = slip_param(&mm->setup[k].be, name);
-        if (!p)
+        double *q = is_force(mm) ? slip_param(&mm->setup[k].be, name) : NULL;
+        if (!q)
             return -1;
-        if (*p != v) {
-            *p = v;
+        if (*q != v) {
+            *q = v;
             pf_rig_table_free(&mm->setup[k].t);
         }
     }
@@ -314,16 +382,18 @@ static void membrane_close(void *ctx)
 
 const pf_fit_model pf_fit_model_picture_frame = {
     "PICTURE FRAME", "shear angle (deg)", "Fnorm (N/mm)", membrane_law, pframe_open,
-    membrane_eval, membrane_close, NULL, NULL, membrane_head, &pf_rig_picture_frame_schema,
+    membrane_eval, membrane_close, membrane_rig_get, membrane_rig_set, membrane_head,
+    &pf_rig_picture_frame_schema,
 };
 
 const pf_fit_model pf_fit_model_bias_extension = {
     "BIAS EXTENSION", "shear angle (deg)", "Fsh (N/mm)", membrane_law, bias_open,
-    membrane_eval, membrane_close, NULL, NULL, membrane_head, &pf_rig_bias_extension_schema,
+    membrane_eval, membrane_close, membrane_rig_get, membrane_rig_set, membrane_head,
+    &pf_rig_bias_extension_schema,
 };
 
 const pf_fit_model pf_fit_model_bias_force = {
     "BIAS EXTENSION FORCE", "displacement (mm)", "force (N)", membrane_law, force_open,
-    membrane_eval, membrane_close, force_rig_get, force_rig_set, membrane_head,
+    membrane_eval, membrane_close, membrane_rig_get, membrane_rig_set, membrane_head,
     &pf_rig_bias_extension_schema,
 };

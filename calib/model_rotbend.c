@@ -7,6 +7,7 @@
 #include "driver/rigs/rotation_bending.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,22 @@
 /* ---- rotation bending: shaft moment (N mm) vs measured rotation (rad) --- */
 
 #define RB_CACHE 16   /* a design of 3 speeds x 3 temperatures fits */
+#define RB_WINDOWS 32  /* curves located: the 9 of a fit, a gap plan's resamples share them */
+
+/* A curve's points located in a run's rotation column.  The rotation a run
+ * reads depends on the drive and the rig's parameters, never on the props,
+ * so every trial of a fit finds the same segments: they are found once (by
+ * the bisection of pf_interp, driver/io/interp.c) and each trial's moments
+ * interpolated with pf_interp's arithmetic, so the same bits.  Kept while
+ * the curve's abscissae and the run's rotation column are the ones they were
+ * found for, bit for bit. */
+typedef struct {
+    const double *x;      /* the curve's abscissae (found by the pointer) */
+    int n;
+    double *xs, *col;     /* copies of the abscissae and of the rotation column */
+    int nrows;
+    int *seg;             /* per point: the segment's first row; -1, -2: the first, last row */
+} rb_window;
 
 typedef struct {
     pf_section_case sec;    /* the section; its props overwritten per trial */
@@ -31,6 +48,8 @@ typedef struct {
     double *props[RB_CACHE];
     pf_rig_table t[RB_CACHE];
     int xc, yc;                  /* the rig table's columns the data are */
+    rb_window win[RB_WINDOWS];
+    int nwin, next_win;
 } rotbend_model;
 
 static void rotbend_head(const void *ctx, const pf_material *m, char *buf, size_t n)
@@ -195,6 +214,97 @@ static int record_interp(const pf_rig_table *t, const pf_curve *rec, const pf_cu
     return 0;
 }
 
+/* n doubles at a and at strided b (stride s) the same bits. */
+static int same_bits(const double *a, const double *b, size_t s, int n)
+{
+    for (int i = 0; i < n; i++) {
+        uint64_t u, v;
+        memcpy(&u, &a[i], sizeof u), memcpy(&v, &b[(size_t)i * s], sizeof v);
+        if (u != v)
+            return 0;
+    }
+    return 1;
+}
+
+/* Where pf_interp (PF_INTERP_CLAMP) takes a on column x of n >= 1 rows,
+ * stride s: -1 the first row, -2 the last, else the segment [lo, lo + 1]. */
+static int locate(const double *x, size_t s, int n, double a)
+{
+    if (n < 2 || a <= x[0])
+        return -1;
+    if (a >= x[(size_t)(n - 1) * s])
+        return -2;
+    int lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        *(x[(size_t)mid * s] <= a ? &lo : &hi) = mid;
+    }
+    return lo;
+}
+
+static void window_free(rb_window *w)
+{
+    free(w->xs), free(w->col), free(w->seg);
+    memset(w, 0, sizeof *w);
+}
+
+/* The curve's window in t, found again unless its abscissae and t's
+ * rotation column are its own; NULL when out of memory. */
+static const rb_window *window_of(rotbend_model *rm, const pf_rig_table *t, const pf_curve *c)
+{
+    const size_t s = (size_t)t->ncols;
+    const double *col = t->v + rm->xc;
+    rb_window *w = NULL;
+    for (int i = 0; i < rm->nwin && !w; i++)
+        w = rm->win[i].x == c->x ? &rm->win[i] : NULL;
+    if (w && w->n == c->n && w->nrows == t->nrows && same_bits(w->xs, c->x, 1, c->n) &&
+        same_bits(w->col, col, s, t->nrows))
+        return w;
+    if (!w) {
+        w = &rm->win[rm->next_win];
+        rm->next_win = (rm->next_win + 1) % RB_WINDOWS;
+        rm->nwin += rm->nwin < RB_WINDOWS;
+    }
+    window_free(w);
+    w->xs = malloc(((size_t)c->n + 1) * sizeof(double));
+    w->col = malloc(((size_t)t->nrows + 1) * sizeof(double));
+    w->seg = malloc(((size_t)c->n + 1) * sizeof(int));
+    if (!w->xs || !w->col || !w->seg) {
+        window_free(w);
+        return NULL;
+    }
+    w->x = c->x, w->n = c->n, w->nrows = t->nrows;
+    memcpy(w->xs, c->x, (size_t)c->n * sizeof(double));
+    for (int r = 0; r < t->nrows; r++)
+        w->col[r] = col[(size_t)r * s];
+    for (int i = 0; i < c->n; i++)
+        w->seg[i] = locate(col, s, t->nrows, c->x[i]);
+    return w;
+}
+
+/* pf_fit_table_interp of column yc at the curve's points, through its window
+ * (the expression of pf_interp); a table without rows gives NaN, as there. */
+static void curve_interp(rotbend_model *rm, const pf_rig_table *t, const pf_curve *c, double *y)
+{
+    const rb_window *w = t->nrows > 0 ? window_of(rm, t, c) : NULL;
+    if (!w) {
+        pf_fit_table_interp(t, rm->xc, rm->yc, c, y);
+        return;
+    }
+    const size_t s = (size_t)t->ncols;
+    const double *x = t->v + rm->xc, *v = t->v + rm->yc;
+    for (int i = 0; i < c->n; i++) {
+        int lo = w->seg[i];
+        if (lo < 0) {
+            y[i] = v[lo == -1 ? 0 : (size_t)(t->nrows - 1) * s];
+            continue;
+        }
+        double xl = x[(size_t)lo * s], xh = x[(size_t)(lo + 1) * s];
+        double yl = v[(size_t)lo * s], yh = v[(size_t)(lo + 1) * s];
+        y[i] = xh > xl ? yl + (yh - yl) * (c->x[i] - xl) / (xh - xl) : yl;
+    }
+}
+
 static int rotbend_eval(void *ctx, const double *props, const pf_curve *c, double *y,
                         char *err, size_t errlen)
 {
@@ -211,7 +321,7 @@ static int rotbend_eval(void *ctx, const double *props, const pf_curve *c, doubl
         return -1;
     if (rec >= 0)
         return record_interp(t, &rm->rec.c[rec], c, y, err, errlen);
-    pf_fit_table_interp(t, rm->xc, rm->yc, c, y);
+    curve_interp(rm, t, c, y);
     return 0;
 }
 
@@ -311,6 +421,8 @@ static void rotbend_close(void *ctx)
         pf_rig_table_free(&rm->t[i]);
         free(rm->props[i]);
     }
+    for (int i = 0; i < RB_WINDOWS; i++)
+        window_free(&rm->win[i]);
     pf_section_case_free(&rm->sec);
     pf_curves_free(&rm->rec);
     free(rm);

@@ -101,6 +101,7 @@ int pf_point_run(const pf_point_case *pc, pf_vumat_fn vumat, const char *out_pat
         .plane_strain = pc->plane_strain,
         .npoints = pc->npoints, .paths = paths, .nblock = pc->nblock,
         .nthreads = pc->nthreads, .step_time = pc->step_time, .nincrements = pc->nincrements,
+        .out_every = pc->frequency,
     };
     w.c = &c;
     int rc = pf_csv_run(out_path, write_header, run, &w, err, errlen);

@@ -3,13 +3,26 @@
 study's variations): the energy ratios at the end and their largest value over the
 second half of the stroke, the shear angle's range over the blank and per quadrant
 (the elements by their initial centroid) and along the diagonals, the punch force at
-the end and its maximum, each holder's rise.
+the end and its maximum, each holder's rise, and the punch force at fixed strokes with
+where its work goes (below).
 
-    usage: scripts/hemisphere_report.py DIR [NAME]   (NAME: DIR's last component)
+    usage: scripts/hemisphere_report.py DIR [NAME]   (NAME: the only DIR/*_history.csv's)
+           scripts/hemisphere_report.py --series DIR...   (a mesh series, coarse to fine)
 
-Reads DIR/NAME_history.csv and the first and last DIR/NAME_NNNN.vtu (ASCII)."""
+Reads DIR/NAME_history.csv and the first and last DIR/NAME_NNNN.vtu (ASCII).
+
+At a fixed stroke s the punch force is the mean of the rows within 1 mm of it (the
+force of a coarse mesh jumps as a row of nodes passes the die's fillet, so one row is
+no measure of it), and the work it does per mm of stroke, d ALLWK / ds over the same
+rows, is split into friction (d ALLFD / ds), the blank's internal energy (d ALLIE / ds)
+and the rest (kinetic energy and damping).  --series prints that force for each mesh
+(named by its elements along the blank's edge, read from the first frame; a quarter
+model's forces times 4) and, for every three consecutive meshes of one refinement ratio
+r, the observed order p = log(|F1 - F2| / |F2 - F3|) / log(r) and the Richardson limit
+F3 + (F3 - F2) / (r^p - 1)."""
 import csv
 import glob
+import os
 import math
 import re
 import sys
@@ -68,12 +81,83 @@ def shear(cs):
               f"{min(diag):6.1f} .. {max(diag):6.1f} deg ({len(diag)} elements)")
 
 
-def main():
-    d = sys.argv[1].rstrip("/")
-    name = sys.argv[2] if len(sys.argv) > 2 else d.split("/")[-1]
+STROKES = (25, 50, 60, 70, 74)
+WINDOW = 1.0    # mm either side of a stroke
+
+
+def at_stroke(rows, s):
+    """(punch force, d ALLWK, d ALLFD, d ALLIE per mm) over the rows within WINDOW of s."""
+    sel = [r for r in rows if abs(-float(r["U3_PUNCH"]) - s) <= WINDOW]
+    if len(sel) < 2:
+        return None
+    ds = float(sel[0]["U3_PUNCH"]) - float(sel[-1]["U3_PUNCH"])
+    rate = lambda k: (float(sel[-1][k]) - float(sel[0][k])) / ds
+    force = sum(-float(r["RF3_PUNCH"]) for r in sel) / len(sel)
+    return force, rate("ALLWK"), rate("ALLFD"), rate("ALLIE")
+
+
+def strokes(rows, scale=1.0):
+    print(f"  punch force at fixed strokes (mean within {WINDOW:g} mm; "
+          "its work per mm: friction + internal + rest)")
+    for s in STROKES:
+        a = at_stroke(rows, s)
+        if a:
+            f, wk, fd, ie = (scale * v for v in a)
+            print(f"    {s:3d} mm: {f:7.1f} N; {wk:7.1f} = {fd:6.1f} + {ie:6.1f} + "
+                  f"{wk - fd - ie:5.1f} N")
+
+
+def run_of(d):
+    """(name, rows, frames) of the run in DIR d."""
+    hist = glob.glob(f"{d}/*_history.csv")
+    if len(hist) != 1:
+        sys.exit(f"hemisphere_report.py: {d}: {len(hist)} history files, not 1")
+    name = os.path.basename(hist[0])[: -len("_history.csv")]
     frames = sorted(glob.glob(f"{d}/{name}_[0-9][0-9][0-9][0-9].vtu"))
+    return name, list(csv.DictReader(open(hist[0]))), frames
+
+
+def series(dirs):
+    """The punch force at fixed strokes against the mesh, with observed orders."""
+    meshes = []
+    for d in dirs:
+        name, rows, frames = run_of(d)
+        x = arrays(frames[0])["Points"][0::3]
+        quarter = min(x) > -1e-9
+        n = round(math.sqrt(len(arrays(frames[0])["offsets"]))) * (2 if quarter else 1)
+        f = [at_stroke(rows, s) for s in STROKES]
+        meshes.append((n, [(4 if quarter else 1) * a[0] if a else float("nan") for a in f]))
+    print("elements along the edge: " + "  ".join(f"{s:3d} mm" for s in STROKES))
+    for n, f in meshes:
+        print(f"{n:5d}:  " + "  ".join(f"{v:6.1f}" for v in f))
+    for (n1, f1), (n2, f2), (n3, f3) in zip(meshes, meshes[1:], meshes[2:]):
+        r = n2 / n1
+        if abs(n3 / n2 - r) > 1e-9:
+            continue
+        out = []
+        for a, b, c in zip(f1, f2, f3):
+            if (a - b) * (b - c) <= 0:
+                out.append("  not monotone")
+                continue
+            p = math.log(abs(a - b) / abs(b - c)) / math.log(r)
+            out.append(f"  p {p:4.2f} -> {c + (c - b) / (r ** p - 1):6.1f}")
+        print(f"{n1}/{n2}/{n3}:" + "".join(out))
+
+
+def main():
+    if sys.argv[1] == "--series":
+        series([d.rstrip("/") for d in sys.argv[2:]])
+        return
+    d = sys.argv[1].rstrip("/")
+    if len(sys.argv) > 2:
+        name = sys.argv[2]
+        rows = list(csv.DictReader(open(f"{d}/{name}_history.csv")))
+        frames = sorted(glob.glob(f"{d}/{name}_[0-9][0-9][0-9][0-9].vtu"))
+    else:
+        name, rows, frames = run_of(d)
     print(name)
-    energies(list(csv.DictReader(open(f"{d}/{name}_history.csv"))))
+    energies(rows)
+    strokes(rows)
     shear(cells(arrays(frames[0]), arrays(frames[-1])))
 
 

@@ -52,7 +52,7 @@ def main():
     ap.add_argument("--inter", default="PF_FRIC_PLY", help="ply-ply interaction (FRIC: Coulomb)")
     ap.add_argument("--noshell", action="store_true", help="membranes only (diagnosis)")
     ap.add_argument("--holder-mass", type=float, default=1e-3,
-                    help="t; keep it above a tenth of the stack's scaled mass (docs/forming.md)")
+                    help="t (a free tool: its mass is in the contact penalty, form_tool.h)")
     for k, v in FIT.items():
         ap.add_argument("--" + k, type=float, default=v, help="fitted prop (%g)" % v)
     a = ap.parse_args()

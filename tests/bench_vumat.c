@@ -189,8 +189,20 @@ static void null_vumat(const int *nblock, const int *ndir, const int *nshr, cons
     }
 }
 
-/* ns per point-increment of the explicit host around null_vumat:
- * 136 points on picture-frame paths, as `plyform point` runs them. */
+/* What `plyform point` asks of the points it writes (the CSV itself aside). */
+static int read_points(void *ctx, int inc, double time, int npoints, const pf_xhost_point *pts)
+{
+    double *sum = ctx;
+    (void)inc, (void)time;
+    for (int k = 0; k < npoints; k++)
+        *sum += pts[k].s[0] + pts[k].le[0];
+    return 0;
+}
+
+/* ns per point-increment of the explicit host around null_vumat: 136
+ * points on picture-frame paths, as `plyform point` runs them with *OUTPUT,
+ * FREQUENCY=100 (the host forms the global stress and log strain for the
+ * increments written only). */
 static double host_cost(int nb)
 {
     enum { NP = 136, NINC = 2000 };
@@ -203,16 +215,21 @@ static double host_cost(int nb)
     pf_xhost_config c = {.vumat = null_vumat, .material = "NULL", .props = props,
                          .nprops = 13, .nstatev = 6, .density = 1.0, .char_length = 1.0,
                          .plane_stress = 1, .npoints = NP, .paths = paths, .nblock = nb,
-                         .nthreads = 1, .step_time = 1.0, .nincrements = NINC};
-    double t[REPEATS];
+                         .nthreads = 1, .step_time = 1.0, .nincrements = NINC,
+                         .out_every = 100};
+    double t[REPEATS], sum = 0.0;
     char err[512];
     for (int r = 0; r < REPEATS; r++) {
         double t0 = cpu();
-        if (pf_xhost_run(&c, NULL, NULL, err, sizeof err)) {
+        if (pf_xhost_run(&c, read_points, &sum, err, sizeof err)) {
             fprintf(stderr, "bench: host: %s\n", err);
             exit(1);
         }
         t[r] = (cpu() - t0) / ((double)NP * NINC);
+    }
+    if (!isfinite(sum)) {
+        fprintf(stderr, "bench: host: non-finite output\n");
+        exit(1);
     }
     return 1e9 * median(t, REPEATS);
 }
@@ -278,7 +295,8 @@ int main(int argc, char **argv)
         }
         free(r.in), free(r.out);
     }
-    printf("explicit host's own cost (a VUMAT that hands the old values back, 136 points):\n");
+    printf("explicit host's own cost (a VUMAT that hands the old values back, 136 points, "
+           "output every 100th increment):\n");
     if (js)
         fprintf(js, "\n], \"host\": [");
     for (int i = 0; i < 4; i++) {

@@ -273,6 +273,88 @@ static void test_pressed_and_dragged(void **state)
     pf_form_case_free(&fc);
 }
 
+/* ---- plies parted under shear (PF_FRIC): the released energy ---- */
+
+/* The tangential spring energy the law holds, sum A |tau|^2 / (2 KT), and
+ * the energies of the last row. */
+typedef struct {
+    const pf_form_plies *pl;
+    double kt, stored, closed_after;
+    pf_form_energy last;
+} part_log;
+
+static int part_row(void *ctx, const pf_form_run *r)
+{
+    part_log *p = ctx;
+    double e = 0.0;
+    int closed = 0;
+    p->last = *pf_form_run_energy(r);
+    for (int k = 0; k < pf_form_plies_nslave(p->pl, 0); k++) {
+        double tau[3];
+        /* the upper ply's nodes follow the lower's 16 x 16 */
+        int n = pf_form_plies_slave_node(p->pl, 0, k) - 256, i = n % 11, j = n / 11;
+        double a = (i == 0 || i == 10 ? 1.0 : 2.0) * (j == 0 || j == 10 ? 1.0 : 2.0);
+        pf_form_plies_cshear(p->pl, 0, k, tau);
+        e += a * (tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / (2.0 * p->kt);
+        closed += pf_form_plies_status(p->pl, 0, k) != PF_FORM_OPEN;
+    }
+    if (p->last.time <= 0.0105)
+        p->stored = e;      /* the last row before the plies part */
+    if (p->last.time > 0.013)
+        p->closed_after += closed;
+    return 0;
+}
+
+/* PF_FRIC with KT = 10 MPa/mm: pressed with 0.25 MPa, dragged along x at
+ * 10 mm/s (slipping, |tau| = mu p + eta v + tau0), then the load turned to
+ * a small pull: the upper ply lifts off while it slides, and the law
+ * releases its tangential spring energy (docs/interface.md, separation).
+ * vuinteraction_ reports it in sfd, so the balance holds; before, ETOTAL
+ * lost it. */
+static void test_parted_under_shear(void **state)
+{
+    (void)state;
+    char loads[8192], rest[12288], text[16384];
+    nodal_loads(loads, sizeof loads);
+    snprintf(rest, sizeof rest,
+             "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1.5e-9\n*USER MATERIAL, CONSTANTS=2\n"
+             " 1000., 0.\n"
+             "*AMPLITUDE, NAME=LOAD\n 0., 0., 0.004, 1., 0.01, 1., 0.0105, -0.004, 1., -0.004\n"
+             "*AMPLITUDE, NAME=DRAG\n 0., 0., 0.006, 0., 0.0065, 1., 1., 1.\n"
+             "*STEP\n*DYNAMIC, EXPLICIT\n , 0.014\n"
+             "*BOUNDARY\n PLY1, ENCASTRE\n PLY2, 2, 2\n"
+             "*BOUNDARY, TYPE=VELOCITY, AMPLITUDE=DRAG\n PLY2, 1, 1, 10.\n%s"
+             "*OUTPUT, HISTORY, NUMBER INTERVAL=280\n*END STEP\n", loads);
+    stack_case(text, sizeof text, 30, 20, 2, 0.3,
+               "*SURFACE INTERACTION, NAME=PF_FRIC_PLY, USER, PROPERTIES=7, DEPVAR=8\n"
+               " 1000., 10., 0.2, 0.01, 0.005, 0., 0.\n", rest);
+    pf_form_case fc;
+    pf_form_membrane mb;
+    pf_form_plies *pl = NULL;
+    char err[1024];
+    form_test_read("parted.inp", text, &fc);
+    for (int k = 0; k < fc.npairs; k++)
+        fc.pairs[k].law.user.vuinteraction = vuinteraction_;
+    form_test_open(&fc, &mb, 64);
+    assert_int_equal(pf_form_plies_open(&pl, &mb, fc.pairs, fc.npairs, err, sizeof err), 0);
+    part_log p;
+    memset(&p, 0, sizeof p);
+    p.pl = pl, p.kt = 10.0;
+    pf_form_job job = form_test_job(&fc, &mb, NULL, part_row, &p);
+    job.step.pl = pl;
+    form_test_run(&job);
+    const pf_form_energy *e = &p.last;
+    print_message("parted under shear: tangential spring energy before parting %.6g N mm; "
+                  "ALLWK %.6g, ALLFD %.6g, ALLIE %.6g, ALLKE %.4g, ETOTAL %.3g N mm\n",
+                  p.stored, e->allwk, e->allfd, e->allie, e->allke, e->etotal);
+    assert_true(p.closed_after == 0.0);          /* apart at the end */
+    assert_true(p.stored > 0.05 * e->allwk);     /* what the balance missed: a lot */
+    assert_true(fabs(e->etotal) < 1e-2 * p.stored);
+    pf_form_plies_close(pl);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
 /* ---- a user law against a tool, named from the case file ---- */
 
 typedef struct {
@@ -427,6 +509,19 @@ static void test_bad_stacks(void **state)
     memcpy(f, "PLY1, SPOT", 10);
     read_error(text, err, sizeof err);
     expect(err, "a *SURFACE, TYPE=ELEMENT line is: element set[, SPOS | SNEG]");
+    /* a node-based surface as a ply: named as such, not as a missing *ELSET */
+    snprintf(text, sizeof text,
+             "*BLANK, LENGTH=10, WIDTH=10, SIZE=10, NAME=PLY1\n"
+             "*BLANK, LENGTH=10, WIDTH=10, SIZE=10, NAME=PLY2, Z=1, FIRST NODE=11, "
+             "FIRST ELEMENT=11\n"
+             "*MEMBRANE SECTION, ELSET=PLY1, MATERIAL=PF_ISO_PLY\n 0.3\n"
+             "*MEMBRANE SECTION, ELSET=PLY2, MATERIAL=PF_ISO_PLY\n 0.3\n"
+             "*NSET, NSET=TOP\n 11, 12, 13, 14\n"
+             "*SURFACE, TYPE=ELEMENT, NAME=S1\n PLY1\n*SURFACE, TYPE=NODE, NAME=S2\n TOP\n%s"
+             "*CONTACT PAIR, INTERACTION=PF_FRIC_PLY\n S2, S1\n%s", COULOMB, REST);
+    read_error(text, err, sizeof err);
+    expect(err, "bad.inp:11: surface S2 is TYPE=NODE: a ply of a stack's contact pair is a "
+                "*SURFACE, TYPE=ELEMENT");
 }
 
 int main(void)
@@ -434,6 +529,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sliding_against_contact_host),
         cmocka_unit_test(test_pressed_and_dragged),
+        cmocka_unit_test(test_parted_under_shear),
         cmocka_unit_test(test_user_law_on_a_tool),
         cmocka_unit_test(test_bad_stacks),
     };

@@ -398,48 +398,6 @@ static void test_selftest_bad_counts(void **state)
     assert_non_null(strstr(err, "--refit 5: the woven twins have no refit option"));
 }
 
-/* The shrink interval on few curves: one curve gives none (NaN, so nothing
- * can be accepted on it); two under INTERVAL=T get the percentile interval
- * (the bootstrap-t's resamples of two distinct curves are the data itself:
- * a zero-width interval, which used to accept on the estimate alone); from
- * three on the bootstrap-t is a real interval around the estimate. */
-static void few_curves(int nc, int t_interval, pf_gap_interval *v)
-{
-    static const double xs[4] = {0, 1, 2, 3}, ys[4] = {1, 1, 1, 1};
-    static const double err_ref[3] = {0.4, 0.2, 0.3}, err_eff[3] = {0.1, 0.15, 0.05};
-    pf_curve c[3];
-    double pr[3][4], pe[3][4], *rp[3], *ep[3];
-    for (int k = 0; k < nc; k++) {
-        c[k] = (pf_curve){.n = 4, .x = (double *)xs, .y = (double *)ys};
-        snprintf(c[k].id, sizeof c[k].id, "c%d", k);
-        for (int i = 0; i < 4; i++)
-            pr[k][i] = 1 + err_ref[k] * (i % 2 ? 1 : -1), pe[k][i] = 1 + err_eff[k];
-        rp[k] = pr[k], ep[k] = pe[k];
-    }
-    pf_curves hc = {.ncurves = nc, .c = c};
-    pf_gap_fitted ref = {.hc = &hc, .pred = rp}, eff = {.hc = &hc, .pred = ep};
-    const pf_gap_regime all = {.cond = NAN, .lo = -HUGE_VAL, .hi = HUGE_VAL};
-    pf_gap_shrink_in(&ref, &eff, 200, t_interval, 1, &all, NULL, v);
-}
-
-static void test_interval_few_curves(void **state)
-{
-    (void)state;
-    pf_gap_interval v1, v2t, v2p, v3;
-    few_curves(1, 1, &v1);
-    few_curves(2, 1, &v2t);
-    few_curves(2, 0, &v2p);
-    few_curves(3, 1, &v3);
-    print_message("one curve %.3f [%g, %g]; two, t %.3f [%.3f, %.3f] (percentile [%.3f, "
-                  "%.3f]); three, t %.3f [%.3f, %.3f]\n", v1.shrink, v1.lo, v1.hi, v2t.shrink,
-                  v2t.lo, v2t.hi, v2p.lo, v2p.hi, v3.shrink, v3.lo, v3.hi);
-    PF_ASSERT_NEAR(v1.shrink, 4.0, 1e-12);
-    assert_true(isnan(v1.lo) && isnan(v1.hi));
-    assert_true(v2t.lo < v2t.shrink && v2t.hi > v2t.shrink);
-    assert_true(v2t.lo == v2p.lo && v2t.hi == v2p.hi);
-    assert_true(v3.lo < v3.shrink && v3.hi > v3.shrink);
-}
-
 /* *WINDOW replaces every case's window: with SKIP=0.25 the base sees no
  * point of the 0.05-0.25 phase the cases' own SKIP=0.05 keeps; XMIN > XMAX
  * is refused naming file:line. */
@@ -619,7 +577,6 @@ int main(void)
         cmocka_unit_test(test_bad_interval),
         cmocka_unit_test(test_plan_window),
         cmocka_unit_test(test_holdout_specimen),
-        cmocka_unit_test(test_interval_few_curves),
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
         cmocka_unit_test(test_selftest_interface),

@@ -157,7 +157,10 @@ int pf_icall_penalty_block(const pf_icall *c, const pf_fric_params *m, const pf_
         for (int a = 0; a < nd - 1; a++)
             blk->stress[k * nd + 1 + a] = (pf_real)pt.tau[a];
         blk->sed[k] = (pf_real)pt.e_el;
-        blk->sfd[k] = (pf_real)pt.d_fric;
+        /* An entry without spd (vuinteraction_) reports what separation
+         * releases in sfd: it is dissipated, and sfd is the solver's only
+         * way to see it (ALLFD), or the energy balance loses it. */
+        blk->sfd[k] = (pf_real)(blk->spd ? pt.d_fric : pt.d_fric + pt.d_sep);
         if (blk->spd)
             blk->spd[k] = (pf_real)pt.d_sep;
         st = pf_finite_check_vars(out, (int)(sizeof out / sizeof *out), k);

@@ -15,7 +15,8 @@
  *       tangential traction on the slave along t1 (t2), opposing its slip [I]
  *   state(nStates, nNodState, nBlock): the PF_FRIC state in state(:, 1, k) [S]
  *   sed(k): elastic energy per area at the end (overwritten); sfd(k):
- *       frictional dissipation of the increment; fluxSlv, fluxMst: 0 [I]
+ *       dissipation of the increment, friction plus what separation
+ *       releases (there is no spd); fluxSlv, fluxMst: 0 [I]
  *   tempSlv(k): the temperature (if nTemp >= 1) [S]
  * Points with a gap and no adhesive bond get zero tractions. */
 #include <plyform/abaqus.h>

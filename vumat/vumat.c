@@ -12,6 +12,7 @@
 #include "laws/membrane/xlaw.h"
 
 #include <math.h>
+#include <string.h>
 
 #define PF_VUMAT_MAX_PROPS 256
 
@@ -87,20 +88,23 @@ static inline void unpack_kinematics(const pf_real *U0, const pf_real *U1, const
 
 /* 1 when every entry of the block's variables (column-major: the n nb
  * entries of each at a[0 .. n nb)) is finite: x * 0 is 0 for a finite x and
- * NaN otherwise, and four running sums of them keep the loop short.  Only
- * when this fails are the points searched one by one for the culprit. */
+ * NaN otherwise, summed in four running sums, each its own order, so the
+ * compiler may pair them in vectors.  Only when this fails are the points searched
+ * one by one for the culprit. */
 static int block_finite(const pf_finite_var *v, int nvars, int nb)
 {
-    double z[4] = {0.0, 0.0, 0.0, 0.0};
+    double z0 = 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
     for (int m = 0; m < nvars; m++) {
         size_t len = v[m].n > 0 ? (size_t)v[m].n * (size_t)nb : 0, i = 0;
-        for (; i + 4 <= len; i += 4)
-            for (int j = 0; j < 4; j++)
-                z[j] += (double)v[m].a[i + (size_t)j] * 0.0;
+        const pf_real *a = v[m].a;
+        for (; i + 4 <= len; i += 4) {
+            z0 += (double)a[i] * 0.0, z1 += (double)a[i + 1] * 0.0;
+            z2 += (double)a[i + 2] * 0.0, z3 += (double)a[i + 3] * 0.0;
+        }
         for (; i < len; i++)
-            z[0] += (double)v[m].a[i] * 0.0;
+            z0 += (double)a[i] * 0.0;
     }
-    return z[0] + z[1] + z[2] + z[3] == 0.0;
+    return z0 + z1 + z2 + z3 == 0.0;
 }
 
 /* The first point below k whose results are not finite (they are checked
@@ -128,6 +132,89 @@ static void report_first(const char *cmname, size_t len, const pf_xlaw *law,
         report(cmname, len, law, bad, i + 1);
     else if (st.code != PF_OK)
         report(cmname, len, law, st, k + 1);
+}
+
+/* The arrays of a block the chunk path reads and writes. */
+typedef struct {
+    int nb, nsv;
+    const pf_real *stretch0, *stretch1, *stress0, *state0, *eint0, *einel0, *density;
+    pf_real *strain, *stress1, *state1, *eint1, *einel1;
+} xarrays;
+
+/* Columns 0 .. n-1 of points k0 .. k0+PF_XCHUNK-1 into a chunk's rows. */
+static void load_cols(double (*dst)[PF_XCHUNK], const pf_real *src, int n, int nb, int k0)
+{
+    for (int j = 0; j < n; j++) {
+        const pf_real *col = src + (size_t)j * (size_t)nb + (size_t)k0;
+        for (int i = 0; i < PF_XCHUNK; i++)
+            dst[j][i] = (double)col[i];
+    }
+}
+
+static void store_cols(pf_real *dst, const double (*src)[PF_XCHUNK], int n, int nb, int k0)
+{
+    for (int j = 0; j < n; j++) {
+        pf_real *col = dst + (size_t)j * (size_t)nb + (size_t)k0;
+        for (int i = 0; i < PF_XCHUNK; i++)
+            col[i] = (pf_real)src[j][i];
+    }
+}
+
+/* Points k0 .. k0+PF_XCHUNK-1 into a chunk; a density outside [0, inf)
+ * flags its point (check_density reports it). */
+static void chunk_load(const xarrays *a, int k0, pf_xchunk *c)
+{
+    load_cols(c->de, a->strain, 4, a->nb, k0);
+    load_cols(c->U0, a->stretch0, 4, a->nb, k0);
+    load_cols(c->U1, a->stretch1, 4, a->nb, k0);
+    load_cols(c->s_old, a->stress0, 4, a->nb, k0);
+    load_cols(c->sv_old, a->state0, a->nsv, a->nb, k0);
+    memcpy(c->sv_new, c->sv_old, (size_t)a->nsv * sizeof c->sv_old[0]);
+    for (int i = 0; i < PF_XCHUNK; i++) {
+        double rho = (double)a->density[k0 + i];
+        c->bad[i] = isfinite(rho) && rho >= 0.0 ? 0.0 : 1.0;
+    }
+}
+
+/* The chunk's answers, with the energies formed as the point path forms
+ * them (the zero 23, 31 terms included). */
+static void chunk_store(const xarrays *a, int k0, const pf_xchunk *c)
+{
+    store_cols(a->stress1, c->s_new, 4, a->nb, k0);
+    store_cols(a->strain + 2 * (size_t)a->nb, c->de + 2, 1, a->nb, k0);
+    store_cols(a->state1, c->sv_new, a->nsv, a->nb, k0);
+    for (int i = 0; i < PF_XCHUNK; i++) {
+        size_t k = (size_t)k0 + (size_t)i;
+        double w = 0.0 + 0.5 * (c->s_old[0][i] + c->s_new[0][i]) * c->de[0][i] +
+                   0.5 * (c->s_old[1][i] + c->s_new[1][i]) * c->de[1][i] +
+                   0.5 * (c->s_old[2][i] + c->s_new[2][i]) * c->de[2][i] +
+                   1.0 * (c->s_old[3][i] + c->s_new[3][i]) * c->de[3][i] + 0.0 + 0.0;
+        double rho = (double)a->density[k] > 0.0 ? (double)a->density[k] : 1.0;
+        a->eint1[k] = (pf_real)(a->eint0[k] + w / rho);
+        a->einel1[k] = (pf_real)(a->einel0[k] + c->e_inelas[i] / rho);
+    }
+}
+
+/* The whole chunks of a plane-stress block through the law's chunk kernel:
+ * the points done (the rest go through the point path), or 0 when a point
+ * needs the point path, which then runs the block from its start and
+ * reports it in point order (it reads nothing the chunks wrote: the
+ * thickness slot of strainInc is an output in plane stress). */
+static int run_chunks(const pf_xlaw *law, const pf_xprep *prep, double dt, const xarrays *a)
+{
+    pf_xchunk c;
+    int k0 = 0;
+    for (; k0 + PF_XCHUNK <= a->nb; k0 += PF_XCHUNK) {
+        chunk_load(a, k0, &c);
+        law->update_chunk(prep, dt, &c);
+        double bad = 0.0;
+        for (int i = 0; i < PF_XCHUNK; i++)
+            bad += c.bad[i];
+        if (bad != 0.0)
+            return 0;
+        chunk_store(a, k0, &c);
+    }
+    return k0;
 }
 
 /* density(k): finite and >= 0 (0: energies per unit volume). */
@@ -196,15 +283,27 @@ void vumat_(const int *nblock, const int *ndir, const int *nshr, const int *nsta
     };
     const int nin = (int)(sizeof in / sizeof *in), nout = (int)(sizeof out / sizeof *out);
     const int inputs_finite = block_finite(in, nin, nb);
-    /* Zeroed once (its 1.7 kB per point cost as much as a law): per point,
-     * every field a kernel reads is set below and every one it writes reset. */
-    pf_xpoint p = {0};
     pf_xprep prep;
-    if (law->prepare) {
+    prep.chunk = 0;
+    if (law->prepare)
         law->prepare(pd, *nprops, &prep);
-        p.prep = &prep;
+    const xarrays arr = {nb, nsv, stretchOld, stretchNew, stressOld, stateOld, enerInternOld,
+                         enerInelasOld, density, strainInc, stressNew, stateNew, enerInternNew,
+                         enerInelasNew};
+    const int packaging = *stepTime == 0 && *totalTime == 0;
+    int k = law->update_chunk && prep.chunk && ns == 1 && *lanneal != 1 && !packaging &&
+                    *dt > 0 && inputs_finite
+                ? run_chunks(law, &prep, *dt, &arr)
+                : 0;
+    /* Zeroed once, and only for the point path (its 1.7 kB cost as much as a
+     * law): per point, every field a kernel reads is set below and every one
+     * it writes reset. */
+    pf_xpoint p;
+    if (k < nb) {
+        p = (pf_xpoint){0};
+        p.prep = law->prepare ? &prep : NULL;
     }
-    for (int k = 0; k < nb; k++) {
+    for (; k < nb; k++) {
         st = inputs_finite ? pf_status_ok() : pf_finite_check_vars(in, nin, k);
         if (st.code == PF_OK)
             st = check_density((double)density[k]);

@@ -281,12 +281,14 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
     static const char *const tests[2] = {"pf", "be"};
     const char *fx = o->fixtures, *iv = pf_gap_selftest_interval(o, 1);
     char plan[1024], suf[4];
+    /* two specimens: the percentile interval whatever the option (the
+     * bootstrap-t bounds nothing below PF_GAP_T_MIN curves) */
     if (WT_FD(kind)) {
         if (write_test(e, fx, dir, "fd_", "", "fd", "slip", fd, 4, h, rng, zbe, err, errlen))
             return -1;
         snprintf(plan, sizeof plan, "*GAP, NAME=woven_fd_twin\n*BASE, CASE=fd_seed.inp\n%s"
                  "*REGIMES\n 0., 10., 20., 30., 50., 105.\n*NOISE, FLOOR=0.1\n"
-                 "*BOOTSTRAP, B=200, SEED=1%s\n", menus[kind], iv);
+                 "*BOOTSTRAP, B=200, SEED=1\n", menus[kind]);
         return pf_gap_twin_text(dir, "plan.inp", plan);
     }
     design d = {"", kind == WT_RATE ? "rate" : "friction", 6, kinds};

@@ -1073,6 +1073,8 @@ static int read_case(const pf_inp *inp, pf_form_case *fc, char *err, size_t errl
         pf_form_inters_read(inp, &fc->inter, err, errlen) ||
         read_tools(fc, inp, err, errlen) ||
         pf_form_plies_read(inp, &fc->mesh, &fc->inter, &fc->pairs, &fc->npairs, err, errlen) ||
+        pf_form_shell_ply_check(&fc->shell, &fc->mesh, fc->sec, fc->pairs, fc->npairs, err,
+                                errlen) ||
         read_amplitudes(fc, inp, err, errlen) ||
         read_step(fc, inp, err, errlen)) {
         pf_form_case_free(fc);

@@ -107,7 +107,12 @@ static int read_surface(const pf_inp *inp, const pf_form_mesh *m, const char *na
     while (i >= 0 && !named(pf_inp_kw_at(inp, i), name))
         i = pf_inp_find(inp, "SURFACE", i);
     const pf_inp_kw *kw = pf_inp_kw_at(inp, i);
+    const char *type = pf_inp_param(kw, "TYPE");
     *el = NULL, *n = 0, *side = 0;
+    if (type && strcasecmp(type, "ELEMENT") != 0)
+        return pf_kw_fail(kw, -1, err, errlen, "surface %s is TYPE=%s: a ply of a stack's "
+                          "contact pair is a *SURFACE, TYPE=ELEMENT (its facets and "
+                          "thickness)", name, type);
     for (int l = 0; l < pf_inp_data_lines(kw); l++) {
         const char *set = pf_inp_data_field(kw, l, 0), *face = pf_inp_data_field(kw, l, 1);
         const pf_form_set *s = pf_form_mesh_find_set(m, PF_FORM_ELSET, set);

@@ -152,3 +152,68 @@ int pf_form_shell_case_read(const pf_inp *inp, const pf_form_mesh *mesh, pf_form
     }
     return 0;
 }
+
+/* The membrane element with the 4 nodes of shell element e (any order), or -1. */
+static int overlaid(const pf_form_shell_def *d, const pf_form_mesh *m, int e)
+{
+    const int *c = d->conn + 4 * e;
+    for (int j = m->node_elems_start[c[0]]; j < m->node_elems_start[c[0] + 1]; j++) {
+        const int me = m->node_elems[j], *mc = m->conn + 4 * me;
+        int same = pf_form_mesh_nen(m, me) == 4;
+        for (int a = 0; same && a < 4; a++)
+            same = mc[0] == c[a] || mc[1] == c[a] || mc[2] == c[a] || mc[3] == c[a];
+        if (same)
+            return me;
+    }
+    return -1;
+}
+
+/* In marks (one per membrane element): 1 + the index of the first pair
+ * whose slave or master surface holds it, 0 for none. */
+static void mark_pairs(const pf_form_ply_pair *pairs, int npairs, int *mark)
+{
+    for (int q = npairs - 1; q >= 0; q--) {
+        for (int i = 0; i < pairs[q].nse; i++)
+            mark[pairs[q].se[i]] = q + 1;
+        for (int i = 0; i < pairs[q].nme; i++)
+            mark[pairs[q].me[i]] = q + 1;
+    }
+}
+
+int pf_form_shell_ply_check(const pf_form_shell_def *d, const pf_form_mesh *m,
+                            const pf_form_section *msec, const pf_form_ply_pair *pairs,
+                            int npairs, char *err, size_t errlen)
+{
+    if (d->nel == 0 || npairs == 0)
+        return 0;
+    int *mark = calloc((size_t)m->nelem + 1, sizeof *mark);
+    if (!mark) {
+        snprintf(err, errlen, "%s: out of memory for a mark per element of %d elements (%zu "
+                 "bytes)", pairs[0].where, m->nelem, ((size_t)m->nelem + 1) * sizeof *mark);
+        return -1;
+    }
+    mark_pairs(pairs, npairs, mark);
+    int rc = 0;
+    for (int e = 0; rc == 0 && e < d->nel; e++) {
+        int me = overlaid(d, m, e);
+        if (me < 0 || !mark[me])
+            continue;
+        const pf_form_ply_pair *p = &pairs[mark[me] - 1];
+        const pf_form_shsec *s = &d->secs[d->sec[e]];
+        double ts = s->thickness, tm = msec[me].thickness;
+        if (fabs(ts - tm) > 1e-12 * fmax(ts, tm)) {
+            int slave = 0;
+            for (int i = 0; !slave && i < p->nse; i++)
+                slave = p->se[i] == me;
+            snprintf(err, errlen, "%s: surface %s: shell element %d (section %s, %s) is %g "
+                     "thick on membrane element %d of %g: the contact between the plies keeps "
+                     "the membranes' offsets (t1 + t2)/2, so the shells' faces could start "
+                     "interpenetrating unseen; give the shell and membrane sections one "
+                     "thickness", p->where, slave ? p->slave : p->master, d->id[e], s->name,
+                     s->where, ts, m->elem_id[me], tm);
+            rc = -1;
+        }
+    }
+    free(mark);
+    return rc;
+}

@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "driver/cases/inp.h"
+#include "driver/hosts/form_plies.h"
 #include "driver/hosts/form_shell.h"
 
 /* The *ORIENTATION, NAME=name of the case (form_case.c, shared by the
@@ -26,5 +27,17 @@ int pf_form_shell_is_s4r(const pf_inp_kw *kw);
 /* Fills d (empty when the file has no S4R); 0, or -1 with "file:line: ...". */
 int pf_form_shell_case_read(const pf_inp *inp, const pf_form_mesh *mesh, pf_form_shell_def *d,
                             char *err, size_t errlen);
+
+/* The contact between plies (driver/hosts/form_plies.h) keeps a pair's
+ * mid-surfaces the membranes' (t_s + t_m) / 2 apart and checks the start
+ * with those thicknesses.  A shell on an element of a pair's surface must
+ * be as thick as the membrane under it (msec: the membranes' sections, per
+ * element), or its faces are not where the contact sees them: thicker, the
+ * plies could start interpenetrating unseen.  0, or -1 with "file:line:
+ * ..." (the pair's line) naming the surface, the shell element and its
+ * section, and the membrane element. */
+int pf_form_shell_ply_check(const pf_form_shell_def *d, const pf_form_mesh *m,
+                            const pf_form_section *msec, const pf_form_ply_pair *pairs,
+                            int npairs, char *err, size_t errlen);
 
 #endif

@@ -140,22 +140,30 @@ static int unstage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1
     memcpy(p->U, U1, sizeof p->U);
     memcpy(p->R, R1, sizeof p->R);
     memcpy(p->s_gn, s, sizeof s);
-    double Sg[9], Sx[9], lnU[9], lnV[9];
-    for (int j = 0; j < 6; j++)
-        Sg[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])] =
-            Sg[PF_IDX(pf_xsym_ij[j][1], pf_xsym_ij[j][0])] = s[j];
-    pf_mat3_rotate(R1, Sg, Sx);
-    pf_mat3_sym_log(U1, lnU);
-    pf_mat3_rotate(R1, lnU, lnV);
-    for (int j = 0; j < 6; j++) {
-        p->s[j] = Sx[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])];
-        p->le[j] = lnV[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])];
-    }
     for (int j = 0; j < c->nstatev; j++)
         h->state[1 - h->cur][(size_t)k * c->nstatev + j] = w->state1[i + j * nb];
     p->e_intern = w->eint1[i];
     p->e_inelas = w->einel1[i];
     return 1;
+}
+
+/* The global stress and log strain of a point, from its R, U and GN
+ * stress: what is read of a point besides its state, formed only for the
+ * increments someone reads (a log and two rotations cost more than the
+ * rest of the host's work on a point). */
+static void derive_point(pf_xhost_point *p)
+{
+    double Sg[9], Sx[9], lnU[9], lnV[9];
+    for (int j = 0; j < 6; j++)
+        Sg[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])] =
+            Sg[PF_IDX(pf_xsym_ij[j][1], pf_xsym_ij[j][0])] = p->s_gn[j];
+    pf_mat3_rotate(p->R, Sg, Sx);
+    pf_mat3_sym_log(p->U, lnU);
+    pf_mat3_rotate(p->R, lnU, lnV);
+    for (int j = 0; j < 6; j++) {
+        p->s[j] = Sx[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])];
+        p->le[j] = lnV[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])];
+    }
 }
 
 /* The arguments that are 0 at the packaging call ("totalTime, stepTime,
@@ -375,7 +383,9 @@ double pf_xhost_time(const pf_xhost *h, int n)
     return pf_step_time(c->step_time, c->nincrements, n);
 }
 
-int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size_t errlen)
+/* Increment n into the tried set; derive: with its points' global stress
+ * and log strain. */
+static int try_increment(pf_xhost *h, int n, int derive, char *err, size_t errlen)
 {
     const pf_xhost_config *c = h->cfg;
     if (n < 1 || n > c->nincrements) {
@@ -384,6 +394,15 @@ int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size
     }
     double dt = c->step_time / c->nincrements;
     if (!run_increment(h->th, h->nth, pf_xhost_time(h, n), dt, 0, err, errlen))
+        return -1;
+    for (int k = 0; derive && k < c->npoints; k++)
+        derive_point(&h->pts[1 - h->cur][k]);
+    return 0;
+}
+
+int pf_xhost_try(pf_xhost *h, int n, const pf_xhost_point **pts, char *err, size_t errlen)
+{
+    if (try_increment(h, n, 1, err, errlen))
         return -1;
     if (pts)
         *pts = h->pts[1 - h->cur];
@@ -403,12 +422,14 @@ int pf_xhost_run(const pf_xhost_config *cfg, pf_xhost_output_fn out, void *ctx, 
         return -1;
     int rc = out ? out(ctx, 0, 0.0, cfg->npoints, pf_xhost_points(h)) : 0;
     for (int n = 1; rc == 0 && n <= cfg->nincrements; n++) {
-        if (pf_xhost_try(h, n, NULL, err, errlen)) {
+        int due = out && (cfg->out_every <= 1 || n % cfg->out_every == 0 ||
+                          n == cfg->nincrements);
+        if (try_increment(h, n, due, err, errlen)) {
             rc = -1;
             break;
         }
         pf_xhost_accept(h);
-        if (out)
+        if (due)
             rc = out(ctx, n, pf_xhost_time(h, n), cfg->npoints, pf_xhost_points(h));
     }
     pf_xhost_close(h);

@@ -43,6 +43,8 @@ typedef struct {
     double step_time;
     int nincrements;
     double temperature;      /* tempOld = tempNew of every point (0: none defined) */
+    int out_every;           /* pf_xhost_run calls out at increments 0, out_every,
+                                2 out_every, ... and the last (0 or 1: every one) */
 } pf_xhost_config;
 
 typedef struct {
@@ -54,8 +56,9 @@ typedef struct {
     double e_intern, e_inelas;
 } pf_xhost_point;
 
-/* Called after every increment (inc = 1..n) and once with inc = 0 for the
- * initial state; a nonzero return stops the run (and is returned). */
+/* Called after every increment (inc = 1..n; with out_every, after those
+ * increments only) and once with inc = 0 for the initial state; a nonzero
+ * return stops the run (and is returned). */
 typedef int (*pf_xhost_output_fn)(void *ctx, int inc, double time, int npoints,
                                   const pf_xhost_point *pts);
 

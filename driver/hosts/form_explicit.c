@@ -33,6 +33,7 @@ struct pf_form_run {
     int nn, nt, ntot;       /* blank nodes, tools, all */
     double *x, *v, *m, *fint, *fext, *react, *half_t;
     double *fload;          /* the concentrated loads alone (fext less contact) */
+    double *mshare;         /* the masses a free tool's penalty sees (form_tool.h) */
     int *presc;             /* 3 per node: index of its bc or -1 */
     int *slot;              /* CSR: offsets into fe of each node's contributions */
     pf_form_contact **contact;
@@ -371,6 +372,13 @@ static void move_nodes(pf_form_run *r)
     r->en.allwk += wk;
 }
 
+/* A tool with a direction neither prescribed nor fixed: it has a mass. */
+static int tool_is_free(const pf_form_run *r, int k)
+{
+    const int *p = r->presc + 3 * (r->nn + k);
+    return p[0] < 0 || p[1] < 0 || p[2] < 0;
+}
+
 /* Concentrated loads and contact at the new positions: f_ext^{n+1}. */
 static int external_forces(pf_form_run *r, char *err, size_t errlen)
 {
@@ -387,7 +395,13 @@ static int external_forces(pf_form_run *r, char *err, size_t errlen)
         for (int i = 0; i < 3; i++)
             t->offset[i] = r->x[3 * (r->nn + k) + i] - t->ref[i];
         double *tf = r->tool_f + 3 * k;
-        if (pf_form_contact_apply(r->contact[k], t, r->nn, r->x, r->v, r->m, r->half_t, r->dt,
+        const double *m = r->m;
+        if (tool_is_free(r, k)) {
+            pf_form_tool_share_masses(t, j->tools[k].mass, r->nn, r->x, r->half_t, r->m,
+                                      r->mshare);
+            m = r->mshare;
+        }
+        if (pf_form_contact_apply(r->contact[k], t, r->nn, r->x, r->v, m, r->half_t, r->dt,
                                   r->fext, tf, err, errlen))
             return -1;
         for (int i = 0; i < 3; i++)
@@ -449,7 +463,7 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
 static int alloc_run(pf_form_run *r)
 {
     size_t n3 = 3 * (size_t)r->ntot + 1;
-    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload};
+    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload, &r->mshare};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         if (!(*d[i] = calloc(n3, sizeof(double))))
             return -1;
@@ -476,7 +490,7 @@ static int alloc_run(pf_form_run *r)
 static void free_run(pf_form_run *r)
 {
     free(r->x), free(r->v), free(r->fint), free(r->fext), free(r->react), free(r->m);
-    free(r->fload);
+    free(r->fload), free(r->mshare);
     free(r->half_t), free(r->presc), free(r->slot), free(r->tool), free(r->tool_f);
     for (int k = 0; r->contact && k < r->nt; k++)
         pf_form_contact_close(r->contact[k]);

@@ -1,5 +1,7 @@
 #include "driver/hosts/form_hourglass.h"
 
+#include "core/tensor.h"
+
 int pf_form_hg_uniaxial(const double C[2][2], double ebar[2])
 {
     if (!(C[0][0] > 0.0) || !(C[1][1] > 0.0))
@@ -25,12 +27,15 @@ double pf_form_hg_enhanced_fibres(const double G[2][3], const double q[3], const
 {
     /* c_J = G_J . q, G_J = F a_J the current fibre J */
     double Kc[2], W = 0.0;
+    PF_UNROLL(2)
     for (int J = 0; J < 2; J++) {
         double c = G[J][0] * q[0] + G[J][1] * q[1] + G[J][2] * q[2];
         Kc[J] = k[J] * c, W += 0.5 * Kc[J] * c;
     }
+    PF_UNROLL(4)
     for (int a = 0; a < 4; a++) {
         double s = dn[2 * a] * Kc[0] + dn[2 * a + 1] * Kc[1];
+        PF_UNROLL(3)
         for (int i = 0; i < 3; i++)
             f[a][i] = s * q[i] + gamma[a] * (Kc[0] * G[0][i] + Kc[1] * G[1][i]);
     }

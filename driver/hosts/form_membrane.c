@@ -16,6 +16,11 @@
 #define HG_VISC 0.1         /* viscous form: c / (h0 A0 |dN| rho c_d) */
 #define HG_NORMAL 1e-4      /* the normal control / the in-plane one */
 
+/* The per-element steps of an increment, inlined into one copy for each
+ * element type (nen 3 or 4) so that their node loops unroll: the same
+ * operations in the same order. */
+#define ELEMENT_STEP static inline __attribute__((always_inline))
+
 static void cross(const double a[3], const double b[3], double c[3])
 {
     c[0] = a[1] * b[2] - a[2] * b[1];
@@ -351,12 +356,14 @@ double pf_form_membrane_mass(const pf_form_membrane *mb, int e)
 /* Current basis of element e at x and its in-plane F, its columns scaled by
  * the warp's s (form_warp.h, its measure kept in geom[e] for the forces);
  * -1 when the element has turned over (normal reversed) or collapsed. */
-static int current_F(const pf_form_membrane *mb, int e, const double xe[4][3], int nen,
-                     double F1[9], double fr[9], double s[2])
+ELEMENT_STEP int current_F(const pf_form_membrane *mb, int e, const double xe[4][3], int nen,
+                           double F1[9], double fr[9], double s[2])
 {
     const double *dn = mb->dn + 8 * e, *E = mb->E + 9 * e;
     double G1[3] = {0, 0, 0}, G2[3] = {0, 0, 0}, n[3];
+    PF_UNROLL(4)
     for (int a = 0; a < nen; a++)
+        PF_UNROLL(3)
         for (int i = 0; i < 3; i++) {
             G1[i] += xe[a][i] * dn[2 * a];
             G2[i] += xe[a][i] * dn[2 * a + 1];
@@ -371,10 +378,12 @@ static int current_F(const pf_form_membrane *mb, int e, const double xe[4][3], i
     if (!(cth > -0.999999))
         return -1;
     cross(E + 6, n, k);
+    PF_UNROLL(2)
     for (int r = 0; r < 2; r++) {
         double kx[3], kkx[3];
         cross(k, E + 3 * r, kx);
         cross(k, kx, kkx);
+        PF_UNROLL(3)
         for (int i = 0; i < 3; i++)
             fr[3 * r + i] = E[3 * r + i] + kx[i] + kkx[i] / (1.0 + cth);
     }
@@ -394,8 +403,9 @@ static int current_F(const pf_form_membrane *mb, int e, const double xe[4][3], i
 
 /* dN_a/dX_J s_J: their gradients() with the scaled F are F^-T dN_a/dX of the
  * unscaled one, the true grad_x N_a. */
-static void scaled_dn(const double *dn, const double s[2], int nen, double dns[8])
+ELEMENT_STEP void scaled_dn(const double *dn, const double s[2], int nen, double dns[8])
 {
+    PF_UNROLL(4)
     for (int a = 0; a < nen; a++)
         dns[2 * a] = s[0] * dn[2 * a], dns[2 * a + 1] = s[1] * dn[2 * a + 1];
 }
@@ -411,9 +421,10 @@ static double larger(double x, double y)
     return x > y || isnan(y) ? x : y;
 }
 
-static double char_length(const double g[4][2], int nen)
+ELEMENT_STEP double char_length(const double g[4][2], int nen)
 {
     double a = 0, b = 0, c = 0;
+    PF_UNROLL(4)
     for (int k = 0; k < nen; k++)
         a += g[k][0] * g[k][0], b += g[k][1] * g[k][1], c += g[k][0] * g[k][1];
     double r = fabs(c) / sqrt(2.0);     /* a, b, r >= +0: no signed zero to tell apart */
@@ -422,9 +433,10 @@ static double char_length(const double g[4][2], int nen)
 }
 
 /* grad_x N_a = F^-T dN_a/dX of the in-plane F; returns det F (2x2). */
-static double gradients(const double *dn, const double F[9], int nen, double g[4][2])
+ELEMENT_STEP double gradients(const double *dn, const double F[9], int nen, double g[4][2])
 {
     double det = F[0] * F[4] - F[1] * F[3];
+    PF_UNROLL(4)
     for (int a = 0; a < nen; a++) {
         g[a][0] = (F[4] * dn[2 * a] - F[3] * dn[2 * a + 1]) / det;
         g[a][1] = (-F[1] * dn[2 * a] + F[0] * dn[2 * a + 1]) / det;
@@ -432,16 +444,17 @@ static double gradients(const double *dn, const double F[9], int nen, double g[4
     return det;
 }
 
-static int stage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const double *x,
-                 char *err, size_t errlen)
+ELEMENT_STEP int stage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e,
+                          const double *x, int nen, char *err, size_t errlen)
 {
     double *F1 = w->F1 + 9 * i, *R1 = w->R1 + 9 * i, *U1 = w->U1 + 9 * i, fr[9], D[9], S[3];
     double *sw = mb->sw + 2 * e, dns[8], (*g)[2] = (double (*)[2])(mb->grad + 8 * e);
     const pf_form_matl *ml = &mb->matl[mb->sec[e].mat];
     const int *c = mb->mesh->conn + 4 * e;
-    int nen = c[3] < 0 ? 3 : 4;
     double xe[4][3];    /* the nodes' positions, gathered once */
+    PF_UNROLL(4)
     for (int a = 0; a < nen; a++)
+        PF_UNROLL(3)
         for (int j = 0; j < 3; j++)
             xe[a][j] = x[3 * c[a] + j];
     F1[8] = mb->F[9 * e + 8];
@@ -458,6 +471,7 @@ static int stage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const
     }
     memcpy(mb->frame + 9 * e, fr, sizeof fr);
     pf_xblock_stage(w, nb, i, 1, D, S, mb->U + 9 * e, U1, mb->F + 9 * e, F1);
+    PF_UNROLL(4)
     for (int j = 0; j < 4; j++)
         w->stress0[i + j * nb] = mb->s[4 * e + j];
     for (int j = 0; j < ml->mat->nstatev; j++)
@@ -468,8 +482,10 @@ static int stage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const
     scaled_dn(mb->dn + 8 * e, sw, nen, dns);
     gradients(dns, F1, nen, g);     /* kept for the forces: unstage leaves them */
     mb->lchar[e] = w->charlen[i] = char_length((const double (*)[2])g, nen);
+    PF_UNROLL(3)
     for (int j = 0; j < 3; j++) {
         double s = 0.0;
+        PF_UNROLL(4)
         for (int a = 0; a < nen; a++)
             s += xe[a][j];
         w->coord[i + j * nb] = s / nen;
@@ -477,14 +493,23 @@ static int stage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const
     return 0;
 }
 
+static int stage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const double *x,
+                 char *err, size_t errlen)
+{
+    if (mb->mesh->conn[4 * e + 3] < 0)
+        return stage_nen(mb, w, nb, i, e, x, 3, err, errlen);
+    return stage_nen(mb, w, nb, i, e, x, 4, err, errlen);
+}
+
 /* Element forces of e from its stress Sx (current basis), the bulk
  * viscosity pressure, the hourglass force and ENHANCED's in-plane forces fh
  * (NULL for the other forms). */
-static void forces(pf_form_membrane *mb, int e, const double Sx[9], double sbv, double vol,
-                   const double g[4][2], int nen, const double (*fh)[3])
+ELEMENT_STEP void forces(pf_form_membrane *mb, int e, const double Sx[9], double sbv,
+                         double vol, const double g[4][2], int nen, const double (*fh)[3])
 {
     const double *fr = mb->frame + 9 * e, *hg = mb->hg + 4 * e, *Q = mb->Q + 3 * e;
     double *f = mb->fe + 12 * e;
+    PF_UNROLL(4)
     for (int a = 0; a < 4; a++) {
         double t1 = 0.0, t2 = 0.0, t3 = 0.0;
         if (a < nen) {
@@ -492,9 +517,11 @@ static void forces(pf_form_membrane *mb, int e, const double Sx[9], double sbv, 
             t2 = vol * (Sx[3] * g[a][0] + (Sx[4] + sbv) * g[a][1]) + hg[a] * Q[1];
             t3 = hg[a] * Q[2];
         }
+        PF_UNROLL(3)
         for (int i = 0; i < 3; i++)
             f[3 * a + i] = t1 * fr[i] + t2 * fr[3 + i] + t3 * fr[6 + i];
         if (fh && a < nen)
+            PF_UNROLL(3)
             for (int i = 0; i < 3; i++)
                 f[3 * a + i] += fh[a][i];
     }
@@ -508,7 +535,9 @@ static void hourglass(pf_form_membrane *mb, int e, const double *v, double dt)
     const int *c = mb->mesh->conn + 4 * e;
     const double *fr = mb->frame + 9 * e, *hg = mb->hg + 4 * e;
     double q[3] = {0, 0, 0};
+    PF_UNROLL(4)
     for (int a = 0; a < 4; a++)
+        PF_UNROLL(3)
         for (int r = 0; r < 3; r++)
             q[r] += dot(v + 3 * c[a], fr + 3 * r) * hg[a];
     double *Q = mb->Q + 3 * e;
@@ -557,12 +586,28 @@ static void warp_forces(const double F1[9], const double Sx[9], double sbv, doub
     }
 }
 
-static int unstage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const double *v,
-                   double dt, char *err, size_t errlen)
+/* The in-plane part of R Sg R^T (Sx 11, 12, 21, 22; the rest 0), Sg the
+ * stress s (11, 22, 33, 12 as pf_xsym_ij, 23 = 31 = 0) in the basis R1 of
+ * pf_xblock_kinematics_plane, a rotation about e3: pf_mat3_rotate's sums
+ * less their products of two zeros (R13, R23, Sg31, Sg32 and so T13, T23
+ * of T = R Sg), bit for bit, as each sum starts from +0 and so is never -0,
+ * and adding a zero of either sign leaves it as it is. */
+ELEMENT_STEP void rotate_plane(const double R[9], const double s[4], double Sx[9])
+{
+    double t00 = 0.0 + R[0] * s[0] + R[1] * s[3], t01 = 0.0 + R[0] * s[3] + R[1] * s[1];
+    double t10 = 0.0 + R[3] * s[0] + R[4] * s[3], t11 = 0.0 + R[3] * s[3] + R[4] * s[1];
+    memset(Sx, 0, 9 * sizeof(double));
+    Sx[0] = 0.0 + t00 * R[0] + t01 * R[1], Sx[1] = 0.0 + t00 * R[3] + t01 * R[4];
+    Sx[3] = 0.0 + t10 * R[0] + t11 * R[1], Sx[4] = 0.0 + t10 * R[3] + t11 * R[4];
+}
+
+ELEMENT_STEP int unstage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e,
+                            const double *v, double dt, int nen, char *err, size_t errlen)
 {
     const pf_form_section *sec = &mb->sec[e];
     const pf_form_matl *ml = &mb->matl[sec->mat];
     double *F1 = w->F1 + 9 * i, *U1 = w->U1 + 9 * i, *R1 = w->R1 + 9 * i, s1[4], de[4];
+    PF_UNROLL(4)
     for (int j = 0; j < 4; j++) {
         s1[j] = w->stress1[i + j * nb], de[j] = w->strain[i + j * nb];
         if (!isfinite(s1[j])) {
@@ -578,13 +623,12 @@ static int unstage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, con
         return -1;
     }
     U1[8] = F1[8];
-    const int *c = mb->mesh->conn + 4 * e;
-    int nen = c[3] < 0 ? 3 : 4;
     /* stage's gradients and warp measure, of the same positions and F1's plane */
     const double (*g)[2] = (const double (*)[2])(mb->grad + 8 * e), *sw = mb->sw + 2 * e;
     double J0 = (F0[0] * F0[4] - F0[1] * F0[3]) * F0[8];
     double J1 = (F1[0] * F1[4] - F1[1] * F1[3]) * F1[8];
     double v0 = mb->area0[e] * sec->thickness, vmid = 0.5 * (J0 + J1) * v0, ws = 0.0;
+    PF_UNROLL(4)
     for (int j = 0; j < 4; j++)
         ws += (j == 3 ? 2.0 : 1.0) * 0.5 * (mb->s[4 * e + j] + s1[j]) * de[j];
     mb->wse[e] += ws * vmid;
@@ -602,9 +646,8 @@ static int unstage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, con
     for (int j = 0; j < ml->mat->nstatev; j++)
         mb->sv[(size_t)e * mb->nsv + j] = w->state1[i + j * nb];
     mb->eint[e] = w->eint1[i], mb->einel[e] = w->einel1[i];
-    /* 11, 22, 33, 12 (pf_xsym_ij) and 23 = 31 = 0 */
-    double Sg[9] = {s1[0], s1[3], 0.0, s1[3], s1[1], 0.0, 0.0, 0.0, s1[2]}, Sx[9];
-    pf_mat3_rotate(R1, Sg, Sx);
+    double Sx[9];
+    rotate_plane(R1, s1, Sx);
     double fh[4][3] = {{0.0}};
     int enh = nen == 4 && sec->hg.enhanced, warped = sw[0] != 1.0 || sw[1] != 1.0;
     if (nen == 4)
@@ -619,6 +662,14 @@ static int unstage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, con
     }
     forces(mb, e, Sx, sbv, J1 * v0, g, nen, enh || warped ? (const double (*)[3])fh : NULL);
     return 0;
+}
+
+static int unstage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const double *v,
+                   double dt, char *err, size_t errlen)
+{
+    if (mb->mesh->conn[4 * e + 3] < 0)
+        return unstage_nen(mb, w, nb, i, e, v, dt, 3, err, errlen);
+    return unstage_nen(mb, w, nb, i, e, v, dt, 4, err, errlen);
 }
 
 int pf_form_membrane_block(pf_form_membrane *mb, int b, pf_xblock *w, const double *x,

@@ -11,6 +11,11 @@
 
 #define HG_R 0.1            /* hourglass coefficient (LS-DYNA's default QM) */
 #define DRILL_R 1.0         /* drilling penalty k_d = DRILL_R D A S */
+/* The least angle between a shell orientation's 1 axis and the element
+ * normal: Abaqus' own limit for its default axis (global x within 0.1 deg
+ * of the normal is replaced).  Closer, the projected fibre direction turns
+ * with the rounding of the normal (by about its error over the angle). */
+#define ORIENT_MIN (0.1 * M_PI / 180.0)
 
 /* Per-element kinematics of the pass, in sh->kin. */
 enum {
@@ -201,6 +206,29 @@ static int finite_n(const double *a, int k, int n, int i)
     return 1;
 }
 
+/* The section's bending stiffness the host builds on (the stable increment,
+ * the rotary inertia, the hourglass and drilling stiffness, the default
+ * transverse shear): dM11/dk11 and dM22/dk22 of every slot's ddndde, both
+ * > 0.  A law whose tangent vanished (or softened past zero) would leave
+ * the increment bounded by the hourglass alone, and the run would blow up
+ * without naming the section. */
+static int check_bending(const pf_form_shsec *sec, const shbuf *b, int n, const int *jelem,
+                         const char *what, char *err, size_t errlen)
+{
+    for (int i = 0; i < n; i++) {
+        double d11 = b->ddn[i + n * (3 + 6 * 3)], d22 = b->ddn[i + n * (4 + 6 * 4)];
+        if (!(d11 > 0.0 && d22 > 0.0)) {
+            snprintf(err, errlen, "section %s (%s): vugens_ %s, element %d: ddndde gives the "
+                     "bending stiffness dM11/dk11 = %g, dM22/dk22 = %g: the shell needs both "
+                     "> 0 (its stable increment, rotary inertia, hourglass and default "
+                     "transverse shear are built on them)", sec->name, sec->where, what,
+                     jelem[i], d11, d22);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 /* One vugens_ call on n staged slots of section s. */
 static int call_section(pf_form_shell *sh, const pf_form_shsec *sec, const shbuf *b, int n,
                         const int *jelem, long inc, double t, double dt, char *err,
@@ -230,10 +258,20 @@ static int call_section(pf_form_shell *sh, const pf_form_shsec *sec, const shbuf
                      sec->name, sec->where, what, jelem[i]);
             return -1;
         }
-    return 0;
+    return check_bending(sec, b, n, jelem, what, err, errlen);
 }
 
 /* ---- set-up ---- */
+
+/* The angle (rad, 0 .. pi/2) between a given orientation's 1 axis and the
+ * unit normal N; pi/2 without one (the default axis is chosen off it). */
+static double off_normal(const pf_form_orient *o, const double N[3])
+{
+    double l = sqrt(dot3(o->a, o->a));
+    if (!o->given || !(l > 0.0))
+        return o->given ? 0.0 : 0.5 * M_PI;
+    return acos(fmin(1.0, fabs(dot3(o->a, N)) / l));
+}
 
 static int ref_element(pf_form_shell *sh, int e, char *err, size_t errlen)
 {
@@ -245,10 +283,13 @@ static int ref_element(pf_form_shell *sh, int e, char *err, size_t errlen)
         return -1;
     }
     const pf_form_shsec *sec = &sh->def->secs[sh->def->sec[e]];
-    if (pf_form_ref_basis(&sec->orient, E + 6, E)) {
+    double off = off_normal(&sec->orient, E + 6);
+    if (off < ORIENT_MIN || pf_form_ref_basis(&sec->orient, E + 6, E)) {
         snprintf(err, errlen, "shell element %d (section %s, %s): the orientation's 1 axis is "
-                 "along the element normal, not in the ply's plane", sh->def->id[e], sec->name,
-                 sec->where);
+                 "%.3g deg from the element normal, not in the ply's plane (its projection on "
+                 "the plane, the fibre direction, needs it %g deg off the normal or more)",
+                 sh->def->id[e], sec->name, sec->where, off * 180.0 / M_PI,
+                 ORIENT_MIN * 180.0 / M_PI);
         return -1;
     }
     double A = plane_b(xa, E, c, B, gam);
@@ -286,12 +327,6 @@ static int package(pf_form_shell *sh, int s, char *err, size_t errlen)
     if (call_section(sh, sec, &b, 1, &id, 0, 0.0, 0.0, err, errlen))
         return -1;
     sec->bend = b.ddn[3 + 6 * 3], sec->memb = fmax(0.0, b.ddn[0]);
-    if (!(sec->bend > 0.0)) {
-        snprintf(err, errlen, "section %s (%s): the packaging call's ddndde gives a bending "
-                 "stiffness dM11/dk11 = %g: the shell needs one > 0 (stable increment, "
-                 "hourglass, default transverse shear)", sec->name, sec->where, sec->bend);
-        return -1;
-    }
     if (sec->kts[0] == 0.0 && sec->kts[1] == 0.0 && sec->kts[2] == 0.0) {
         double t = sec->thickness;
         sec->kts[0] = sec->kts[1] = 5.0 * sec->bend / (t * t);

@@ -125,3 +125,16 @@ double pf_form_tool_gap(const pf_form_tool *t, const double x[3], double n[3])
     n[0] = n[1] = 0.0, n[2] = 1.0;
     return INFINITY;
 }
+
+double pf_form_tool_share_masses(const pf_form_tool *t, double mass, int nn, const double *x,
+                                 const double *half_t, const double *m, double *out)
+{
+    double mc = 0.0, n[3];
+    for (int k = 0; k < nn; k++)
+        if (pf_form_tool_touches(t, k) && pf_form_tool_gap(t, x + 3 * k, n) < 3.0 * half_t[k])
+            mc += m[k];
+    double beta = mass / (mass + mc);
+    for (int k = 0; k < nn; k++)
+        out[k] = beta * m[k];
+    return beta;
+}

@@ -1,5 +1,7 @@
 #include "driver/hosts/form_warp.h"
 
+#include "core/tensor.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -59,7 +61,9 @@ double pf_form_warp_measure(const double xe[4][3], const double gamma[4], const 
     double (*G)[3] = g->G, *q = g->q, *n = g->n;
     memset(g->G, 0, sizeof g->G);
     memset(g->q, 0, sizeof g->q);
+    PF_UNROLL(4)
     for (int a = 0; a < 4; a++)     /* positions relative to node 0: no cancellation */
+        PF_UNROLL(3)
         for (int i = 0; i < 3; i++) {
             double xa = xe[a][i] - xe[0][i];
             G[0][i] += xa * dn[2 * a], G[1][i] += xa * dn[2 * a + 1], q[i] += xa * gamma[a];
@@ -70,12 +74,14 @@ double pf_form_warp_measure(const double xe[4][3], const double gamma[4], const 
     g->l = l, g->qn = 0.0;
     if (!(l > 0.0))
         return 0.0;
+    PF_UNROLL(3)
     for (int i = 0; i < 3; i++)
         n[i] /= l;
     double qn = dot(q, n);
     g->qn = qn;
     if (qn == 0.0)
         return 0.0;
+    PF_UNROLL(2)
     for (int J = 0; J < 2; J++) {
         g->w[J] = kap[J] * qn * qn, g->C[J] = dot(G[J], G[J]);
         s[J] = sqrt(1.0 + g->w[J] / g->C[J]);

@@ -24,26 +24,41 @@ size_t pf_guard_words(size_t nb)
 _Static_assert(PF_GUARD_COMPONENTS % 4 == 0, "the loops below go by groups of 4 words");
 
 /* The words in groups of 4 (pf_guard_words is a multiple of 4), each word
- * as its bits: canary(4 k + j) = base + j with base = canary(4 k), and the
- * compiler turns the loops into vector stores and compares, which matters
- * because they run on every point of every call. */
+ * as its bits: canary(4 k + j) = base + j with base = canary(4 k). */
 static uint64_t group_base(size_t k)
 {
     return CANARY_BITS | (uint32_t)(4 * k);
 }
 
+static void arm_one(double *end, size_t nw)
+{
+    for (size_t k = 0; k < nw / 4; k++) {
+        uint64_t base = group_base(k);
+        for (int j = 0; j < 4; j++) {
+            uint64_t bits = base + (uint64_t)j;
+            memcpy(end + 4 * k + j, &bits, sizeof bits);
+        }
+    }
+}
+
+static double *guard_end(const pf_guard *g)
+{
+    return g->a + g->n * g->nb;
+}
+
+/* The first guard is armed word by word; every other guard as long or
+ * shorter is a prefix of it (the canaries count from 0 in each), so it is
+ * a copy of the first's words (libc's memcpy and memcmp go 32 bytes at a
+ * time: the vumat_ call arms and checks 19 guards of 4 words a point). */
 void pf_guard_arm(const pf_guard *g, int ng)
 {
+    size_t nw0 = ng > 0 ? pf_guard_words(g[0].nb) : 0;
     for (int m = 0; m < ng; m++) {
-        double *end = g[m].a + g[m].n * g[m].nb;
-        size_t groups = pf_guard_words(g[m].nb) / 4;
-        for (size_t k = 0; k < groups; k++) {
-            uint64_t base = group_base(k);
-            for (int j = 0; j < 4; j++) {
-                uint64_t bits = base + (uint64_t)j;
-                memcpy(end + 4 * k + j, &bits, sizeof bits);
-            }
-        }
+        size_t nw = pf_guard_words(g[m].nb);
+        if (m > 0 && nw <= nw0)
+            memcpy(guard_end(&g[m]), guard_end(&g[0]), nw * sizeof(double));
+        else
+            arm_one(guard_end(&g[m]), nw);
     }
 }
 
@@ -71,12 +86,23 @@ static size_t reach(const pf_guard *g, size_t i)
     return g->n + i + 1; /* past the last point's components */
 }
 
+/* Whether guard m differs from its canaries: the first word by word, the
+ * others against the first once it is found intact (pf_guard_arm). */
+static int guard_changed(const pf_guard *g, int m, size_t nw0)
+{
+    size_t nw = pf_guard_words(g[m].nb);
+    if (m > 0 && nw <= nw0)
+        return memcmp(guard_end(&g[m]), guard_end(&g[0]), nw * sizeof(double)) != 0;
+    return changed(guard_end(&g[m]), nw / 4) != 0;
+}
+
 int pf_guard_check(const pf_guard *g, int ng, const char *entry, char *err, size_t errlen)
 {
+    size_t nw0 = ng > 0 ? pf_guard_words(g[0].nb) : 0;
     for (int m = 0; m < ng; m++) {
-        const double *end = g[m].a + g[m].n * g[m].nb;
+        const double *end = guard_end(&g[m]);
         size_t last = 0, nw = pf_guard_words(g[m].nb);
-        if (changed(end, nw / 4) == 0)
+        if (!guard_changed(g, m, nw0))
             continue;
         for (size_t i = 0; i < nw; i++) {
             double c = canary(i);

@@ -22,6 +22,9 @@ const char *pf_sentry_name(pf_sentry e)
     return e == PF_SENTRY_UGENS ? "UGENS" : "VUGENS";
 }
 
+/* The arrays handed to ugens_, each with its guard words (guard.h). */
+enum { G_DDNDDE, G_FORCE, G_STATEV, G_SSE, G_SPD, G_PNEWDT, G_STRAN, G_DSTRAN, G_DFGRD, G_N };
+
 typedef struct {
     const pf_shost_config *cfg;
     pf_shost_point *pts;
@@ -31,6 +34,10 @@ typedef struct {
     int jprops0[1];
     char name[80];
     pf_gens_section sec;     /* plyform's own ugens_: the section resolved once */
+    /* ugens_'s arrays with their guard words, one allocation a run (every
+     * entry is written before each call, the guards armed) */
+    double *args;
+    pf_guard g[G_N];
 } shost;
 
 static double det2(const double F[4])
@@ -61,9 +68,6 @@ static void dfgrd_of(const double F[4], double f33, double d[9])
     memset(d, 0, 9 * sizeof *d);
     d[0] = F[0], d[3] = F[1], d[1] = F[2], d[4] = F[3], d[8] = f33;
 }
-
-/* The arrays handed to ugens_, each with its guard words (guard.h). */
-enum { G_DDNDDE, G_FORCE, G_STATEV, G_SSE, G_SPD, G_PNEWDT, G_STRAN, G_DSTRAN, G_DFGRD, G_N };
 
 /* Carves the arrays out of one allocation; NULL when out of memory. */
 static double *ugens_args(int nsv, pf_guard g[G_N])
@@ -101,12 +105,7 @@ static int ugens_call(shost *h, int k, int inc, double t0, double dt,
     int ndi = 2, nshr = 1, nsecv = PF_GENS_NSECV, nstatv = nsv, nprops = c->nprops;
     int njprop = c->njprops, noel = k + 1, npt = 1, kstep = 1, kinc = inc, nit = zero ? 0 : 1;
     int linper = 0;
-    pf_guard g[G_N];
-    double *all = ugens_args(nsv, g);
-    if (!all) {
-        snprintf(err, errlen, "section host: out of memory for the arguments of ugens_");
-        return 0;
-    }
+    pf_guard *g = h->g;
     double *ddn = g[G_DDNDDE].a, *force = g[G_FORCE].a, *statev = g[G_STATEV].a;
     double *stran = g[G_STRAN].a, *dstran = g[G_DSTRAN].a, *dfgrd = g[G_DFGRD].a;
     double *sse = g[G_SSE].a, *spd = g[G_SPD].a, *pnewdt = g[G_PNEWDT].a;
@@ -161,7 +160,6 @@ static int ugens_call(shost *h, int k, int inc, double t0, double dt,
         p->f33 = 1.0 / det2(in1->F);
         p->in = *in1;
     }
-    free(all);
     return ok;
 }
 
@@ -427,7 +425,8 @@ int pf_shost_run(const pf_shost_config *cfg, pf_shost_output_fn out, void *ctx, 
     if (!check_config(cfg, err, errlen))
         return -1;
     const int np = cfg->npoints, nsv = cfg->nstatev;
-    shost h = {cfg, NULL, NULL, NULL, NULL, NULL, {0.0}, {0}, {0}, PF_GENS_SECTION_INIT};
+    shost h = {cfg, NULL, NULL, NULL, NULL, NULL, {0.0}, {0}, {0}, PF_GENS_SECTION_INIT,
+               NULL, {{0}}};
     pf_fortran_name(h.name, sizeof h.name, cfg->section);
     vblock b = {0};
     pf_shost_input *in1 = calloc((size_t)np, sizeof *in1);
@@ -438,6 +437,10 @@ int pf_shost_run(const pf_shost_config *cfg, pf_shost_output_fn out, void *ctx, 
     if (!in1 || !h.pts || !h.state || !h.sse ||
         (cfg->entry == PF_SENTRY_VUGENS && !vblock_alloc(&b, cfg->nblock, nsv))) {
         snprintf(err, errlen, "section host: out of memory for %d points", np);
+        goto done;
+    }
+    if (cfg->entry == PF_SENTRY_UGENS && !(h.args = ugens_args(nsv, h.g))) {
+        snprintf(err, errlen, "section host: out of memory for the arguments of ugens_");
         goto done;
     }
     h.spd = h.sse + np, h.tvs = h.sse + 2 * np;
@@ -478,6 +481,7 @@ int pf_shost_run(const pf_shost_config *cfg, pf_shost_output_fn out, void *ctx, 
     }
     rc = 0;
 done:
+    free(h.args);
     free(b.all);
     free(b.jelem);
     free(in1);

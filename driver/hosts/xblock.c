@@ -48,6 +48,7 @@ void pf_xblock_free(pf_xblock *w)
  * to straight stores. */
 static inline void pack_sym(double *a, int nb, int i, int nc, const double M[9])
 {
+    PF_UNROLL(6)
     for (int j = 0; j < nc; j++)
         a[i + j * nb] = M[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])];
 }
@@ -55,6 +56,7 @@ static inline void pack_sym(double *a, int nb, int i, int nc, const double M[9])
 static inline void pack_def(double *a, int nb, int i, int nshr, const double F[9])
 {
     const int (*ij)[2] = pf_xdef_ij(nshr);
+    PF_UNROLL(9)
     for (int j = 0; j < 3 + 2 * nshr; j++)
         a[i + j * nb] = F[PF_IDX(ij[j][0], ij[j][1])];
 }
@@ -93,6 +95,44 @@ pf_status pf_xblock_kinematics(const double U0[9], const double F1[9], double R1
     return increments(U0, U1, D, S);
 }
 
+/* increments() for in-plane U0, U1 (13, 23, 31, 32 zero: U1 from the
+ * closed form below, U0 its last value or I), bit for bit: the same
+ * operations less the products of two zeros.  Each sum of the product and
+ * of the norm starts from +0 and so is never -0, and adding a zero of
+ * either sign leaves it as it is; on success Um is finite, so each of the
+ * zero cofactors (c2, c5, c6, c7) is a zero and so is every product
+ * dropped.  The 3x3 inverse reduces to its 2x2 block and 1/Um33, with the
+ * general formula's norm and test of singularity. */
+static pf_status increments_plane(const double U0[9], const double U1[9], double D[9],
+                                  double S[3])
+{
+    enum { A0 = 0, A1 = 1, A3 = 3, A4 = 4, A8 = 8 };
+    static const int nonzero[5] = {A0, A1, A3, A4, A8};
+    double dU[9], A[9];
+    PF_UNROLL(5)
+    for (int k = 0; k < 5; k++) {   /* pf_mat3_axpby's operations */
+        int i = nonzero[k];
+        dU[i] = 1.0 * U1[i] + -1.0 * U0[i], A[i] = 0.5 * U1[i] + 0.5 * U0[i];
+    }
+    double c0 = A[A4] * A[A8], c1 = 0.0 - A[A1] * A[A8], c3 = 0.0 - A[A3] * A[A8];
+    double c4 = A[A0] * A[A8], c8 = A[A0] * A[A4] - A[A1] * A[A3];
+    double det = A[A0] * c0 + A[A1] * c3;
+    double n = sqrt(0.0 + A[A0] * A[A0] + A[A1] * A[A1] + A[A3] * A[A3] + A[A4] * A[A4] +
+                    A[A8] * A[A8]);
+    if (!(fabs(det) > 1e-300 * n * n * n) || !isfinite(det))
+        return pf_status_make(PF_ERR_SINGULAR, 1, 0.0, "singular mid-increment stretch");
+    double i0 = c0 / det, i1 = c1 / det, i3 = c3 / det, i4 = c4 / det, i8 = c8 / det;
+    double L0 = 0.0 + dU[0] * i0 + dU[1] * i3, L1 = 0.0 + dU[0] * i1 + dU[1] * i4;
+    double L3 = 0.0 + dU[3] * i0 + dU[4] * i3, L4 = 0.0 + dU[3] * i1 + dU[4] * i4;
+    double L8 = 0.0 + dU[8] * i8;
+    memset(D, 0, 9 * sizeof(double));
+    D[0] = 0.5 * (L0 + 1.0 * L0), D[4] = 0.5 * (L4 + 1.0 * L4), D[8] = 0.5 * (L8 + 1.0 * L8);
+    D[1] = 0.5 * (L1 + 1.0 * L3), D[3] = 0.5 * (L3 + 1.0 * L1);
+    S[0] = S[1] = 0.0;
+    S[2] = 0.5 * (0.5 * (L3 + -1.0 * L1) - 0.5 * (L1 + -1.0 * L3));
+    return pf_status_ok();
+}
+
 pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], double R1[9],
                                      double U1[9], double D[9], double S[3])
 {
@@ -108,6 +148,8 @@ pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], dou
     U1[4] = -s * F1[1] + c * F1[4];
     U1[1] = U1[3] = 0.5 * (u12 + u21);
     U1[8] = F1[8];
+    if (U0[2] == 0.0 && U0[5] == 0.0 && U0[6] == 0.0 && U0[7] == 0.0)
+        return increments_plane(U0, U1, D, S);
     return increments(U0, U1, D, S);
 }
 

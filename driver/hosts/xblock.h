@@ -50,8 +50,10 @@ pf_status pf_xblock_kinematics(const double U0[9], const double F1[9], double R1
 /* The same for an in-plane F (F13 = F23 = F31 = F32 = 0): R1 a rotation
  * about e3 in closed form, tan theta = (F21 - F12) / (F11 + F22), U1 = R1^T F1
  * (F33 its own stretch).  Exact to rounding for any in-plane F with det > 0,
- * and a fraction of the general decomposition's cost.  PF_ERR_SINGULAR
- * (value det F) when det F <= 0. */
+ * and a fraction of the general decomposition's cost.  With an in-plane U0
+ * (13, 23, 31, 32 zero: this function's U1 or I) D and S are the general
+ * formula's to the bit in the components an nshr = 1 block passes (D 11,
+ * 22, 33, 12 and S3), and D's out-of-plane shears, S1 and S2 are +0.  PF_ERR_SINGULAR (value det F) when det F <= 0. */
 pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], double R1[9],
                                      double U1[9], double D[9], double S[3]);
 

@@ -32,6 +32,35 @@ static pf_status iso_update(const double *props, pf_xpoint *p)
     return pf_status_ok();
 }
 
+/* pf_iso_update's moduli, formed as there: lam, 2 G, lam + 2 G, -lam. */
+static void iso_prepare(const double *props, int nprops, pf_xprep *w)
+{
+    (void)nprops;
+    double E = props[0], nu = props[1];
+    double G = E / (2.0 * (1.0 + nu));
+    double lam = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+    w->v[0] = lam, w->v[1] = 2.0 * G, w->v[2] = lam + 2.0 * G, w->v[3] = -lam;
+    w->chunk = 1;
+}
+
+/* pf_iso_update in plane stress on a chunk (the same operations). */
+static void iso_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
+{
+    (void)dt;
+    const double lam = pr->v[0], G2 = pr->v[1], lg = pr->v[2], nlam = pr->v[3];
+    for (int i = 0; i < PF_XCHUNK; i++) {
+        double d0 = c->de[0][i], d1 = c->de[1][i];
+        double d2 = nlam * (d0 + d1) / lg, tr = d0 + d1 + d2;
+        c->de[2][i] = d2;
+        c->s_new[0][i] = c->s_old[0][i] + lam * tr + G2 * d0;
+        c->s_new[1][i] = c->s_old[1][i] + lam * tr + G2 * d1;
+        c->s_new[2][i] = 0.0;
+        c->s_new[3][i] = c->s_old[3][i] + G2 * c->de[3][i];
+        c->e_inelas[i] = 0.0;
+    }
+}
+
 const pf_xlaw pf_iso_law = {
     .prefix = "PF_ISO", .props = iso_props, .nprops = 2, .update = iso_update,
+    .prepare = iso_prepare, .update_chunk = iso_chunk,
 };

@@ -1,5 +1,7 @@
 #include "laws/membrane/ud.h"
 
+#include "laws/membrane/xchunk.h"
+
 #include "core/frames.h"
 #include "core/tensor.h"
 
@@ -94,7 +96,113 @@ static pf_status ud_update(const double *props, pf_xpoint *p)
     return pf_status_ok();
 }
 
+/* The chunk kernel's constants: the unit fibre and transverse directions
+ * (pf_frame_unit's, which pf_frame_ortho forms at every call), the moduli
+ * and the viscosity's, all as ud_update forms them. */
+enum { UP_A = 0, UP_B = 3, UP_EF = 6, UP_G2 = 7, UP_DETA = 8, UP_EINF = 9, UP_M = 10,
+       UP_EXP = 11, UP_VISC = 12 };
+
+static void ud_prepare(const double *props, int nprops, pf_xprep *w)
+{
+    (void)nprops;
+    double th = props[PF_UD_THETA] * DEG;
+    double a[3] = {cos(th), sin(th), 0.0}, b[3] = {-sin(th), cos(th), 0.0};
+    /* (cos t, sin t, 0) has unit length to rounding: no zero-length fibre */
+    pf_status sa = pf_frame_unit(a, w->v + UP_A, 1), sb = pf_frame_unit(b, w->v + UP_B, 2);
+    assert(sa.code == PF_OK && sb.code == PF_OK);
+    (void)sa, (void)sb;
+    w->v[UP_EF] = props[PF_UD_EF], w->v[UP_G2] = 2.0 * props[PF_UD_G];
+    w->v[UP_DETA] = props[PF_UD_ETA0] - props[PF_UD_ETAINF], w->v[UP_EINF] = props[PF_UD_ETAINF];
+    w->v[UP_M] = props[PF_UD_M], w->v[UP_EXP] = 1.0 - props[PF_UD_N];
+    w->chunk = 1;
+}
+
+/* e_2 = g_2 - (g_2.g_1) g_1 normalised (orthogonalise of core/frames.c). */
+static void chunk_orthogonalise(pf_xchunk_frame *f)
+{
+    double m[PF_XCHUNK];
+    for (int i = 0; i < PF_XCHUNK; i++) {
+        double c = f->c[i], e0 = f->g[1][0][i] - c * f->g[0][0][i];
+        double e1 = f->g[1][1][i] - c * f->g[0][1][i], e2 = f->g[1][2][i] - c * f->g[0][2][i];
+        f->g[1][0][i] = e0, f->g[1][1][i] = e1, f->g[1][2][i] = e2;
+        m[i] = e0 * e0 + e1 * e1 + e2 * e2;
+    }
+    pf_xchunk_roots(m, PF_XCHUNK);
+    for (int i = 0; i < PF_XCHUNK; i++)
+        for (int j = 0; j < 3; j++)
+            f->g[1][j][i] /= m[i];
+}
+
+/* The frame strains, the viscosity's rate (gd) and, by a libm pow, eta. */
+static void chunk_rates(const pf_xprep *restrict pr, const pf_xchunk_frame *restrict m,
+                        const pf_xchunk *restrict c, double dt, double e[restrict 4][PF_XCHUNK],
+                        double gd[restrict PF_XCHUNK], double eta[restrict PF_XCHUNK])
+{
+    for (int i = 0; i < PF_XCHUNK; i++) {
+        double d0 = c->de[0][i], d1 = c->de[1][i], d3 = c->de[3][i];
+        double g1[3] = {m->g[0][0][i], m->g[0][1][i], m->g[0][2][i]};
+        double g2[3] = {m->g[1][0][i], m->g[1][1][i], m->g[1][2][i]};
+        e[0][i] = pf_xchunk_bilin(d0, d1, d3, g1, g1);
+        e[1][i] = pf_xchunk_bilin(d0, d1, d3, g2, g2);
+        e[2][i] = pf_xchunk_bilin(d0, d1, d3, g1, g2);
+        e[3][i] = -(e[0][i] + e[1][i]);
+        gd[i] = 2.0 * (e[0][i] * e[0][i] + e[1][i] * e[1][i] + 2.0 * e[2][i] * e[2][i] +
+                       e[3][i] * e[3][i]);
+    }
+    pf_xchunk_roots(gd, PF_XCHUNK);
+    const double *v = pr->v;
+    for (int i = 0; i < PF_XCHUNK; i++) {
+        gd[i] /= dt;
+        eta[i] = v[UP_DETA] / (1.0 + v[UP_M] * pow(gd[i], v[UP_EXP])) + v[UP_EINF];
+    }
+}
+
+/* ud_update on a chunk (outside the packaging call, dt > 0). */
+static void ud_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
+{
+    const double *v = pr->v;
+    double um[4][PF_XCHUNK], e[4][PF_XCHUNK], gd[PF_XCHUNK], eta[PF_XCHUNK];
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < PF_XCHUNK; i++)
+            um[j][i] = 0.5 * c->U0[j][i] + 0.5 * c->U1[j][i];
+    pf_xchunk_frame mid, end;
+    pf_xchunk_frame_of(um, v + UP_A, v + UP_B, &mid, c->bad);
+    pf_xchunk_frame_of(c->U1, v + UP_A, v + UP_B, &end, c->bad);
+    double lambda[PF_XCHUNK];   /* pf_frame_nonortho's stretch1: end's, before Gram-Schmidt */
+    for (int i = 0; i < PF_XCHUNK; i++)
+        lambda[i] = end.n[0][i];
+    chunk_orthogonalise(&mid);
+    chunk_orthogonalise(&end);
+    chunk_rates(pr, &mid, c, dt, e, gd, eta);
+    const double Ef = v[UP_EF], G2 = v[UP_G2];
+    for (int i = 0; i < PF_XCHUNK; i++) {
+        double (*sv)[PF_XCHUNK] = c->sv_new;
+        const double (*so)[PF_XCHUNK] = c->sv_old;
+        double e0 = e[0][i], e1 = e[1][i], e2 = e[2][i], e33 = e[3][i];
+        sv[PF_UD_T][i] = so[PF_UD_T][i] + Ef * e0;
+        sv[PF_UD_TFF][i] = so[PF_UD_TFF][i] + G2 * e0;
+        sv[PF_UD_TTT][i] = so[PF_UD_TTT][i] + G2 * e1;
+        sv[PF_UD_TFT][i] = so[PF_UD_TFT][i] + G2 * e2;
+        sv[PF_UD_T33][i] = so[PF_UD_T33][i] + G2 * e33;
+        double vi = 2.0 * eta[i] / dt;
+        double tff = sv[PF_UD_TFF][i] + vi * e0, ttt = sv[PF_UD_TTT][i] + vi * e1;
+        double tft = sv[PF_UD_TFT][i] + vi * e2, t33 = sv[PF_UD_T33][i] + vi * e33;
+        double s[3] = {sv[PF_UD_T][i] + tff - t33, ttt - t33, tft};
+        double a0 = end.g[0][0][i], a1 = end.g[0][1][i], b0 = end.g[1][0][i];
+        double b1 = end.g[1][1][i];
+        c->s_new[0][i] = pf_xchunk_sig(s, a0, a0, b0, b0);
+        c->s_new[1][i] = pf_xchunk_sig(s, a1, a1, b1, b1);
+        c->s_new[2][i] = 0.0;
+        c->s_new[3][i] = pf_xchunk_sig(s, a0, a1, b0, b1);
+        c->de[2][i] = -(c->de[0][i] + c->de[1][i]);
+        sv[PF_UD_ETA][i] = eta[i], sv[PF_UD_GDOT][i] = gd[i];
+        sv[PF_UD_LAMBDA][i] = lambda[i];
+        c->e_inelas[i] = vi * (e0 * e0 + e1 * e1 + 2.0 * e2 * e2 + e33 * e33);
+    }
+}
+
 const pf_xlaw pf_ud_law = {
     .prefix = "PF_UD", .props = ud_props, .nprops = PF_UD_NPROPS, .sdvs = ud_sdvs,
     .nsdvs = PF_UD_NSTATEV, .nstatev = PF_UD_NSTATEV, .update = ud_update,
+    .prepare = ud_prepare, .update_chunk = ud_chunk,
 };

@@ -1,5 +1,7 @@
 #include "laws/membrane/woven.h"
 
+#include "laws/membrane/xchunk.h"
+
 #include "core/frames.h"
 #include "core/tensor.h"
 #include "core/thermal.h"
@@ -119,8 +121,42 @@ static double yarn_angle(const pf_frame *f)
 }
 
 /* The props-only part of an update (pf_xprep): the yarn directions a_i, a_i
- * / |a_i|, their initial cosine and angle. */
-enum { WP_A1 = 0, WP_A2 = 3, WP_U1 = 6, WP_U2 = 9, WP_COS0 = 12, WP_ANGLE0 = 13 };
+ * / |a_i|, their initial cosine and angle; for the chunk kernel also the
+ * G12 polynomial, the locking, the thickness mode and the yarn stiffness
+ * (q E1, nu21, q E2) for each yarn in tension or knocked down. */
+enum { WP_A1 = 0, WP_A2 = 3, WP_U1 = 6, WP_U2 = 9, WP_COS0 = 12, WP_ANGLE0 = 13,
+       WP_C = 14, WP_GLOCK = 20, WP_KLOCK = 21, WP_THICK = 22, WP_NU12 = 23, WP_K = 24,
+       WP_END = WP_K + 12 };
+
+/* Yarn stiffness of membrane_update for yarn i knocked down (bit i of k):
+ * q E1, nu21, q E2, formed as there, so the same bits. */
+static void stiffness(const double *props, int k, double out[3])
+{
+    double E1 = props[PF_WOVEN_E1], E2 = props[PF_WOVEN_E2], nu12 = props[PF_WOVEN_NU12];
+    if (k & 1)
+        E1 *= props[PF_WOVEN_KC];
+    if (k & 2)
+        E2 *= props[PF_WOVEN_KC];
+    double nu21 = nu12 * E2 / E1, q = 1.0 / (1.0 - nu12 * nu21);
+    out[0] = q * E1, out[1] = nu21, out[2] = q * E2;
+}
+
+/* The chunk kernel covers PF_WOVEN without friction and viscosity (their
+ * return map and power law stay in membrane_update). */
+static void chunk_prepare(const double *props, int nprops, pf_xprep *w)
+{
+    static_assert(WP_END <= PF_XLAW_PREP, "pf_xprep holds the chunk constants");
+    for (int k = 0; k < 6; k++)
+        w->v[WP_C + k] = props[PF_WOVEN_C0 + k];
+    w->v[WP_GLOCK] = nprops > PF_WOVEN_GLOCK ? props[PF_WOVEN_GLOCK] * DEG : 0.0;
+    w->v[WP_KLOCK] = nprops > PF_WOVEN_KLOCK ? props[PF_WOVEN_KLOCK] : 0.0;
+    w->v[WP_THICK] = props[PF_WOVEN_THICK];
+    w->v[WP_NU12] = props[PF_WOVEN_NU12];
+    for (int k = 0; k < 4; k++)
+        stiffness(props, k, w->v + WP_K + 3 * k);
+    w->chunk = !(nprops > PF_WOVEN_TAUF && props[PF_WOVEN_TAUF] > 0.0) &&
+               !(nprops > PF_WOVEN_ETA && props[PF_WOVEN_ETA] > 0.0);
+}
 
 static void woven_prepare(const double *props, int nprops, pf_xprep *w)
 {
@@ -134,6 +170,7 @@ static void woven_prepare(const double *props, int nprops, pf_xprep *w)
     w->v[WP_COS0] = pf_vec3_dot(a1, a2);
     pf_frame init = {{a1[0], a1[1], 0}, {a2[0], a2[1], 0}, 1.0, 1.0, w->v[WP_COS0]};
     w->v[WP_ANGLE0] = yarn_angle(&init);
+    chunk_prepare(props, nprops, w);
 }
 
 typedef struct {
@@ -270,6 +307,97 @@ static pf_status membrane_update(const double *props, pf_xpoint *p, int track)
     return pf_status_ok();
 }
 
+/* The chunk kernel: membrane_update's operations on PF_XCHUNK points at
+ * once, each lane a point (laws/membrane/xchunk.h).  What membrane_update
+ * does by branch (the knock-down, the locking, its failures) is a select
+ * or a flag here; atan2 (a libm call) runs one lane at a time. */
+enum { W = PF_XCHUNK };
+
+/* One of the four yarn stiffness sets k[0..3] (knock-down of yarn 1: bit
+ * 0, of yarn 2: bit 1) by the yarns' stretches. */
+static inline double pick(const double k[4], double n1, double n2)
+{
+    double tense2 = n1 < 1.0 ? k[1] : k[0], short2 = n1 < 1.0 ? k[3] : k[2];
+    return n2 < 1.0 ? short2 : tense2;
+}
+
+/* G12(|gamma|) and the locking of each lane (pf_woven_g12, membrane_update). */
+static void chunk_g12(const pf_xprep *restrict pr, const double gm[restrict W],
+                      double g[restrict W])
+{
+    const double *p = pr->v + WP_C, glock = pr->v[WP_GLOCK], klock = pr->v[WP_KLOCK];
+    for (int i = 0; i < W; i++) {
+        double ag = fabs(gm[i]);
+        g[i] = ((((p[5] * ag + p[4]) * ag + p[3]) * ag + p[2]) * ag + p[1]) * ag + p[0];
+    }
+    if (klock > 0.0)
+        for (int i = 0; i < W; i++) {
+            double ag = fabs(gm[i]), dl = ag - glock, locked = g[i] + klock * dl * dl;
+            g[i] = ag > glock ? locked : g[i];
+        }
+}
+
+/* The frame stresses, the stress, the thickness and the state of a lane. */
+static void chunk_law(const pf_xprep *restrict pr, const pf_xchunk_frame *restrict m,
+                      const pf_xchunk_frame *restrict e, const double gm[restrict W],
+                      const double ge[restrict W], pf_xchunk *restrict c)
+{
+    const double *v = pr->v;
+    double K[3][4];   /* in registers: a select between loads is a branch */
+    for (int j = 0; j < 3; j++)
+        for (int k = 0; k < 4; k++)
+            K[j][k] = v[WP_K + 3 * k + j];
+    const double nu12 = v[WP_NU12];
+    double g[W];
+    chunk_g12(pr, gm, g);
+    for (int i = 0; i < W; i++) {
+        double d0 = c->de[0][i], d1 = c->de[1][i], d3 = c->de[3][i];
+        double g1[3] = {m->g[0][0][i], m->g[0][1][i], m->g[0][2][i]};
+        double g2[3] = {m->g[1][0][i], m->g[1][1][i], m->g[1][2][i]};
+        double e0 = pf_xchunk_bilin(d0, d1, d3, g1, g1);
+        double e1 = pf_xchunk_bilin(d0, d1, d3, g2, g2);
+        double e2 = pf_xchunk_bilin(d0, d1, d3, g1, g2);
+        double n1 = m->n[0][i], n2 = m->n[1][i];
+        double qE1 = pick(K[0], n1, n2), nu21 = pick(K[1], n1, n2), qE2 = pick(K[2], n1, n2);
+        double g12 = g[i];
+        c->e_inelas[i] = 0.0 + 0.0 * 2.0 * e2;
+        double s[3] = {c->sv_old[PF_WOVEN_S11][i] + qE1 * (e0 + nu21 * e1),
+                       c->sv_old[PF_WOVEN_S22][i] + qE2 * (nu12 * e0 + e1),
+                       c->sv_old[PF_WOVEN_S12][i] - 0.0 - 0.0 + g12 * 2.0 * e2 + 0.0 + 0.0};
+        double a0 = e->g[0][0][i], a1 = e->g[0][1][i], b0 = e->g[1][0][i], b1 = e->g[1][1][i];
+        c->s_new[0][i] = pf_xchunk_sig(s, a0, a0, b0, b0);
+        c->s_new[1][i] = pf_xchunk_sig(s, a1, a1, b1, b1);
+        c->s_new[2][i] = 0.0;
+        c->s_new[3][i] = pf_xchunk_sig(s, a0, a1, b0, b1);
+        c->de[2][i] = -(d0 + d1);
+        c->sv_new[PF_WOVEN_S11][i] = s[0], c->sv_new[PF_WOVEN_S22][i] = s[1];
+        c->sv_new[PF_WOVEN_S12][i] = s[2];
+        c->sv_new[PF_WOVEN_GAMMA][i] = ge[i] / DEG;
+        c->sv_new[PF_WOVEN_LAMBDA1][i] = e->n[0][i], c->sv_new[PF_WOVEN_LAMBDA2][i] = e->n[1][i];
+    }
+    if (v[WP_THICK] != 1.0)   /* a select in the loop above would stop it vectorising */
+        for (int i = 0; i < W; i++)
+            c->de[2][i] = 0.0;
+}
+
+static void woven_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
+{
+    (void)dt;
+    double um[4][W], gm[W], ge[W];
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < W; i++)
+            um[j][i] = 0.5 * c->U0[j][i] + 0.5 * c->U1[j][i];
+    pf_xchunk_frame mid, end;
+    pf_xchunk_frame_of(um, pr->v + WP_U1, pr->v + WP_U2, &mid, c->bad);
+    pf_xchunk_frame_of(c->U1, pr->v + WP_U1, pr->v + WP_U2, &end, c->bad);
+    pf_xchunk_roots(mid.s, W);
+    pf_xchunk_roots(end.s, W);
+    for (int i = 0; i < W; i++)
+        gm[i] = pr->v[WP_ANGLE0] - atan2(mid.s[i], mid.c[i]),
+        ge[i] = pr->v[WP_ANGLE0] - atan2(end.s[i], end.c[i]);
+    chunk_law(pr, &mid, &end, gm, ge, c);
+}
+
 static pf_status woven_update(const double *props, pf_xpoint *p)
 {
     return membrane_update(props, p, 1);
@@ -285,6 +413,7 @@ const pf_xlaw pf_woven_law = {
     .nprops_min = PF_WOVEN_NPROPS, .sdvs = woven_sdvs,
     .nsdvs = sizeof woven_sdvs / sizeof woven_sdvs[0], .nstatev = PF_WOVEN_NSTATEV,
     .check = woven_check, .update = woven_update, .prepare = woven_prepare,
+    .update_chunk = woven_chunk,
 };
 
 const pf_xlaw pf_ortho_gn_law = {

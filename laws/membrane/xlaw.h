@@ -14,14 +14,35 @@
 #include <stddef.h>
 
 #define PF_XLAW_MAX_STATEV 64
-#define PF_XLAW_PREP 16
+#define PF_XLAW_PREP 40
+#define PF_XCHUNK 8
 
 /* What a law derives from its props alone (yarn directions, an initial
  * angle): worked out once per block by the adapter through the law's
  * prepare hook instead of at every point. */
 typedef struct {
     double v[PF_XLAW_PREP];
+    int chunk;                /* 1: the law's chunk kernel covers these props */
 } pf_xprep;
+
+/* PF_XCHUNK plane-stress points as structure of arrays (x[j][i]: component
+ * j of point i; symmetric order 11, 22, 33, 12), for a law's chunk kernel:
+ * one branch-free pass over the chunk that the compiler vectorises, with the
+ * same operations, in the same order, as the law's point update, so the
+ * same bits.  The chunk is always full: the adapter pads a short one with
+ * copies of a real point.  A point the kernel cannot answer (a singular
+ * frame) it flags in bad[i]; the adapter then runs the block through the
+ * point updates, which report it.  Used outside the packaging call only,
+ * with dt > 0, finite inputs and valid densities. */
+typedef struct {
+    double de[4][PF_XCHUNK];      /* in; de[2] is returned (the thickness increment) */
+    double U0[4][PF_XCHUNK], U1[4][PF_XCHUNK];
+    double s_old[4][PF_XCHUNK], s_new[4][PF_XCHUNK];
+    double sv_old[PF_XLAW_MAX_STATEV][PF_XCHUNK];
+    double sv_new[PF_XLAW_MAX_STATEV][PF_XCHUNK];   /* set to sv_old on entry */
+    double e_inelas[PF_XCHUNK];   /* dissipated energy per unit volume */
+    double bad[PF_XCHUNK];        /* nonzero: point i needs the point update */
+} pf_xchunk;
 
 typedef struct {
     int plane_stress;         /* ndir=3, nshr=1: membranes and shells */
@@ -55,6 +76,9 @@ typedef struct {
     /* The props-only work of update, once per block (may be NULL); an
      * update handed prep = NULL does it itself, with the same operations. */
     void (*prepare)(const double *props, int nprops, pf_xprep *prep);
+    /* The chunk kernel (may be NULL), for the props its prepare marked
+     * prep->chunk (the law's state and props counts already checked). */
+    void (*update_chunk)(const pf_xprep *prep, double dt, pf_xchunk *c);
 } pf_xlaw;
 
 /* The registry: every explicit membrane law linked in, NULL-terminated. */
