@@ -9,6 +9,7 @@
 #include "calib/fitcase.h"
 #include "calib/gap.h"
 #include "driver/io/json.h"
+#include "driver/rigs/rigrun.h"
 
 /* Stability is judged on the first 64 folds (HOLDOUT=SPECIMEN: one a curve). */
 #define PF_GAP_MAX_FOLDS 64
@@ -226,6 +227,23 @@ int pf_gap_tally_scored(pf_gap_role role, double size);
  * pf_gap_tally_scored. */
 void pf_gap_tally_add(pf_gap_tally *t, int kind, pf_gap_role role, double size,
                       const pf_gap_summary *s, double truth);
+/* One twin run (pf_gap_twin_run, write(ctx, ...)) and scored into t as a
+ * twin of this kind and role (pf_gap_tally_add), truth(ctx, ...) giving its
+ * true shrink when it is scored: 0, or the run's or the truth's failure. */
+typedef int (*pf_gap_twin_truth_fn)(void *ctx, const pf_gap_summary *s, double *shrink,
+                                    char *err, size_t errlen);
+int pf_gap_twin_score(const pf_entries *e, pf_gap_twin_writer write, pf_gap_twin_truth_fn truth,
+                      void *ctx, int kind, pf_gap_role role, double size, pf_gap_tally *t,
+                      char *err, size_t errlen);
+/* The population's squared errors (pf_gap_cubic_mse, into *sb for the
+ * base, *se for the effect) of the held-out predictions from *row on, for
+ * nrep replicates at condition cond of the nominal rows whose reading
+ * (column 1) w keeps: all the whole truth, law its part that scales with
+ * the thickness cubed (column 3 each); stops a replicate at the first row
+ * the predictions do not hold (pf_gap_twin_truth counts them). */
+void pf_gap_cubic_rows(const pf_gap_summary *s, double cond, int nrep, const pf_rig_table *all,
+                       const pf_rig_table *law, const pf_window *w, double sd, double noise,
+                       int *row, double *sb, double *se);
 /* A self-test's keys for one hidden effect: recovery_rate_NAME, NAME_scored,
  * coverage_NAME. */
 void pf_gap_json_family(pf_json *j, const char *name, int hits, int n, int covered);

@@ -15,10 +15,11 @@ At a fixed stroke s the punch force is the mean of the rows within 1 mm of it (t
 force of a coarse mesh jumps as a row of nodes passes the die's fillet, so one row is
 no measure of it), and the work it does per mm of stroke, d ALLWK / ds over the same
 rows, is split into friction (d ALLFD / ds), the blank's internal energy (d ALLIE / ds)
-and the rest (kinetic energy and damping).  --series prints that force for each mesh
-(named by its elements along the blank's edge, read from the first frame; a quarter
-model's forces times 4) and, for every three consecutive meshes of one refinement ratio
-r, the observed order p = log(|F1 - F2| / |F2 - F3|) / log(r) and the Richardson limit
+and the rest (kinetic energy and damping).  --series prints that force and the punch's
+work up to fixed strokes (which sums over the jumps) for each mesh (named by its
+elements along the blank's edge, read from the first frame; a quarter model's forces
+times 4) and, for every three meshes of one refinement ratio r, the
+observed order p = log(|F1 - F2| / |F2 - F3|) / log(r) and the Richardson limit
 F3 + (F3 - F2) / (r^p - 1)."""
 import csv
 import glob
@@ -83,6 +84,7 @@ def shear(cs):
 
 STROKES = (25, 50, 60, 70, 74)
 WINDOW = 1.0    # mm either side of a stroke
+WORKS = (50, 60, 70, 75)
 
 
 def at_stroke(rows, s):
@@ -117,31 +119,57 @@ def run_of(d):
     return name, list(csv.DictReader(open(hist[0]))), frames
 
 
-def series(dirs):
-    """The punch force at fixed strokes against the mesh, with observed orders."""
-    meshes = []
-    for d in dirs:
-        name, rows, frames = run_of(d)
-        x = arrays(frames[0])["Points"][0::3]
-        quarter = min(x) > -1e-9
-        n = round(math.sqrt(len(arrays(frames[0])["offsets"]))) * (2 if quarter else 1)
-        f = [at_stroke(rows, s) for s in STROKES]
-        meshes.append((n, [(4 if quarter else 1) * a[0] if a else float("nan") for a in f]))
-    print("elements along the edge: " + "  ".join(f"{s:3d} mm" for s in STROKES))
-    for n, f in meshes:
-        print(f"{n:5d}:  " + "  ".join(f"{v:6.1f}" for v in f))
-    for (n1, f1), (n2, f2), (n3, f3) in zip(meshes, meshes[1:], meshes[2:]):
+def work(rows, s):
+    """The punch's work up to stroke s (trapezoids over the rows)."""
+    w, prev = 0.0, None
+    for r in rows:
+        u, f = -float(r["U3_PUNCH"]), -float(r["RF3_PUNCH"])
+        if u > s:
+            break
+        if prev:
+            w += 0.5 * (f + prev[1]) * (u - prev[0])
+        prev = (u, f)
+    return w
+
+
+def orders(meshes):
+    """Observed order and Richardson limit of every three meshes of one ratio."""
+    triples = [(a, b, c) for i, a in enumerate(meshes) for j, b in enumerate(meshes[i + 1:])
+               for c in meshes[i + j + 2:] if abs(c[0] * a[0] - b[0] ** 2) < 1e-9]
+    for (n1, f1), (n2, f2), (n3, f3) in triples:
         r = n2 / n1
-        if abs(n3 / n2 - r) > 1e-9:
-            continue
         out = []
         for a, b, c in zip(f1, f2, f3):
             if (a - b) * (b - c) <= 0:
-                out.append("  not monotone")
+                out.append("   not monotone")
                 continue
             p = math.log(abs(a - b) / abs(b - c)) / math.log(r)
-            out.append(f"  p {p:4.2f} -> {c + (c - b) / (r ** p - 1):6.1f}")
-        print(f"{n1}/{n2}/{n3}:" + "".join(out))
+            out.append(f"  p {p:4.2f} -> {c + (c - b) / (r ** p - 1):6.0f}")
+        print(f"  {n1}/{n2}/{n3}:" + "".join(out))
+
+
+def series(dirs):
+    """The punch force at fixed strokes and its work against the mesh, with orders."""
+    force, wk = [], []
+    for d in dirs:
+        name, rows, frames = run_of(d)
+        first = arrays(frames[0])
+        quarter = min(first["Points"][0::3]) > -1e-9
+        n = round(math.sqrt(len(first["offsets"]))) * (2 if quarter else 1)
+        k = 4 if quarter else 1
+        f = [at_stroke(rows, s) for s in STROKES]
+        force.append((n, [k * a[0] if a else float("nan") for a in f]))
+        wk.append((n, [k * work(rows, s) for s in WORKS]))
+    print("punch force (N) at the stroke; elements along the blank's edge (a quarter's x 4)")
+    print("  mesh " + "".join(f"  {s:3d} mm" for s in STROKES))
+    for n, f in force:
+        print(f"  {n:4d} " + "".join(f"  {v:6.1f}" for v in f))
+    orders(force)
+    print("punch work (N mm) up to the stroke")
+    print("  mesh " + "".join(f"  {s:5d} mm" for s in WORKS))
+    for n, f in wk:
+        print(f"  {n:4d} " + "".join(f"  {v:8.0f}" for v in f))
+    orders(wk)
 
 
 def main():

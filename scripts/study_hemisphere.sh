@@ -17,7 +17,7 @@
 #             plyform build-user) through --lib
 #   meshN     the quarter on N x N elements (hemisphere_woven_quarter_mesh.sh N;
 #             mesh12 is the quarter's own mesh), for the punch force against the
-#             mesh: the series mesh6 .. mesh48 is printed last with its orders
+#             mesh: the series mesh6 .. mesh36 is printed last with its orders
 #             (hemisphere_report.py --series)
 # Each run is named after its case file (the fixture's, or for a derived case
 # the fixture's with the change, e.g. hemisphere_woven_asym_10_90), which the
@@ -29,7 +29,7 @@ set -e
 BUILD=${1:-build}
 OUT=${2:-$BUILD/study-hemisphere}
 JOBS=${JOBS:-2}
-MESHES="mesh6 mesh8 mesh12 mesh16 mesh18 mesh24 mesh36 mesh48"
+MESHES="mesh6 mesh8 mesh12 mesh16 mesh18 mesh24 mesh36"
 RUNS=${RUNS:-"fine quarter asym asym10 asym0 d45 shell shell100 userlib $MESHES"}
 PF=$BUILD/plyform
 F=fixtures/forming

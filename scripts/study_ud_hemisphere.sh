@@ -3,11 +3,11 @@
 # (UD stacks), after Doerr et al. 2017: the bending laws' props from
 # `plyform fit` on the bundled rotation-bending fixtures, then the layups
 # [0/90]s and [45/0/-45] with each law (scripts/ud_hemisphere.py writes the
-# cases), JOBS runs at a time on one thread each, nice -n 5, and the report
+# cases), JOBS runs at a time on one thread each, nice -n NICE, and the report
 # (scripts/ud_hemisphere_report.py: the table and the gnuplot figures).
-#   usage: scripts/study_ud_hemisphere.sh BUILD OUT   (N, STROKE, DT, JOBS, LAWS
-#   from the environment: elements per ply side, punch travel in mm, mass
-#   scaling target in s, parallel runs, the laws)
+#   usage: scripts/study_ud_hemisphere.sh BUILD OUT   (N, STROKE, DT, JOBS, LAWS,
+#   NICE from the environment: elements per ply side, punch travel in mm, mass
+#   scaling target in s, parallel runs, the laws, the runs' niceness)
 set -e
 BUILD=${1:-build}
 OUT=${2:-$BUILD/study-ud-hemisphere}
@@ -16,6 +16,7 @@ STROKE=${STROKE:-38}
 DT=${DT:-4e-5}
 JOBS=${JOBS:-2}
 LAWS=${LAWS:-"GM VK EB EI"}
+NICE=${NICE:-5}
 PF=$BUILD/plyform
 mkdir -p "$OUT/fit"
 
@@ -47,7 +48,7 @@ done
 ls "$OUT"/ud_*.inp | xargs -P "$JOBS" -I{} sh -c '
     c={}; n=$(basename "$c" .inp); d=$(dirname "$c")
     load=$(cut -d" " -f1 /proc/loadavg)
-    /usr/bin/time -f "%U %S %e" -o "$d/$n.time" nice -n 5 '"$PF"' form "$c" -o "$d/$n" -q \
+    /usr/bin/time -f "%U %S %e" -o "$d/$n.time" nice -n '"$NICE"' '"$PF"' form "$c" -o "$d/$n" -q \
         > "$d/$n.log" 2>&1 || true
     echo "$load" >> "$d/$n.time"'
 python3 scripts/ud_hemisphere_report.py "$OUT" "$STROKE"

@@ -1,34 +1,46 @@
 /* A cantilever strip of S4R shells on M3D4R membranes under its own weight
  * in the forming host, against the cantilever rig (driver/rigs/
- * cantilever.h, the quasi-static elastica through ugens_) on the same
- * section, for the viscous laws: Voigt-Kelvin and generalized Maxwell
- * (PF_BEND_VK, PF_BEND_MAXWELL).  The elastic law's strip is
- * tests/test_form_shell.c's (a smooth ramp and a hold, whose static part
- * does not depend on the load's history); here the history is the rig's.
+ * cantilever.h: the quasi-static elastica through ugens_) on the same
+ * section, for the viscous laws: generalized Maxwell and Voigt-Kelvin
+ * (PF_BEND_MAXWELL, PF_BEND_VK).  The elastic law's strip is
+ * tests/test_form_shell.c's (a smooth ramp and a hold: its static part does
+ * not depend on the load's history); here the history is the rig's.
  *
  * The strip: 300 x 25 mm, t = 1 mm, ne x 1 elements, x = 0 clamped
  * (ENCASTRE), 1600 g/m^2 under g as nodal loads q A ramped linearly over
- * T = 8 s, as the rig loads its gravity (lambda = t / T in equal steps);
- * the tip deflection at t = T against the rig's at the end of its ramp.
- * Both laws are rate dependent over the ramp: VK's retardation time eta /
- * E = 2 s leaves the tip well short of the elastica of E at t = T, the
- * Maxwell branches (0.1 s and 2 s) stiffen it.
+ * T = 8 s, as the rig loads its gravity; the tip deflection at t = 2, 4, 6
+ * and 8 s against the rig run to that time with that share of the load
+ * (the same history).  Both laws are rate dependent over the ramp: the
+ * Maxwell branches (relaxation times 2 s and 0.1 s on an equilibrium
+ * spring of half the elastic fixture's modulus) relax while it loads; VK's
+ * retardation time eta / E = 2 s holds the tip back early in the ramp.
  *
- * What differs, and what it costs:
- *   the rig has no inertia: the strip's first bending frequency is some 11
- *     rad/s, damped by the laws' viscosity (VK: stiffness proportional,
- *     damping ratio omega tau / 2 = 11; Maxwell: the 0.1 s branch, omega
- *     tau ~ 1); what is left of inertia at t = T is measured by running the
- *     strip again with a quarter of the density (the nodal loads are
- *     independent of it) and is asserted to be below the mesh error;
- *   the rig's time steps: its curvature is piecewise linear between load
- *     steps, VK's dashpot then takes backward Euler's first-order error,
- *     Maxwell's exponential integrator is exact on the path, second order
- *     in the path: the rig's tip is extrapolated over 100, 200 and 400 load
- *     steps with the observed order asserted (1 and 2);
- *   the rig's segments (second order, tests/test_cantilever.c): 80;
- *   the shells' mesh: 4, 8 and 16 elements, the observed order of the tip
- *     deflection and the extrapolated one against the rig's. */
+ * The rig's reference at each time: 80 segments and 10 load steps a
+ * second, extrapolated in its steps (Maxwell's exponential integrator is
+ * exact on the rig's piecewise-linear curvature path, which is second
+ * order; VK's dashpot on it is backward Euler, first order: both orders
+ * observed over 2.5 / 5 / 10 steps a second and asserted) and in its
+ * segments (second order, tests/test_cantilever.c: 40 and 80).
+ *
+ * What the comparison measures (numbers in docs/forming.md):
+ *   Maxwell: the shells' mesh, order 2.2 at t = 8 (4, 8, 16 elements),
+ *     extrapolated to 1.4e-4 above the rig: 6e-5 of it the strip's inertia
+ *     (the rig has none; a quarter of the density, the nodal loads
+ *     unchanged, takes 4.4e-5 off on 8 elements, and it goes with the
+ *     density), the rest the membrane's stretch (E t = 50 N/mm; the rig is
+ *     inextensible) as on the elastic strip; at t = 2, where the tip moves
+ *     fastest, the inertia leads: 1.6e-3 short on any mesh, 2.5e-4 with a
+ *     quarter of the density.
+ *   VK: the same at t = 8, but early in the ramp the shells fall far short
+ *     (28 % at t = 2): the shells' rotary inertia.  A dashpot on the
+ *     rotations needs I >= c dt / 2 to be stable in central differences,
+ *     and the host scales I to k d_m^2 with k the section's tangent bound,
+ *     which for VK holds eta / dt (form_shell.h, "Rotary inertia"): here
+ *     some 1e7 times the physical m t^2 / 12, and the strip's bending mode
+ *     then carries far more rotary than translational inertia.  I goes
+ *     with the square root of the density (d_m^2 / dt), and the deficit
+ *     with it: asserted halved at a quarter of the density, the mark of
+ *     that cause; a limit of the host, not of the law (docs/forming.md). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -52,24 +64,29 @@
 #define GRAV 9810.0
 #define QW (RHO * THK * GRAV)   /* weight per unit area, N/mm^2 */
 #define TRAMP 8.0           /* the linear ramp, s */
-#define EB 1430.4           /* B = E t^3 / 12 = 119.2 N mm */
+#define EB 1430.4           /* the elastic fixture's modulus: E t^3 / 12 = 119.2 N mm */
+#define NT 4                /* compared at t = 2, 4, 6, 8 s */
+#define NROW 800            /* history rows over the ramp */
 
 typedef struct {
     const char *elset;
     int nprops, nstatev;
     double props[17];
-    double order_rig;       /* the rig's order in its load steps */
+    double rig_order;       /* the rig's order in its load steps */
 } law;
 
-static const law LAWS[2] = {
-    {"PF_BEND_VK_STRIP", 12, 7, {THK, 1, 0, 90, 1, 1, 0, EB, 2.0 * EB, 0, 0, 1}, 1.0},
-    {"PF_BEND_MAXWELL_STRIP", 17, 11,
-     {THK, 1, 0, 90, 1, 1, 0, 0.5 * EB, 2, 0.5 * EB, 0.5 * EB * 2.0, 0, 0, EB, EB * 0.1, 0,
-      0},
-     2.0},
-};
+static const law MAXWELL = {"PF_BEND_MAXWELL_STRIP", 17, 11,
+                            {THK, 1, 0, 90, 1, 1, 0, 0.5 * EB, 2, 0.5 * EB, EB, 0, 0, EB,
+                             0.1 * EB, 0, 0},
+                            2.0};
+static const law VK = {"PF_BEND_VK_STRIP", 12, 7, {THK, 1, 0, 90, 1, 1, 0, EB, 2.0 * EB, 0, 0, 1},
+                       1.0};
 
-static double rig_tip_at(const law *l, int nseg, int steps, double time);
+static double t_at(int i)
+{
+    return TRAMP * (i + 1) / NT;
+}
+
 /* ---- the shells ---- */
 
 static char *strip_case(const law *l, int ne, double rho)
@@ -102,14 +119,16 @@ static char *strip_case(const law *l, int ne, double rho)
                  "*AMPLITUDE, NAME=RAMP\n 0., 0.\n %.17g, 1.\n"
                  "*STEP\n*DYNAMIC, EXPLICIT\n , %.17g\n*BOUNDARY\n CLAMP, ENCASTRE\n"
                  "*CLOAD, AMPLITUDE=RAMP\n MID, 3, %.17g\n TIP, 3, %.17g\n"
-                 "*OUTPUT, HISTORY, NUMBER INTERVAL=4\n*END STEP\n",
-             TRAMP, TRAMP, f, 0.5 * f);
+                 "*OUTPUT, HISTORY, NUMBER INTERVAL=%d\n*END STEP\n",
+             TRAMP, TRAMP, f, 0.5 * f, NROW);
     return b.b;
 }
 
+/* The tip's deflection (downward, the two tip nodes' mean) at the NT
+ * times, linear between the history rows that bracket each. */
 typedef struct {
-    int ne;
-    double t, w;            /* the last row's time and tip deflection (downward) */
+    int ne, next;
+    double t0, w0, w[NT];
 } tip;
 
 static int tip_row(void *ctx, const pf_form_run *r)
@@ -117,12 +136,16 @@ static int tip_row(void *ctx, const pf_form_run *r)
     tip *s = ctx;
     const double *x = pf_form_run_x(r);
     int a = s->ne, b = 2 * s->ne + 1;
-    s->t = pf_form_run_energy(r)->time, s->w = -0.5 * (x[3 * a + 2] + x[3 * b + 2]);
-    print_message("t %.6f w %.10g\n", s->t, s->w);
+    double t = pf_form_run_energy(r)->time, w = -0.5 * (x[3 * a + 2] + x[3 * b + 2]);
+    while (s->next < NT && t >= t_at(s->next) - 1e-12) {
+        double tn = t_at(s->next);
+        s->w[s->next++] = t > s->t0 ? s->w0 + (w - s->w0) * (tn - s->t0) / (t - s->t0) : w;
+    }
+    s->t0 = t, s->w0 = w;
     return 0;
 }
 
-static double strip_tip(const law *l, int ne, double rho)
+static void strip_tip(const law *l, int ne, double rho, double w[NT])
 {
     pf_form_case fc;
     pf_form_membrane mb;
@@ -138,17 +161,19 @@ static double strip_tip(const law *l, int ne, double rho)
     pf_form_job job = form_test_job(&fc, &mb, NULL, tip_row, &s);
     job.step.sh = &sh;
     form_test_run(&job);
-    print_message("I %g kr %g tan %g %g kt %g\n", sh.I[5], sh.kr[4], sh.tan[8], sh.tan[9], sh.kt[4]);
     pf_form_shell_close(&sh);
     pf_form_membrane_close(&mb);
     pf_form_case_free(&fc);
-    assert_true(fabs(s.t - TRAMP) < 1e-9);
-    return s.w;
+    assert_int_equal(s.next, NT);
+    assert_true(fabs(s.t0 - TRAMP) < 1e-9);
+    memcpy(w, s.w, sizeof s.w);
 }
 
 /* ---- the rig ---- */
 
-static double rig_tip_at(const law *l, int nseg, int steps, double time)
+/* The rig's tip at time t with the load q t / T (the same linear history),
+ * nseg segments, rate load steps a second. */
+static double rig_tip(const law *l, int nseg, double rate, double t)
 {
     pf_entries e;
     pf_entries_builtin(&e);
@@ -156,8 +181,9 @@ static double rig_tip_at(const law *l, int nseg, int steps, double time)
     snprintf(sec.elset, sizeof sec.elset, "%s", l->elset);
     sec.thickness = THK, sec.nprops = l->nprops, sec.nstatev = l->nstatev;
     sec.props = (double *)l->props;
-    pf_cantilever_setup s = {.length = LEN, .width = WID, .q = QW * time / TRAMP, .g = GRAV, .time = time,
-                             .tol = 1e-12, .nseg = nseg, .steps = steps, .maxit = 30};
+    pf_cantilever_setup s = {.length = LEN, .width = WID, .q = QW * t / TRAMP, .g = GRAV,
+                             .time = t, .tol = 1e-12, .nseg = nseg,
+                             .steps = (int)lround(rate * t), .maxit = 30};
     pf_cantilever_result r;
     char err[512];
     int rc = pf_cantilever_run(&sec, &e, &s, &r, err, sizeof err);
@@ -167,24 +193,97 @@ static double rig_tip_at(const law *l, int nseg, int steps, double time)
     return w;
 }
 
-static void test_cantilever_viscous(void **state)
+/* The rig's reference at the NT times: 80 segments at 20 steps a second,
+ * extrapolated in steps (order rig_order, from 10 a second) and segments
+ * (order 2, from 40).  At t = 8 the order in steps is observed (5, 10, 20
+ * a second) and asserted. */
+static void rig_reference(const law *l, double ref[NT])
+{
+    double w5 = rig_tip(l, 80, 5.0, TRAMP), w10 = rig_tip(l, 80, 10.0, TRAMP);
+    double w20 = rig_tip(l, 80, 20.0, TRAMP), p = log2((w5 - w10) / (w10 - w20));
+    print_message("%s rig at t = %g: %.10g / %.10g / %.10g mm at 5 / 10 / 20 steps a second: "
+                  "order %.3f\n", l->elset, TRAMP, w5, w10, w20, p);
+    assert_true(fabs(p - l->rig_order) < 0.3);
+    for (int i = 0; i < NT; i++) {
+        double t = t_at(i), a = i == NT - 1 ? w20 : rig_tip(l, 80, 20.0, t);
+        double b = i == NT - 1 ? w10 : rig_tip(l, 80, 10.0, t), c = rig_tip(l, 40, 20.0, t);
+        ref[i] = a + (a - b) / (pow(2.0, l->rig_order) - 1.0) + (a - c) / 3.0;
+        print_message("  t = %g s: rig %.10g mm (steps %+.2e, segments %+.2e)\n", t, ref[i],
+                      (a - b) / (pow(2.0, l->rig_order) - 1.0), (a - c) / 3.0);
+    }
+}
+
+static void show(const char *what, const double w[NT], const double ref[NT])
+{
+    print_message("  %-26s", what);
+    for (int i = 0; i < NT; i++)
+        print_message(" %10.6f (%+.2e)", w[i], w[i] / ref[i] - 1.0);
+    print_message("\n");
+}
+
+static void test_cantilever_maxwell(void **state)
 {
     (void)state;
-    for (int k = 0; k < 2; k++)
-    for (int i = 1; i <= 4; i++)
-        print_message("%s rig t %d: %.10g %.10g\n", LAWS[k].elset, 2 * i, rig_tip_at(&LAWS[k], 80, 25 * i, 2.0 * i), rig_tip_at(&LAWS[k], 80, 50 * i, 2.0 * i));
-    for (int k = 0; k < 2; k++) {
-    print_message("%s 8 shells\n", LAWS[k].elset);
-    strip_tip(&LAWS[k], 8, RHO);
-    print_message("SECOND\n");
-    strip_tip(&LAWS[k], 8, RHO / 4);
+    double ref[NT], w[3][NT], wq[NT];
+    rig_reference(&MAXWELL, ref);
+    for (int k = 0; k < 3; k++) {
+        char what[40];
+        strip_tip(&MAXWELL, 4 << k, RHO, w[k]);
+        snprintf(what, sizeof what, "%d shells:", 4 << k);
+        show(what, w[k], ref);
     }
+    strip_tip(&MAXWELL, 8, 0.25 * RHO, wq);
+    show("8 shells, density / 4:", wq, ref);
+    const int e = NT - 1;
+    double p = log2((w[0][e] - w[1][e]) / (w[1][e] - w[2][e]));
+    double winf = w[2][e] + (w[2][e] - w[1][e]) / (pow(2.0, p) - 1.0);
+    print_message("  order of the tip at t = %g: %.3f; extrapolated %.9g mm (rig %+.2e)\n",
+                  TRAMP, p, winf, winf / ref[e] - 1.0);
+    /* at t = 8 the mesh: converging from above at second order to 1.4e-4
+     * above the rig, inertia and membrane stretch (the head comment); the
+     * inertia (8 elements, a quarter of the density) -4.4e-5 there */
+    assert_true(w[0][e] > w[1][e] && w[1][e] > w[2][e] && w[2][e] > ref[e]);
+    assert_true(p > 1.8 && p < 2.6);
+    assert_true(fabs(winf / ref[e] - 1.0) < 2e-4);
+    assert_true(fabs(wq[e] / w[1][e] - 1.0) < 1e-4);
+    /* at t = 2 the strip's inertia: 1.6e-3 short on 8 elements, 2.5e-4
+     * with a quarter of the density; over the ramp within 2e-3, 16 elements */
+    assert_true(w[1][0] < ref[0] && fabs(w[1][0] / ref[0] - 1.0) < 2e-3);
+    assert_true(fabs(wq[0] / ref[0] - 1.0) < 0.25 * fabs(w[1][0] / ref[0] - 1.0));
+    for (int i = 0; i < NT; i++)
+        assert_true(fabs(w[2][i] / ref[i] - 1.0) < 2e-3);
+}
+
+static void test_cantilever_vk(void **state)
+{
+    (void)state;
+    double ref[NT], w[NT], wq[NT];
+    rig_reference(&VK, ref);
+    strip_tip(&VK, 8, RHO, w);
+    show("8 shells:", w, ref);
+    strip_tip(&VK, 8, 0.25 * RHO, wq);
+    show("8 shells, density / 4:", wq, ref);
+    double d = w[0] / ref[0] - 1.0, dq = wq[0] / ref[0] - 1.0;
+    print_message("  deficit at t = %g: %.3e, with a quarter of the density %.3e (ratio %.3f; "
+                  "the rotary inertia's square root of the density: 0.5)\n", t_at(0), d, dq,
+                  dq / d);
+    /* at the end of the ramp the lag has relaxed (exp(-T / tau) = 0.018):
+     * within 3e-4 of the rig (measured -1.3e-4 / -1.9e-4) */
+    assert_true(fabs(w[NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
+    assert_true(fabs(wq[NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
+    /* early in the ramp the rotary inertia: short by some 28 %, halved with
+     * the density / 4 (I ~ sqrt(density)); smaller at every later time */
+    assert_true(d < -0.2 && d > -0.35);
+    assert_true(dq / d > 0.45 && dq / d < 0.55);
+    for (int i = 1; i < NT; i++)
+        assert_true(w[i] / ref[i] - 1.0 > w[i - 1] / ref[i - 1] - 1.0);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_cantilever_viscous),
+        cmocka_unit_test(test_cantilever_maxwell),
+        cmocka_unit_test(test_cantilever_vk),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -720,9 +720,11 @@ static void test_rotation_bending_vk(void **state)
 
 /* ---- bad input: named errors ---- */
 
-/* plyform's vugens_ with its ddndde thrown away: a user section that gives
- * the solver no tangent. */
-static void vugens_no_tangent(const int *nblock, const int *ndir, const int *nshr,
+/* plyform's vugens_, broken by section name as a user routine dispatches:
+ * PF_BEND_ELASTIC_S gives the solver no tangent (ddndde thrown away);
+ * PF_BEND_ELASTIC_LOST softens past zero from increment 5 on (dM22/dk22
+ * negated), a tangent the stable increment cannot be built on. */
+static void vugens_faulty(const int *nblock, const int *ndir, const int *nshr,
                               const int *nstatev, const int *nfieldv, const int *jElem,
                               const int *kIntPt, const int *kIncr, const pf_real *stepTime,
                               const pf_real *totalTime, const pf_real *dt, const char *name,
@@ -743,14 +745,19 @@ static void vugens_no_tangent(const int *nblock, const int *ndir, const int *nsh
             props, thickness, tempNew, fieldNew, defgradNew, forceOld, momentOld, stateOld,
             enerInternOld, enerInelasOld, forceNew, momentNew, stateNew, enerInternNew,
             enerInelasNew, ddndde, tvsDamage, len);
-    memset(ddndde, 0, 36 * (size_t)*nblock * sizeof *ddndde);
+    const size_t nb = (size_t)*nblock;
+    if (strncmp(name, "PF_BEND_ELASTIC_S ", 18) == 0)
+        memset(ddndde, 0, 36 * nb * sizeof *ddndde);
+    if (strncmp(name, "PF_BEND_ELASTIC_LOST ", 21) == 0 && *kIncr >= 5)
+        for (size_t i = 0; i < nb; i++)
+            ddndde[i + nb * (4 + 6 * 4)] = -ddndde[i + nb * (4 + 6 * 4)];
 }
 
-/* The one-element case with the shell lines replaced, its sections bound to
- * fn: an error containing want. */
-static void refused_by(const char *shell, const char *want, pf_vugens_fn fn)
+/* Reads the one-element case with the shell lines replaced and opens its
+ * shells, the sections bound to fn: 0, or -1 and the message in err. */
+static int try_open(const char *shell, pf_vugens_fn fn, char *err, size_t errlen)
 {
-    char text[4096], err[1024] = "";
+    char text[4096];
     snprintf(text, sizeof text,
              "*NODE\n 1, 0., 0.\n 2, 10., 0.\n 3, 10., 10.\n 4, 0., 10.\n"
              "*ELEMENT, TYPE=M3D4R, ELSET=PLY\n 1, 1, 2, 3, 4\n%s"
@@ -759,16 +766,25 @@ static void refused_by(const char *shell, const char *want, pf_vugens_fn fn)
              "*USER MATERIAL, CONSTANTS=2\n 1000., 0.\n"
              "*STEP\n*DYNAMIC, EXPLICIT\n , 1.\n*BOUNDARY\n 1, 1, 6\n*END STEP\n", shell);
     pf_form_case fc;
-    int rc = pf_form_case_read_string(text, "bad.inp", &fc, err, sizeof err);
+    err[0] = '\0';
+    int rc = pf_form_case_read_string(text, "bad.inp", &fc, err, errlen);
     if (rc == 0) {
         for (int k = 0; k < fc.shell.nsec; k++)
             fc.shell.secs[k].vugens = fn;
         pf_form_shell sh;
-        rc = pf_form_shell_open(&sh, &fc.mesh, &fc.shell, 8, err, sizeof err);
+        rc = pf_form_shell_open(&sh, &fc.mesh, &fc.shell, 8, err, errlen);
         if (rc == 0)
             pf_form_shell_close(&sh);
         pf_form_case_free(&fc);
     }
+    return rc;
+}
+
+/* The same: an error containing want. */
+static void refused_by(const char *shell, const char *want, pf_vugens_fn fn)
+{
+    char err[1024];
+    int rc = try_open(shell, fn, err, sizeof err);
     print_message("%s\n", err);
     assert_int_equal(rc, -1);
     assert_non_null(strstr(err, want));
@@ -809,8 +825,119 @@ static void test_bad_input(void **state)
             "section PF_BEND_ELASTIC_S");
     snprintf(t, sizeof t, "*ELEMENT, TYPE=S4R, ELSET=PF_BEND_ELASTIC_S\n 2, 1, 2, 3, 4\n%s",
              sec);
-    refused_by(t, "section PF_BEND_ELASTIC_S (bad.inp:10): the packaging call's ddndde gives "
-               "a bending stiffness dM11/dk11 = 0", vugens_no_tangent);
+    refused_by(t, "section PF_BEND_ELASTIC_S (bad.inp:10): vugens_ packaging call (t = 0), "
+               "element 2: ddndde gives the bending stiffness dM11/dk11 = 0, dM22/dk22 = 0: "
+               "the shell needs both > 0", vugens_faulty);
+    /* an orientation whose 1 axis is 0.05 deg off the normal: its
+     * projection, the fibre direction, would turn with the rounding of the
+     * normal; 0.2 deg off it is taken */
+#define TILT                                                                                \
+    "*ELEMENT, TYPE=S4R, ELSET=PF_BEND_ELASTIC_S\n 2, 1, 2, 3, 4\n"                            \
+    "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_S, USER, PROPERTIES=8, VARIABLES=3, "       \
+    "ORIENTATION=TILT\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 125.\n"                          \
+    "*ORIENTATION, NAME=TILT\n %.17g, 0., 1., 0., 1., 0.\n"
+    snprintf(t, sizeof t, TILT, tan(0.05 * M_PI / 180.0));
+    refused(t, "shell element 2 (section PF_BEND_ELASTIC_S, bad.inp:10): the orientation's 1 "
+            "axis is 0.05 deg from the element normal, not in the ply's plane");
+    char err[1024];
+    snprintf(t, sizeof t, TILT, tan(0.2 * M_PI / 180.0));
+    int rc = try_open(t, vugens_, err, sizeof err);
+    PF_ASSERT_OK(rc, err);
+}
+
+/* Two plies 0.35 mm apart, each an M3D4R (0.3 mm) with an S4R on it (ply
+ * 1's 0.3 mm, ply 2's thickness t2), in contact: with t2 = 0.5 the shells'
+ * faces would start 0.05 mm inside each other where the contact (the
+ * membranes' offsets, 0.3) sees them apart: refused, naming the pair's
+ * line, the surface, the shell and its section, the membrane. */
+static int two_plies(double t2, char *err, size_t errlen)
+{
+    char text[4096];
+    snprintf(text, sizeof text,
+             "*NODE\n 1, 0., 0.\n 2, 10., 0.\n 3, 10., 10.\n 4, 0., 10.\n"
+             " 11, 0., 0., 0.35\n 12, 10., 0., 0.35\n 13, 10., 10., 0.35\n 14, 0., 10., 0.35\n"
+             "*ELEMENT, TYPE=M3D4R, ELSET=PLY1\n 1, 1, 2, 3, 4\n"
+             "*ELEMENT, TYPE=M3D4R, ELSET=PLY2\n 11, 11, 12, 13, 14\n"
+             "*ELEMENT, TYPE=S4R, ELSET=PF_BEND_ELASTIC_A\n 2, 1, 2, 3, 4\n"
+             "*ELEMENT, TYPE=S4R, ELSET=PF_BEND_ELASTIC_B\n 12, 11, 12, 13, 14\n"
+             "*MEMBRANE SECTION, ELSET=PLY1, MATERIAL=PF_ISO_PLY\n 0.3\n"
+             "*MEMBRANE SECTION, ELSET=PLY2, MATERIAL=PF_ISO_PLY\n 0.3\n"
+             "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1.\n"
+             "*USER MATERIAL, CONSTANTS=2\n 1000., 0.\n"
+             "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_A, USER, PROPERTIES=8, VARIABLES=3\n"
+             " 0.3\n 0.3, 1., 0., 90., 1., 1., 0., 125.\n"
+             "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_B, USER, PROPERTIES=8, VARIABLES=3\n"
+             " %g\n %g, 1., 0., 90., 1., 1., 0., 125.\n"
+             "*SURFACE, TYPE=ELEMENT, NAME=S1\n PLY1\n*SURFACE, TYPE=ELEMENT, NAME=S2\n PLY2\n"
+             "*SURFACE INTERACTION, NAME=FRIC\n*FRICTION\n 0.3\n"
+             "*CONTACT PAIR, INTERACTION=FRIC\n S2, S1\n"
+             "*STEP\n*DYNAMIC, EXPLICIT\n , 1.\n*BOUNDARY\n 1, 1, 6\n*END STEP\n", t2, t2);
+    pf_form_case fc;
+    err[0] = '\0';
+    int rc = pf_form_case_read_string(text, "plies.inp", &fc, err, errlen);
+    if (rc == 0) {
+        assert_int_equal(fc.npairs, 1);
+        pf_form_case_free(&fc);
+    }
+    return rc;
+}
+
+static void test_ply_thickness(void **state)
+{
+    (void)state;
+    char err[1024];
+    int rc = two_plies(0.3, err, sizeof err);
+    PF_ASSERT_OK(rc, err);
+    assert_int_equal(two_plies(0.5, err, sizeof err), -1);
+    print_message("%s\n", err);
+    assert_non_null(strstr(err, "plies.inp:41: surface S2: shell element 12 (section "
+                                "PF_BEND_ELASTIC_B, plies.inp:30) is 0.5 thick on membrane "
+                                "element 11 of 0.3: the contact between the plies keeps the "
+                                "membranes' offsets"));
+}
+
+/* The curvature and moments of the last history row. */
+typedef struct {
+    long inc;
+    double K[3], M[3];
+    const pf_form_shell *sh;
+} last_row;
+
+static int keep_last(void *ctx, const pf_form_run *r)
+{
+    last_row *l = ctx;
+    l->inc = pf_form_run_energy(r)->inc;
+    memcpy(l->K, l->sh->K, sizeof l->K), memcpy(l->M, l->sh->M, sizeof l->M);
+    return 0;
+}
+
+/* A section whose tangent softens past zero during the run: the increment
+ * that meets it stops the run naming it, and the element keeps the state
+ * of the increment before (curvature, moments: nothing half-written). */
+static void test_bending_lost_mid_run(void **state)
+{
+    (void)state;
+    char text[4096], err[1024];
+    one_element_case(text, sizeof text, "PF_BEND_ELASTIC_LOST",
+                     "PROPERTIES=8, VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 125.\n");
+    shell_job j;
+    open_job(&j, text);
+    j.fc.shell.secs[0].vugens = vugens_faulty;
+    last_row l = {.inc = -1, .sh = &j.sh};
+    pf_form_job job = form_test_job(&j.fc, &j.mb, NULL, keep_last, &l);
+    job.step.sh = &j.sh;
+    int rc = pf_form_explicit_run(&job, err, sizeof err);
+    print_message("%s\n", err);
+    assert_int_equal(rc, -1);
+    assert_non_null(strstr(err, "increment 5, t = 0.05: section PF_BEND_ELASTIC_LOST "
+                                "(shell.inp:19): vugens_ call, element 2: ddndde gives the "
+                                "bending stiffness dM11/dk11 = "));
+    assert_non_null(strstr(err, ", dM22/dk22 = -"));
+    assert_int_equal(l.inc, 4);
+    assert_memory_equal(j.sh.K, l.K, sizeof l.K);
+    assert_memory_equal(j.sh.M, l.M, sizeof l.M);
+    assert_true(l.M[0] != 0.0);
+    close_job(&j);
 }
 
 int main(void)
@@ -823,6 +950,8 @@ int main(void)
         cmocka_unit_test(test_cantilever_strip),
         cmocka_unit_test(test_rotation_bending_vk),
         cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_bending_lost_mid_run),
+        cmocka_unit_test(test_ply_thickness),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -287,14 +287,14 @@ void vumat_(const int *nblock, const int *ndir, const int *nshr, const int *nsta
     prep.chunk = 0;
     if (law->prepare)
         law->prepare(pd, *nprops, &prep);
+    const int packaging = *stepTime == 0 && *totalTime == 0;
+    if (law->update_chunk && nb >= PF_XCHUNK && ns == 1 && *lanneal != 1 && !packaging &&
+        *dt > 0 && inputs_finite)
+        law->prepare_chunk(pd, *nprops, &prep);
     const xarrays arr = {nb, nsv, stretchOld, stretchNew, stressOld, stateOld, enerInternOld,
                          enerInelasOld, density, strainInc, stressNew, stateNew, enerInternNew,
                          enerInelasNew};
-    const int packaging = *stepTime == 0 && *totalTime == 0;
-    int k = law->update_chunk && prep.chunk && ns == 1 && *lanneal != 1 && !packaging &&
-                    *dt > 0 && inputs_finite
-                ? run_chunks(law, &prep, *dt, &arr)
-                : 0;
+    int k = prep.chunk ? run_chunks(law, &prep, *dt, &arr) : 0;
     /* Zeroed once, and only for the point path (its 1.7 kB cost as much as a
      * law): per point, every field a kernel reads is set below and every one
      * it writes reset. */

@@ -646,6 +646,40 @@ void pf_gap_tally_add(pf_gap_tally *t, int kind, pf_gap_role role, double size,
     }
 }
 
+int pf_gap_twin_score(const pf_entries *e, pf_gap_twin_writer write, pf_gap_twin_truth_fn truth,
+                      void *ctx, int kind, pf_gap_role role, double size, pf_gap_tally *t,
+                      char *err, size_t errlen)
+{
+    pf_gap_summary s;
+    int rc = pf_gap_twin_run(e, write, ctx, &s, err, errlen);
+    if (rc != 0)
+        return rc;
+    double shrink = NAN;
+    if (pf_gap_tally_scored(role, size) && (rc = truth(ctx, &s, &shrink, err, errlen)) != 0)
+        return rc;
+    pf_gap_tally_add(t, kind, role, size, &s, shrink);
+    return 0;
+}
+
+void pf_gap_cubic_rows(const pf_gap_summary *s, double cond, int nrep, const pf_rig_table *all,
+                       const pf_rig_table *law, const pf_window *w, double sd, double noise,
+                       int *row, double *sb, double *se)
+{
+    for (int k = 0; k < nrep; k++)
+        for (int r = 0; r < all->nrows; r++) {
+            const double *a = all->v + (size_t)r * all->ncols;
+            if (!pf_window_keeps(w, a[1]))
+                continue;
+            const double *p = *row < s->npred ? s->pred[*row] : NULL;
+            if (!p || p[0] != cond || p[1] != a[1])
+                break;
+            (*row)++;
+            double L = law->v[(size_t)r * law->ncols + 3], I = a[3] - L;
+            *sb += pf_gap_cubic_mse(p[2], L, I, sd, noise);
+            *se += pf_gap_cubic_mse(p[3], L, I, sd, noise);
+        }
+}
+
 void pf_gap_selftest_json_begin(pf_json *j, const char *menu, int ntwins)
 {
     pf_json_init(j);

@@ -261,24 +261,22 @@ static int write_twin(void *ctx, const char *dir, char *err, size_t errlen)
                                                      : 0;
 }
 
+static int twin_truth(void *ctx, const pf_gap_summary *s, double *shrink, char *err,
+                      size_t errlen)
+{
+    itwin_job *j = ctx;
+    return population_shrink(j->e, j->tw, s, shrink, err, errlen);
+}
+
 static int one_twin(const pf_entries *e, itwin *tw, const pf_gap_selftest_opts *o,
                     pf_gap_tally *t, char *err, size_t errlen)
 {
-    pf_gap_summary s;
     itwin_job j = {e, tw, o};
-    int rc = pf_gap_twin_run(e, write_twin, &j, &s, err, errlen);
-    if (rc != 0)
-        return rc;
     int k = tw->kind;
     pf_gap_role role = k == IT_NONE || k == IT_NONE_T ? PF_GAP_NOTHING_HIDDEN
                        : k == IT_OFFMENU              ? PF_GAP_OFF_MENU
                                                       : PF_GAP_HIDDEN;
-    double truth = NAN;
-    if (pf_gap_tally_scored(role, tw->size) &&
-        (rc = population_shrink(e, tw, &s, &truth, err, errlen)) != 0)
-        return rc;
-    pf_gap_tally_add(t, k, role, tw->size, &s, truth);
-    return 0;
+    return pf_gap_twin_score(e, write_twin, twin_truth, &j, k, role, tw->size, t, err, errlen);
 }
 
 static int hidden_total(const int *a)

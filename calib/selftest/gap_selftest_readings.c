@@ -205,19 +205,8 @@ static int population_shrink(const pf_entries *e, const rtwin *tw, const pf_gap_
             nominal_close(&n);
             return -1;
         }
-        for (int k = 0; k < NREP; k++)
-            for (int r = 1; r < n.all.nrows; r++) {
-                double x = COL(&n.all, r, 1);
-                if (!pf_window_keeps(&WINDOW, x))
-                    continue;
-                const double *p = row < s->npred ? s->pred[row] : NULL;
-                if (!p || p[0] != RPM[i] || p[1] != x)
-                    break;   /* counted below */
-                row++;
-                double L = COL(&n.law, r, 3), I = COL(&n.all, r, 3) - L;
-                sb += pf_gap_cubic_mse(p[2], L, I, THICK_SD, NOISE);
-                se += pf_gap_cubic_mse(p[3], L, I, THICK_SD, NOISE);
-            }
+        pf_gap_cubic_rows(s, RPM[i], NREP, &n.all, &n.law, &WINDOW, THICK_SD, NOISE, &row, &sb,
+                          &se);
         nominal_close(&n);
     }
     return pf_gap_twin_truth("readings", row, s, sb, se, shrink, err, errlen);
@@ -238,23 +227,22 @@ static int write_twin(void *ctx, const char *dir, char *err, size_t errlen)
                                                                                           : 0;
 }
 
+static int twin_truth(void *ctx, const pf_gap_summary *s, double *shrink, char *err,
+                      size_t errlen)
+{
+    rtwin_job *j = ctx;
+    return population_shrink(j->e, j->tw, s, shrink, err, errlen);
+}
+
 static int one_twin(const pf_entries *e, rtwin *tw, const pf_gap_selftest_opts *o,
                     pf_gap_tally *t, char *err, size_t errlen)
 {
-    pf_gap_summary s;
     rtwin_job j = {e, tw, o};
-    int rc = pf_gap_twin_run(e, write_twin, &j, &s, err, errlen);
-    if (rc != 0)
-        return rc;
     pf_gap_role role = tw->kind == RD_NONE      ? PF_GAP_NOTHING_HIDDEN
                        : tw->kind == RD_OFFMENU ? PF_GAP_OFF_MENU
                                                 : PF_GAP_HIDDEN;
-    double truth = NAN;
-    if (pf_gap_tally_scored(role, tw->size) &&
-        (rc = population_shrink(e, tw, &s, &truth, err, errlen)) != 0)
-        return rc;
-    pf_gap_tally_add(t, tw->kind, role, tw->size, &s, truth);
-    return 0;
+    return pf_gap_twin_score(e, write_twin, twin_truth, &j, tw->kind, role, tw->size, t, err,
+                             errlen);
 }
 
 static void report(const pf_gap_tally *t, const pf_gap_selftest_opts *o)

@@ -639,7 +639,9 @@ static void forces(pf_form_shell *sh, int e, double dt)
 }
 
 /* Block k (elements first .. first + n - 1, one section) on thread tid's
- * buffers: kinematics, one call, the answers. */
+ * buffers: kinematics, one call, the answers.  The elements' state changes
+ * only after the call is accepted: a refused one leaves it as the last
+ * increment left it. */
 int pf_form_shell_block(pf_form_shell *sh, int k, int tid, const double *x, const double *v,
                         double t, double dt, long inc, char *err, size_t errlen)
 {
@@ -652,8 +654,6 @@ int pf_form_shell_block(pf_form_shell *sh, int k, int tid, const double *x, cons
         double c[3], de[4], dk[3];
         if (kinematics(sh, e, x, v, dt, c, de, dk, err, errlen))
             return -1;
-        for (int j = 0; j < 3; j++)
-            sh->K[3 * e + j] += dk[j], sh->Kdot[3 * e + j] = dk[j] / dt;
         stage(sh, &b, n, i, e, c, de, dk, sh->kin + (size_t)K_N * e + K_FN);
         jelem[i] = sh->def->id[e];
     }
@@ -662,8 +662,10 @@ int pf_form_shell_block(pf_form_shell *sh, int k, int tid, const double *x, cons
         return -1;
     for (int i = 0; i < n; i++) {
         int e = first + i;
-        for (int j = 0; j < 3; j++)
+        for (int j = 0; j < 3; j++) {   /* curvInc is the increment staged, unchanged */
+            sh->K[3 * e + j] += b.curv[i + j * n], sh->Kdot[3 * e + j] = b.curv[i + j * n] / dt;
             sh->N[3 * e + j] = b.f1[i + j * n], sh->M[3 * e + j] = b.m1[i + j * n];
+        }
         for (int j = 0; j < sh->nsv; j++)
             sh->sv[(size_t)e * sh->nsv + j] = b.s1[i + j * n];
         sh->eint[e] = b.e1[i], sh->einel[e] = b.i1[i];

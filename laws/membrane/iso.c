@@ -33,7 +33,7 @@ static pf_status iso_update(const double *props, pf_xpoint *p)
 }
 
 /* pf_iso_update's moduli, formed as there: lam, 2 G, lam + 2 G, -lam. */
-static void iso_prepare(const double *props, int nprops, pf_xprep *w)
+static void iso_prepare_chunk(const double *props, int nprops, pf_xprep *w)
 {
     (void)nprops;
     double E = props[0], nu = props[1];
@@ -62,5 +62,5 @@ static void iso_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
 
 const pf_xlaw pf_iso_law = {
     .prefix = "PF_ISO", .props = iso_props, .nprops = 2, .update = iso_update,
-    .prepare = iso_prepare, .update_chunk = iso_chunk,
+    .prepare_chunk = iso_prepare_chunk, .update_chunk = iso_chunk,
 };

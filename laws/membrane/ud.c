@@ -102,7 +102,7 @@ static pf_status ud_update(const double *props, pf_xpoint *p)
 enum { UP_A = 0, UP_B = 3, UP_EF = 6, UP_G2 = 7, UP_DETA = 8, UP_EINF = 9, UP_M = 10,
        UP_EXP = 11, UP_VISC = 12 };
 
-static void ud_prepare(const double *props, int nprops, pf_xprep *w)
+static void ud_prepare_chunk(const double *props, int nprops, pf_xprep *w)
 {
     (void)nprops;
     double th = props[PF_UD_THETA] * DEG;
@@ -204,5 +204,5 @@ static void ud_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
 const pf_xlaw pf_ud_law = {
     .prefix = "PF_UD", .props = ud_props, .nprops = PF_UD_NPROPS, .sdvs = ud_sdvs,
     .nsdvs = PF_UD_NSTATEV, .nstatev = PF_UD_NSTATEV, .update = ud_update,
-    .prepare = ud_prepare, .update_chunk = ud_chunk,
+    .prepare_chunk = ud_prepare_chunk, .update_chunk = ud_chunk,
 };

@@ -141,8 +141,9 @@ static void stiffness(const double *props, int k, double out[3])
     out[0] = q * E1, out[1] = nu21, out[2] = q * E2;
 }
 
-/* The chunk kernel covers PF_WOVEN without friction and viscosity (their
- * return map and power law stay in membrane_update). */
+/* The chunk kernel's constants (after woven_prepare's); it covers PF_WOVEN
+ * without friction and viscosity (their return map and power law stay in
+ * membrane_update). */
 static void chunk_prepare(const double *props, int nprops, pf_xprep *w)
 {
     static_assert(WP_END <= PF_XLAW_PREP, "pf_xprep holds the chunk constants");
@@ -170,7 +171,6 @@ static void woven_prepare(const double *props, int nprops, pf_xprep *w)
     w->v[WP_COS0] = pf_vec3_dot(a1, a2);
     pf_frame init = {{a1[0], a1[1], 0}, {a2[0], a2[1], 0}, 1.0, 1.0, w->v[WP_COS0]};
     w->v[WP_ANGLE0] = yarn_angle(&init);
-    chunk_prepare(props, nprops, w);
 }
 
 typedef struct {
@@ -413,7 +413,7 @@ const pf_xlaw pf_woven_law = {
     .nprops_min = PF_WOVEN_NPROPS, .sdvs = woven_sdvs,
     .nsdvs = sizeof woven_sdvs / sizeof woven_sdvs[0], .nstatev = PF_WOVEN_NSTATEV,
     .check = woven_check, .update = woven_update, .prepare = woven_prepare,
-    .update_chunk = woven_chunk,
+    .prepare_chunk = chunk_prepare, .update_chunk = woven_chunk,
 };
 
 const pf_xlaw pf_ortho_gn_law = {

@@ -76,8 +76,11 @@ typedef struct {
     /* The props-only work of update, once per block (may be NULL); an
      * update handed prep = NULL does it itself, with the same operations. */
     void (*prepare)(const double *props, int nprops, pf_xprep *prep);
-    /* The chunk kernel (may be NULL), for the props its prepare marked
-     * prep->chunk (the law's state and props counts already checked). */
+    /* The chunk kernel (may be NULL) and its props-only work, done after
+     * prepare (when blocks are long enough to fill a chunk), which sets
+     * prep->chunk when the kernel covers these props (the law's state and
+     * props counts already checked). */
+    void (*prepare_chunk)(const double *props, int nprops, pf_xprep *prep);
     void (*update_chunk)(const pf_xprep *prep, double dt, pf_xchunk *c);
 } pf_xlaw;
 
