@@ -528,9 +528,10 @@ static int lowest(pf_gap_state *g)
 }
 
 /* The search: rung by rung, every effect judged against the path it names
- * (AFTER=), the PF_GAP_PATHS best accepted of a rung kept and each given
- * the modifiers it lacks (compose_rung), until a rung accepts nothing; the
- * ladder is the path to the accepted model of lowest held-out error. */
+ * (AFTER=), a rung's best accepted effect and its near ties kept as paths
+ * (keep_paths) and each given the modifiers it lacks (compose_rung), until
+ * a rung accepts nothing; the ladder is the path to the accepted model of
+ * lowest held-out error. */
 static int search(pf_gap_state *g, const pf_entries *en, char *err, size_t errlen)
 {
     int beam[PF_GAP_PATHS] = {-1}, nbeam = 1;

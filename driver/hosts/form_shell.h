@@ -74,7 +74,17 @@
  * It is recomputed from the current section tangent before each increment;
  * for a viscous law that tangent holds eta / dt, so the rotary inertia grows
  * with eta dt: the increment is kept, the rotations' dynamics are slowed
- * (quasi-static use only).
+ * (quasi-static use only).  How much (tests/test_form_cantilever.c): a
+ * Voigt-Kelvin strip (tau = 2 s) under an 8 s self-weight ramp falls 28 %
+ * short of the quasi-static rig at t = 2 s, the deficit proportional to I;
+ * a dashpot needs only I >= c dt / 2 (docs/forming.md says what would
+ * lower it).
+ *
+ * Every call's ddndde must give dM11/dk11 > 0 and dM22/dk22 > 0: the
+ * bounds below are built on them (a refused call leaves the elements'
+ * state as the increment before left it).  An ORIENTATION= 1 axis within
+ * 0.1 deg of an element's normal is refused (the projected fibre direction
+ * would turn with the normal's rounding).
  *
  * Stable increment: per element lambda = K_t / m_min + K_r / I_min with the
  * trace bounds K_t = A K S + k_w G + 2 A C S + k_mem G, K_r = 2.5 A D' S + 2
@@ -154,7 +164,8 @@ typedef struct {
 } pf_form_shell;
 
 /* References, the packaging call of every section (an error when its
- * ddndde shows no bending stiffness), default shear stiffness. */
+ * ddndde shows no bending stiffness), default shear stiffness.  An error
+ * names the element or the section and its file:line. */
 int pf_form_shell_open(pf_form_shell *sh, const pf_form_mesh *mesh,
                        const pf_form_shell_def *def, int nblock, char *err, size_t errlen);
 void pf_form_shell_close(pf_form_shell *sh);
