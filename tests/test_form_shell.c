@@ -12,7 +12,12 @@
  *     meshes, with the observed order;
  *   a strip bent at constant rate by turning one end (the rotation-bending
  *     rig's kinematics, driver/rigs/rotation_bending.h) for PF_BEND_VK: the
- *     moment on the turned end against the rig's shaft moment. */
+ *     moment on the turned end against the rig's shaft moment;
+ *   bad input, each a named error: the case's (sets, sections, shear
+ *     stiffness, degenerate shells), a section with no bending stiffness in
+ *     its packaging call or losing it mid-run (the element keeps its last
+ *     accepted state), an orientation within 0.1 deg of the normal, a
+ *     shell on a ply of a contact pair not as thick as its membrane. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>

@@ -128,9 +128,9 @@ static double linear_coverage(int corrected, int R)
 
 /* The curve bootstrap misses the cross-fold coupling (docs/gap.md,
  * "Intervals"); with the leverages it is widened by the derived factor
- * (here 1.20), which restores part of the coverage: the rest is the skew
- * of a ratio of a few chi-square terms, which no factor on the spread
- * mends (1.4 would be needed here).  2000 twins, the same for both: a
+ * (about 1.2 here), which restores part of the coverage: the rest is the
+ * skew of a ratio of a few chi-square terms, which no factor on the spread
+ * mends (90 % would need 1.4 here).  2000 twins, the same for both: a
  * binomial standard error of about 0.9 points each. */
 static void test_interval_cross_fold(void **state)
 {
