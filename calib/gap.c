@@ -1,5 +1,5 @@
 /* The diagnosis: every model's held-out fits (two threads), then the
- * greedy ladder of verdicts (calib/gap.h has the method). */
+ * search of verdicts, rung by rung over the paths it keeps (docs/gap.md). */
 #include "calib/gap_int.h"
 
 #include "driver/hosts/abqerr.h"

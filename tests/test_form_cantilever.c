@@ -15,12 +15,12 @@
  * spring of half the elastic fixture's modulus) relax while it loads; VK's
  * retardation time eta / E = 2 s holds the tip back early in the ramp.
  *
- * The rig's reference at each time: 80 segments and 10 load steps a
+ * The rig's reference at each time: 80 segments and 20 load steps a
  * second, extrapolated in its steps (Maxwell's exponential integrator is
  * exact on the rig's piecewise-linear curvature path, which is second
- * order; VK's dashpot on it is backward Euler, first order: both orders
- * observed over 2.5 / 5 / 10 steps a second and asserted) and in its
- * segments (second order, tests/test_cantilever.c: 40 and 80).
+ * order; VK's dashpot on it is backward Euler, first order: observed 1.93
+ * and 1.20 over 5 / 10 / 20 steps a second, asserted within 0.3) and in
+ * its segments (second order, tests/test_cantilever.c: 40 and 80).
  *
  * What the comparison measures (numbers in docs/forming.md):
  *   Maxwell: the shells' mesh, order 2.2 at t = 8 (4, 8, 16 elements),

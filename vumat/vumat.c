@@ -1,7 +1,10 @@
 /* vumat_: the Abaqus/Explicit entry.  Unpacks the (nblock, ncomp) blocks,
- * dispatches on the material-name prefix and calls the kernel point by point.
+ * dispatches on the material-name prefix and calls the kernel point by
+ * point, or, for a law with a chunk kernel (laws/membrane/xlaw.h), eight
+ * points at a time over the whole chunks of a plane-stress block.
  * Each point is computed from its own inputs only, in the same operation order
- * whatever nblock is, so results are bit-identical for any block split. */
+ * whatever nblock is and whichever path takes it, so results are
+ * bit-identical for any block split. */
 #include <plyform/abaqus.h>
 
 #include "core/finite.h"
@@ -88,9 +91,9 @@ static inline void unpack_kinematics(const pf_real *U0, const pf_real *U1, const
 
 /* 1 when every entry of the block's variables (column-major: the n nb
  * entries of each at a[0 .. n nb)) is finite: x * 0 is 0 for a finite x and
- * NaN otherwise, summed in four running sums, each its own order, so the
- * compiler may pair them in vectors.  Only when this fails are the points searched
- * one by one for the culprit. */
+ * NaN otherwise, in four running sums (scalars, so the compiler pairs them
+ * in vectors).  Only when this fails are the points searched one by one for
+ * the culprit. */
 static int block_finite(const pf_finite_var *v, int nvars, int nb)
 {
     double z0 = 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;

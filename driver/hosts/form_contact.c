@@ -35,7 +35,9 @@ typedef struct {
     const double *x, *v, *mass, *offset;
     double dt, dtool[3], vtool[3];
     double tsize;           /* |ref|_1 + |offset|_1 + radius + fillet: the tool's scale */
-    double *f, *tool_force;
+    double *f;
+    double tf[3];           /* the sum for tool_force, copied out once (not stored per node) */
+    int moving;             /* the nodes have previous positions (c->inc > 1) */
 } step;
 
 static double dot3(const double a[3], const double b[3])
@@ -147,17 +149,21 @@ void pf_form_contact_set_area(pf_form_contact *c, const double *area)
     memcpy(c->area, area, (size_t)c->n * sizeof *area);
 }
 
-static void add_force(const step *s, int k, const double n[3], double fn, const double ft[3])
+static void add_force(step *s, int k, const double n[3], double fn, const double ft[3])
 {
     for (int r = 0; r < 3; r++) {
         double fr = fn * n[r] + ft[r];
         s->f[3 * k + r] += fr;
-        s->tool_force[r] -= fr;
+        s->tf[r] -= fr;
     }
 }
 
+/* An open node has fn = ft = 0 (only this sets PF_FORM_OPEN, and calloc
+ * starts every node so): most nodes stay open, and are not written again. */
 static void open_node(pf_form_contact *c, int k)
 {
+    if (c->status[k] == PF_FORM_OPEN)
+        return;
     c->fn[k] = 0.0;
     c->ft[3 * k] = c->ft[3 * k + 1] = c->ft[3 * k + 2] = 0.0;
     c->status[k] = PF_FORM_OPEN;
@@ -186,11 +192,11 @@ static int normal_contact(pf_form_contact *c, const step *s, int k, double n[3],
                           double *kn, char *err, size_t errlen)
 {
     const double *x = s->x + 3 * k, *v = s->v + 3 * k, m = s->mass[k];
-    double dx[3];
-    for (int r = 0; r < 3; r++) {
-        dx[r] = c->inc > 1 ? x[r] - c->xprev[3 * k + r] - s->dtool[r] : 0.0;
-        c->xprev[3 * k + r] = x[r];
-    }
+    double *xp = c->xprev + 3 * k, dx[3] = {0.0, 0.0, 0.0};
+    if (s->moving)
+        for (int r = 0; r < 3; r++)
+            dx[r] = x[r] - xp[r] - s->dtool[r];
+    xp[0] = x[0], xp[1] = x[1], xp[2] = x[2];
     if (clear_of_tool(c, k, dx) && isfinite(dot3(v, v))) {
         open_node(c, k);
         return 0;
@@ -226,7 +232,7 @@ static int normal_contact(pf_form_contact *c, const step *s, int k, double n[3],
 }
 
 /* Coulomb with penalty stick kt = kn and the return map to mu N. */
-static void coulomb(pf_form_contact *c, const step *s, int k, const double n[3],
+static void coulomb(pf_form_contact *c, step *s, int k, const double n[3],
                     const double ds[3], double kt)
 {
     double *ft = c->ft + 3 * k, mag;
@@ -266,7 +272,7 @@ static void stage(pf_form_contact *c, const step *s, int i, int k, const double 
 }
 
 /* Calls the law on slots 0 .. nb-1 and takes its forces back. */
-static int flush(pf_form_contact *c, const step *s, int nb, char *err, size_t errlen)
+static int flush(pf_form_contact *c, step *s, int nb, char *err, size_t errlen)
 {
     pf_cwork *w = &c->w;
     const int nsv = c->user.nstatev;
@@ -312,47 +318,57 @@ static int begin_step(pf_form_contact *c, step *s, int nnodes, char *err, size_t
     }
     c->inc++;
     c->time += s->dt;
+    s->moving = c->inc > 1;
     s->tsize = fabs(s->t->radius) + fabs(s->t->fillet);
     for (int r = 0; r < 3; r++) {
         s->tsize += fabs(s->t->ref[r]) + fabs(s->t->offset[r]);
         s->dtool[r] = c->inc > 1 ? s->t->offset[r] - c->off_prev[r] : 0.0;
         s->vtool[r] = s->dtool[r] / s->dt;
         c->off_prev[r] = s->t->offset[r];
-        s->tool_force[r] = 0.0;
+        s->tf[r] = 0.0;
     }
     c->e.elastic = 0.0;
     return 0;
+}
+
+/* The nodes' pass of an apply: the law on each node the tool acts on. */
+static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_t errlen)
+{
+    int nb = 0;
+    for (int k = 0; k < nnodes; k++) {
+        double n[3], ds[3], kn;
+        if (!pf_form_tool_touches(s->t, k))
+            continue;   /* not on the slave surface of the tool's pair: stays open */
+        int in = normal_contact(c, s, k, n, ds, &kn, err, errlen);
+        if (in < 0)
+            return -1;
+        if (in == 0)
+            continue;
+        if (c->law.kind == PF_FORM_LAW_COULOMB) {
+            coulomb(c, s, k, n, ds, kn);
+            continue;
+        }
+        stage(c, s, nb++, k, n, ds);
+        if (nb == c->w.cap) {
+            if (flush(c, s, nb, err, errlen))
+                return -1;
+            nb = 0;
+        }
+    }
+    return flush(c, s, nb, err, errlen);
 }
 
 int pf_form_contact_apply(pf_form_contact *c, const pf_form_tool *t, int nnodes, const double *x,
                           const double *v, const double *mass, const double *offset, double dt,
                           double *f, double tool_force[3], char *err, size_t errlen)
 {
-    step s = {t, x, v, mass, offset, dt, {0, 0, 0}, {0, 0, 0}, 0.0, f, tool_force};
+    step s = {t, x, v, mass, offset, dt, {0, 0, 0}, {0, 0, 0}, 0.0, f, {0, 0, 0}, 0};
     if (begin_step(c, &s, nnodes, err, errlen))
         return -1;
-    int nb = 0;
-    for (int k = 0; k < nnodes; k++) {
-        double n[3], ds[3], kn;
-        if (!pf_form_tool_touches(t, k))
-            continue;   /* not on the slave surface of the tool's pair: stays open */
-        int in = normal_contact(c, &s, k, n, ds, &kn, err, errlen);
-        if (in < 0)
-            return -1;
-        if (in == 0)
-            continue;
-        if (c->law.kind == PF_FORM_LAW_COULOMB) {
-            coulomb(c, &s, k, n, ds, kn);
-            continue;
-        }
-        stage(c, &s, nb++, k, n, ds);
-        if (nb == c->w.cap) {
-            if (flush(c, &s, nb, err, errlen))
-                return -1;
-            nb = 0;
-        }
-    }
-    return flush(c, &s, nb, err, errlen);
+    int rc = apply_nodes(c, &s, nnodes, err, errlen);
+    for (int r = 0; r < 3; r++)
+        tool_force[r] = s.tf[r];
+    return rc;
 }
 
 int pf_form_contact_check_clear(const pf_form_tool *t, int nnodes, const double *x,

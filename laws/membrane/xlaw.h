@@ -3,8 +3,9 @@
  *
  * A kernel sees one material point as plain doubles in the Green-Naghdi
  * corotational basis, symmetric tensors in the order 11, 22, 33, 12, 23, 31
- * with tensor shear, full 3x3 row-major F and U.  It never sees nblock,
- * column-major arrays, float or the material name. */
+ * with tensor shear, full 3x3 row-major F and U (or a chunk of eight
+ * plane-stress points, pf_xchunk).  It never sees nblock, column-major
+ * arrays, float or the material name. */
 #ifndef PF_LAWS_MEMBRANE_XLAW_H
 #define PF_LAWS_MEMBRANE_XLAW_H
 
@@ -27,13 +28,14 @@ typedef struct {
 
 /* PF_XCHUNK plane-stress points as structure of arrays (x[j][i]: component
  * j of point i; symmetric order 11, 22, 33, 12), for a law's chunk kernel:
- * one branch-free pass over the chunk that the compiler vectorises, with the
- * same operations, in the same order, as the law's point update, so the
- * same bits.  The chunk is always full: the adapter pads a short one with
- * copies of a real point.  A point the kernel cannot answer (a singular
- * frame) it flags in bad[i]; the adapter then runs the block through the
- * point updates, which report it.  Used outside the packaging call only,
- * with dt > 0, finite inputs and valid densities. */
+ * branch-free loops of fixed count over the chunk, which the compiler
+ * vectorises, with the same operations, in the same order, as the law's
+ * point update, so the same bits.  The adapter hands whole chunks only (the
+ * rest of a block takes the point update).  A point the kernel cannot
+ * answer (a singular frame, a density outside [0, inf)) is flagged in
+ * bad[i]; the adapter then runs the block through the point updates, which
+ * report it.  Used outside the packaging call only, with dt > 0 and finite
+ * inputs. */
 typedef struct {
     double de[4][PF_XCHUNK];      /* in; de[2] is returned (the thickness increment) */
     double U0[4][PF_XCHUNK], U1[4][PF_XCHUNK];
@@ -76,8 +78,8 @@ typedef struct {
     /* The props-only work of update, once per block (may be NULL); an
      * update handed prep = NULL does it itself, with the same operations. */
     void (*prepare)(const double *props, int nprops, pf_xprep *prep);
-    /* The chunk kernel (may be NULL) and its props-only work, done after
-     * prepare (when blocks are long enough to fill a chunk), which sets
+    /* The chunk kernel and its props-only work (both or neither), done
+     * after prepare when a block fills a chunk; prepare_chunk sets
      * prep->chunk when the kernel covers these props (the law's state and
      * props counts already checked). */
     void (*prepare_chunk)(const double *props, int nprops, pf_xprep *prep);
