@@ -228,13 +228,14 @@ int pf_gap_tally_scored(pf_gap_role role, double size);
 void pf_gap_tally_add(pf_gap_tally *t, int kind, pf_gap_role role, double size,
                       const pf_gap_summary *s, double truth);
 /* One twin run (pf_gap_twin_run, write(ctx, ...)) and scored into t as a
- * twin of this kind and role (pf_gap_tally_add), truth(ctx, ...) giving its
- * true shrink when it is scored: 0, or the run's or the truth's failure. */
+ * twin of this kind and role (pf_gap_tally_add), *size read after the run
+ * (the writer measures it), truth(ctx, ...) giving its true shrink when it
+ * is scored: 0, or the run's or the truth's failure. */
 typedef int (*pf_gap_twin_truth_fn)(void *ctx, const pf_gap_summary *s, double *shrink,
                                     char *err, size_t errlen);
 int pf_gap_twin_score(const pf_entries *e, pf_gap_twin_writer write, pf_gap_twin_truth_fn truth,
-                      void *ctx, int kind, pf_gap_role role, double size, pf_gap_tally *t,
-                      char *err, size_t errlen);
+                      void *ctx, int kind, pf_gap_role role, const double *size,
+                      pf_gap_tally *t, char *err, size_t errlen);
 /* The population's squared errors (pf_gap_cubic_mse, into *sb for the
  * base, *se for the effect) of the held-out predictions from *row on, for
  * nrep replicates at condition cond of the nominal rows whose reading

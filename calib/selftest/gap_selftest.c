@@ -647,17 +647,17 @@ void pf_gap_tally_add(pf_gap_tally *t, int kind, pf_gap_role role, double size,
 }
 
 int pf_gap_twin_score(const pf_entries *e, pf_gap_twin_writer write, pf_gap_twin_truth_fn truth,
-                      void *ctx, int kind, pf_gap_role role, double size, pf_gap_tally *t,
-                      char *err, size_t errlen)
+                      void *ctx, int kind, pf_gap_role role, const double *size,
+                      pf_gap_tally *t, char *err, size_t errlen)
 {
     pf_gap_summary s;
     int rc = pf_gap_twin_run(e, write, ctx, &s, err, errlen);
     if (rc != 0)
         return rc;
     double shrink = NAN;
-    if (pf_gap_tally_scored(role, size) && (rc = truth(ctx, &s, &shrink, err, errlen)) != 0)
+    if (pf_gap_tally_scored(role, *size) && (rc = truth(ctx, &s, &shrink, err, errlen)) != 0)
         return rc;
-    pf_gap_tally_add(t, kind, role, size, &s, shrink);
+    pf_gap_tally_add(t, kind, role, *size, &s, shrink);
     return 0;
 }
 

@@ -276,7 +276,7 @@ static int one_twin(const pf_entries *e, itwin *tw, const pf_gap_selftest_opts *
     pf_gap_role role = k == IT_NONE || k == IT_NONE_T ? PF_GAP_NOTHING_HIDDEN
                        : k == IT_OFFMENU              ? PF_GAP_OFF_MENU
                                                       : PF_GAP_HIDDEN;
-    return pf_gap_twin_score(e, write_twin, twin_truth, &j, k, role, tw->size, t, err, errlen);
+    return pf_gap_twin_score(e, write_twin, twin_truth, &j, k, role, &tw->size, t, err, errlen);
 }
 
 static int hidden_total(const int *a)

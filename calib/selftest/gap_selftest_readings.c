@@ -241,7 +241,7 @@ static int one_twin(const pf_entries *e, rtwin *tw, const pf_gap_selftest_opts *
     pf_gap_role role = tw->kind == RD_NONE      ? PF_GAP_NOTHING_HIDDEN
                        : tw->kind == RD_OFFMENU ? PF_GAP_OFF_MENU
                                                 : PF_GAP_HIDDEN;
-    return pf_gap_twin_score(e, write_twin, twin_truth, &j, tw->kind, role, tw->size, t, err,
+    return pf_gap_twin_score(e, write_twin, twin_truth, &j, tw->kind, role, &tw->size, t, err,
                              errlen);
 }
 

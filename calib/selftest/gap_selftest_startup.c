@@ -224,7 +224,7 @@ static int one_twin(const pf_entries *e, stwin *tw, const pf_gap_selftest_opts *
     pf_gap_role role = k == ST_NONE      ? PF_GAP_NOTHING_HIDDEN
                        : k == ST_OFFMENU ? PF_GAP_OFF_MENU
                                          : PF_GAP_HIDDEN;
-    return pf_gap_twin_score(e, write_twin, twin_truth, &j, k, role, tw->size, t, err, errlen);
+    return pf_gap_twin_score(e, write_twin, twin_truth, &j, k, role, &tw->size, t, err, errlen);
 }
 
 static void report(const pf_gap_tally *t, const pf_gap_selftest_opts *o)

@@ -179,28 +179,21 @@ static void open_node(pf_form_contact *c, int k)
  * nodes skip the distance, and the ones not cleared are worked out as
  * before, so the answers are the same bits.  The nodes' offsets must not
  * change between applies. */
-static int clear_of_tool(pf_form_contact *c, int k, const double dx[3])
+static inline int clear_of_tool(double *moved, const double *gap0, int k,
+                                const double dx[3])
 {
-    c->moved[k] += fabs(dx[0]) + fabs(dx[1]) + fabs(dx[2]);
-    return c->moved[k] * (1.0 + 1e-6) < c->gap0[k];
+    moved[k] += fabs(dx[0]) + fabs(dx[1]) + fabs(dx[2]);
+    return moved[k] * (1.0 + 1e-6) < gap0[k];
 }
 
-/* The normal part at node k: 0 open, 1 in contact with the normal n, the
- * normal force in c->fn[k], the tangential slip increment relative to the
- * tool ds and the penalty stiffness *kn; -1 on bad input. */
-static int normal_contact(pf_form_contact *c, const step *s, int k, double n[3], double ds[3],
-                          double *kn, char *err, size_t errlen)
+/* The normal part at node k, which moved by dx relative to the tool and is
+ * not cleared: 0 open, 1 in contact with the normal n, the normal force in
+ * c->fn[k], the tangential slip increment relative to the tool ds and the
+ * penalty stiffness *kn; -1 on bad input. */
+static int normal_contact(pf_form_contact *c, const step *s, int k, const double dx[3],
+                          double n[3], double ds[3], double *kn, char *err, size_t errlen)
 {
     const double *x = s->x + 3 * k, *v = s->v + 3 * k, m = s->mass[k];
-    double *xp = c->xprev + 3 * k, dx[3] = {0.0, 0.0, 0.0};
-    if (s->moving)
-        for (int r = 0; r < 3; r++)
-            dx[r] = x[r] - xp[r] - s->dtool[r];
-    xp[0] = x[0], xp[1] = x[1], xp[2] = x[2];
-    if (clear_of_tool(c, k, dx) && isfinite(dot3(v, v))) {
-        open_node(c, k);
-        return 0;
-    }
     double gap = pf_form_tool_gap(s->t, x, n) - s->offset[k];
     double size = fabs(x[0]) + fabs(x[1]) + fabs(x[2]) + s->tsize + fabs(s->offset[k]);
     c->gap0[k] = gap - 1e-9 * size, c->moved[k] = 0.0;
@@ -331,15 +324,31 @@ static int begin_step(pf_form_contact *c, step *s, int nnodes, char *err, size_t
     return 0;
 }
 
-/* The nodes' pass of an apply: the law on each node the tool acts on. */
+/* The nodes' pass of an apply: the law on each node the tool acts on, dx
+ * from the positions of the last apply (c->xprev, renewed after the pass).
+ * The clearance test every node takes is written out here on local copies,
+ * which the compiler keeps in registers across the node's stores. */
 static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_t errlen)
 {
+    const double *x = s->x, *v = s->v, *gap0 = c->gap0;
+    const double *xprev = c->xprev;
+    double *moved = c->moved;
+    const double d0 = s->dtool[0], d1 = s->dtool[1], d2 = s->dtool[2];
+    const unsigned char *touch = s->t->touch;
+    const int moving = s->moving;
     int nb = 0;
     for (int k = 0; k < nnodes; k++) {
-        double n[3], ds[3], kn;
-        if (!pf_form_tool_touches(s->t, k))
+        double n[3], ds[3], kn, dx[3] = {0.0, 0.0, 0.0};
+        if (touch && !touch[k])
             continue;   /* not on the slave surface of the tool's pair: stays open */
-        int in = normal_contact(c, s, k, n, ds, &kn, err, errlen);
+        const double *xk = x + 3 * k, *vk = v + 3 * k, *xp = xprev + 3 * k;
+        if (moving)
+            dx[0] = xk[0] - xp[0] - d0, dx[1] = xk[1] - xp[1] - d1, dx[2] = xk[2] - xp[2] - d2;
+        if (clear_of_tool(moved, gap0, k, dx) && isfinite(dot3(vk, vk))) {
+            open_node(c, k);
+            continue;
+        }
+        int in = normal_contact(c, s, k, dx, n, ds, &kn, err, errlen);
         if (in < 0)
             return -1;
         if (in == 0)
@@ -368,6 +377,9 @@ int pf_form_contact_apply(pf_form_contact *c, const pf_form_tool *t, int nnodes,
     int rc = apply_nodes(c, &s, nnodes, err, errlen);
     for (int r = 0; r < 3; r++)
         tool_force[r] = s.tf[r];
+    /* the positions of this apply, for the next one's dx (in one copy,
+     * not three stores a node in the loop) */
+    memcpy(c->xprev, x, 3 * (size_t)nnodes * sizeof *x);
     return rc;
 }
 

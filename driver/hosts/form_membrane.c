@@ -677,6 +677,7 @@ int pf_form_membrane_block(pf_form_membrane *mb, int b, pf_xblock *w, const doub
 {
     int n = mb->blk_n[b], first = mb->blk_first[b];
     const pf_form_matl *ml = &mb->matl[mb->blk_mat[b]];
+    pf_xblock_shape(w, n);
     for (int i = 0; i < n; i++)
         if (stage(mb, w, n, i, mb->order[first + i], x, err, errlen))
             return -1;

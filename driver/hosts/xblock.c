@@ -12,30 +12,55 @@
 #include <stdlib.h>
 #include <string.h>
 
+enum { XB_NARRAY = 22 };
+
+/* The arrays' lengths per point, in the order point_at lays them out. */
+static void lengths(int nsv, size_t sz[XB_NARRAY])
+{
+    const size_t n[XB_NARRAY] = {6, 3, 6, 6, 9, 9, 6, 6, (size_t)nsv, (size_t)nsv, 1, 1, 1, 1,
+                                 3, 1, 1, 1, 1, 9, 9, 9};
+    memcpy(sz, n, sizeof n);
+}
+
+/* The buffers of one set from p on, every array followed by its guard
+ * words (guard.h). */
+static void point_at(pf_xblock *w, double *p)
+{
+    double **slot[XB_NARRAY] = {&w->strain, &w->spin, &w->stretch0, &w->stretch1,
+                                &w->defgrad0, &w->defgrad1, &w->stress0, &w->stress1,
+                                &w->state0, &w->state1, &w->eint0, &w->eint1, &w->einel0,
+                                &w->einel1, &w->coord, &w->charlen, &w->density, &w->temp,
+                                &w->field, &w->F1, &w->R1, &w->U1};
+    size_t sz[XB_NARRAY], gw = pf_guard_words((size_t)w->cap);
+    lengths(w->nstatev, sz);
+    for (size_t i = 0; i < XB_NARRAY; i++) {
+        *slot[i] = p;
+        p += sz[i] * (size_t)w->cap + gw;
+    }
+}
+
 int pf_xblock_alloc(pf_xblock *w, int cap, int nsv)
 {
-    size_t sz[] = {6, 3, 6, 6, 9, 9, 6, 6, (size_t)nsv, (size_t)nsv, 1, 1, 1, 1,
-                   3, 1, 1, 1, 1, 9, 9, 9};
-    double **slot[] = {&w->strain, &w->spin, &w->stretch0, &w->stretch1, &w->defgrad0,
-                       &w->defgrad1, &w->stress0, &w->stress1, &w->state0, &w->state1,
-                       &w->eint0, &w->eint1, &w->einel0, &w->einel1, &w->coord,
-                       &w->charlen, &w->density, &w->temp, &w->field, &w->F1, &w->R1,
-                       &w->U1};
-    /* every array followed by its guard words (guard.h) */
-    size_t n = sizeof sz / sizeof sz[0], total = 0, gw = pf_guard_words((size_t)cap);
-    for (size_t i = 0; i < n; i++)
+    size_t sz[XB_NARRAY], total = 0, gw = pf_guard_words((size_t)cap);
+    lengths(nsv, sz);
+    for (size_t i = 0; i < XB_NARRAY; i++)
         total += sz[i] * (size_t)cap + gw;
-    w->all = calloc(total, sizeof(double));
+    w->all = calloc(2 * total, sizeof(double));
     if (!w->all)
         return 0;
     w->cap = cap, w->nstatev = nsv;
-    w->armed[0] = 0;
-    double *p = w->all;
-    for (size_t i = 0; i < n; i++) {
-        *slot[i] = p;
-        p += sz[i] * (size_t)cap + gw;
-    }
+    w->base[0] = w->all, w->base[1] = w->all + total;
+    w->armed[0][0] = w->armed[1][0] = 0;
+    w->set = 0;
+    point_at(w, w->base[0]);
     return 1;
+}
+
+void pf_xblock_shape(pf_xblock *w, int n)
+{
+    int set = n == w->cap ? 0 : 1;
+    if (set != w->set)
+        w->set = set, point_at(w, w->base[set]);
 }
 
 void pf_xblock_free(pf_xblock *w)
@@ -220,9 +245,10 @@ int pf_xblock_call(pf_xblock *w, pf_vumat_fn vumat, int n, int nshr, int nstatev
     double time = t;
     pf_guard g[XB_NGUARD];
     guards(w, n, nshr, nsv, g);
-    if (!(w->armed[0] == n && w->armed[1] == nshr && w->armed[2] == nsv))
+    int *armed = w->armed[w->set];
+    if (!(armed[0] == n && armed[1] == nshr && armed[2] == nsv))
         pf_guard_arm(g, XB_NGUARD);
-    w->armed[0] = 0;
+    armed[0] = 0;
     pf_abqerr_reset();
     vumat(&n, &ndir, &nshr, &nsv, &nfv, &nprops, &lanneal, &time, &time, &dt, name,
           w->coord, w->charlen, props, w->density, w->strain, w->spin, w->temp,
@@ -233,7 +259,7 @@ int pf_xblock_call(pf_xblock *w, pf_vumat_fn vumat, int n, int nshr, int nstatev
     if (pf_guard_check(g, XB_NGUARD, "vumat_", err, sizeof err))
         pf_abqerr_host_error(err);   /* the cause of whatever else went wrong */
     else
-        w->armed[0] = n, w->armed[1] = nshr, w->armed[2] = nsv;
+        armed[0] = n, armed[1] = nshr, armed[2] = nsv;
     return pf_abqerr_failed() ? -1 : 0;
 }
 

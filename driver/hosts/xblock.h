@@ -24,16 +24,25 @@ typedef struct {
     double *F1, *R1, *U1;    /* staged end-of-increment kinematics, row-major */
     double *all;
     int cap, nstatev;        /* as allocated: the most a call may pass */
-    /* The call shape (n, nshr, nstatev) whose guard words are known intact
-     * (armed, and checked after the last call), or n = 0: the host writes
-     * only inside a call's arrays, so the next call of the same shape need
-     * not re-arm them. */
-    int armed[3];
+    /* Two sets of the buffers above (pf_xblock_shape): one for blocks of
+     * cap points, one for the shorter ones.  Per set, the call shape (n,
+     * nshr, nstatev) whose guard words are known intact (armed, and checked
+     * after the last call), or n = 0: the host writes only inside a call's
+     * arrays, so the next call of the same shape need not re-arm them. */
+    double *base[2];
+    int set, armed[2][3];
 } pf_xblock;
 
 /* Room for cap points with nstatev states; 0 when out of memory. */
 int pf_xblock_alloc(pf_xblock *w, int cap, int nstatev);
 void pf_xblock_free(pf_xblock *w);
+
+/* Points the buffers at the set for calls of n points: blocks of cap
+ * points and the shorter ones use different sets, so a host whose block
+ * sizes alternate (the full blocks and the last, shorter one) finds each
+ * set's guard words armed for its size.  Call before staging n points;
+ * without it every call uses the first set. */
+void pf_xblock_shape(pf_xblock *w, int n);
 
 /* Symmetric M (components 11, 22, 33, 12[, 23, 31]: nc of them) and the
  * deformation gradient (Abaqus order for nshr) into slot i of a block. */
