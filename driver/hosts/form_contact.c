@@ -324,15 +324,13 @@ static int begin_step(pf_form_contact *c, step *s, int nnodes, char *err, size_t
     return 0;
 }
 
-/* The nodes' pass of an apply: the law on each node the tool acts on, dx
- * from the positions of the last apply (c->xprev, renewed after the pass).
- * The clearance test every node takes is written out here on local copies,
+/* The nodes' pass of an apply: the law on each node the tool acts on.  The
+ * clearance test every node takes is written out here on local copies,
  * which the compiler keeps in registers across the node's stores. */
 static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_t errlen)
 {
     const double *x = s->x, *v = s->v, *gap0 = c->gap0;
-    const double *xprev = c->xprev;
-    double *moved = c->moved;
+    double *xprev = c->xprev, *moved = c->moved;
     const double d0 = s->dtool[0], d1 = s->dtool[1], d2 = s->dtool[2];
     const unsigned char *touch = s->t->touch;
     const int moving = s->moving;
@@ -341,9 +339,11 @@ static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_
         double n[3], ds[3], kn, dx[3] = {0.0, 0.0, 0.0};
         if (touch && !touch[k])
             continue;   /* not on the slave surface of the tool's pair: stays open */
-        const double *xk = x + 3 * k, *vk = v + 3 * k, *xp = xprev + 3 * k;
+        const double *xk = x + 3 * k, *vk = v + 3 * k;
+        double *xp = xprev + 3 * k;
         if (moving)
             dx[0] = xk[0] - xp[0] - d0, dx[1] = xk[1] - xp[1] - d1, dx[2] = xk[2] - xp[2] - d2;
+        xp[0] = xk[0], xp[1] = xk[1], xp[2] = xk[2];
         if (clear_of_tool(moved, gap0, k, dx) && isfinite(dot3(vk, vk))) {
             open_node(c, k);
             continue;
@@ -377,9 +377,6 @@ int pf_form_contact_apply(pf_form_contact *c, const pf_form_tool *t, int nnodes,
     int rc = apply_nodes(c, &s, nnodes, err, errlen);
     for (int r = 0; r < 3; r++)
         tool_force[r] = s.tf[r];
-    /* the positions of this apply, for the next one's dx (in one copy,
-     * not three stores a node in the loop) */
-    memcpy(c->xprev, x, 3 * (size_t)nnodes * sizeof *x);
     return rc;
 }
 
