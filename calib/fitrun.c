@@ -133,12 +133,19 @@ int pf_fit_case_run(pf_fit_case *fc, int quiet, pf_fit_outcome *out, char *err, 
     out->model = calloc((size_t)nc, sizeof(double *));
     pf_fit_case_props(fc, out->fit.p, nc ? &fc->curves.c[0] : NULL, out->props);
     double *all_m = calloc((size_t)nr, sizeof(double)), *all_d = calloc((size_t)nr, sizeof(double));
+    if (rc == 0 && (!out->rssn_curve || !out->model || !all_m || !all_d)) {
+        pf_errbuf(err, errlen, "out of memory for the fitted model's %d points", nr);
+        rc = -1;
+    }
     for (int k = 0, j = 0; rc == 0 && k < nc; k++) {
         const pf_curve *cv = &fc->curves.c[k];
         out->model[k] = calloc((size_t)cv->n, sizeof(double));
         pf_fit_case_props(fc, out->fit.p, cv, trial);
-        if (!out->model[k] ||
-            fc->model->eval(fc->model_ctx, trial, cv, out->model[k], err, errlen))
+        if (!out->model[k]) {
+            pf_errbuf(err, errlen, "out of memory for the model of curve %d (%d points)",
+                      k + 1, cv->n);
+            rc = -1;
+        } else if (fc->model->eval(fc->model_ctx, trial, cv, out->model[k], err, errlen))
             rc = -1;
         for (int i = 0; rc == 0 && i < cv->n; i++)
             all_m[j] = out->model[k][i], all_d[j++] = cv->y[i];

@@ -272,7 +272,10 @@ static void test_cantilever_vk(void **state)
     assert_true(fabs(w[NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
     assert_true(fabs(wq[NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
     /* early in the ramp the rotary inertia: short by some 28 %, halved with
-     * the density / 4 (I ~ sqrt(density)); smaller at every later time */
+     * the density / 4 (I ~ sqrt(density)); smaller at every later time.
+     * This pins a known defect of the host, not the law (form_shell.h,
+     * "Rotary inertia": the scaling sees eta / dt): fixing it must turn
+     * these three assertions into agreement with the rig at every time. */
     assert_true(d < -0.2 && d > -0.35);
     assert_true(dq / d > 0.45 && dq / d < 0.55);
     for (int i = 1; i < NT; i++)
