@@ -57,6 +57,37 @@ static void stack_case(char *buf, size_t n, double lower, double upper, double s
              lower, lower, size, upper, upper, size, zup, inter, rest);
 }
 
+/* Runs text (named name in messages) with its ply pairs' contact, each
+ * history row to row(ctx); user: the pairs' law is plyform's vuinteraction_.
+ * ctx's first member is the pointer to the plies, set before the run (every
+ * log below starts with it). */
+static void run_stack(const char *name, const char *text, int user, pf_form_history_fn row,
+                      void *ctx)
+{
+    pf_form_case fc;
+    pf_form_membrane mb;
+    pf_form_plies *pl = NULL;
+    char err[1024];
+    form_test_read(name, text, &fc);
+    assert_true(fc.npairs >= 1);
+    for (int k = 0; k < fc.npairs && user; k++) {
+        assert_int_equal(fc.pairs[k].law.kind, PF_FORM_LAW_USER);
+        fc.pairs[k].law.user.vuinteraction = vuinteraction_;
+    }
+    form_test_open(&fc, &mb, 64);
+    int rc = pf_form_plies_open(&pl, &mb, fc.pairs, fc.npairs, err, sizeof err);
+    if (rc)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    *(const pf_form_plies **)ctx = pl;
+    pf_form_job job = form_test_job(&fc, &mb, NULL, row, ctx);
+    job.step.pl = pl;
+    form_test_run(&job);
+    pf_form_plies_close(pl);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
 /* ---- two plies sliding: PF_FRIC against the contact-point host ---- */
 
 #define NINC 1010
@@ -121,26 +152,11 @@ static void test_sliding_against_contact_host(void **state)
                "*BOUNDARY, AMPLITUDE=PRESS\n PLY2, 3, 3, -1.e-4\n"
                "*BOUNDARY, TYPE=VELOCITY, AMPLITUDE=SLIDE\n PLY2, 1, 1, 1.\n"
                "*OUTPUT, HISTORY, NUMBER INTERVAL=1010\n*END STEP\n");
-    pf_form_case fc;
-    pf_form_membrane mb;
-    pf_form_plies *pl = NULL;
-    char err[1024];
-    form_test_read("slide.inp", text, &fc);
-    assert_int_equal(fc.npairs, 1);
-    assert_int_equal(fc.pairs[0].law.kind, PF_FORM_LAW_USER);
-    fc.pairs[0].law.user.vuinteraction = vuinteraction_;
-    form_test_open(&fc, &mb, 64);
-    int rc = pf_form_plies_open(&pl, &mb, fc.pairs, fc.npairs, err, sizeof err);
-    if (rc)
-        print_error("%s\n", err);
-    assert_int_equal(rc, 0);
     slide_log *s = calloc(1, sizeof *s);
     host_log *h = calloc(1, sizeof *h);
     assert_non_null(s), assert_non_null(h);
-    s->pl = pl;
-    pf_form_job job = form_test_job(&fc, &mb, NULL, slide_row, s);
-    job.step.pl = pl;
-    form_test_run(&job);
+    run_stack("slide.inp", text, 1, slide_row, s);
+    char err[1024];
 
     pf_chost_config cfg = {
         .entry = PF_CENTRY_VUINTERACTION, .vuinteraction = vuinteraction_,
@@ -148,7 +164,7 @@ static void test_sliding_against_contact_host(void **state)
         .npoints = 1, .nblock = 1, .step_time = 1.01, .nincrements = NINC,
         .input = host_input,
     };
-    rc = pf_chost_run(&cfg, host_out, h, err, sizeof err);
+    int rc = pf_chost_run(&cfg, host_out, h, err, sizeof err);
     if (rc)
         print_error("%s\n", err);
     assert_int_equal(rc, 0);
@@ -174,9 +190,6 @@ static void test_sliding_against_contact_host(void **state)
     assert_true(dp < 1e-10 * 0.1);
     assert_true(dtau < 1e-10 * 0.035);
     assert_true(side < 1e-12);
-    pf_form_plies_close(pl);
-    pf_form_membrane_close(&mb);
-    pf_form_case_free(&fc);
     free(s), free(h);
 }
 
@@ -186,7 +199,6 @@ static void test_sliding_against_contact_host(void **state)
 
 typedef struct {
     const pf_form_plies *pl;
-    const pf_form_mesh *m;
     double pmin, pmax, fn_held, fn_slide, fs_slide;
     int nheld, nslide;
     pf_form_energy last;
@@ -223,36 +235,38 @@ static void nodal_loads(char *buf, size_t n)
         }
 }
 
-static void test_pressed_and_dragged(void **state)
+/* The upper ply (20 x 20 mm) loaded by the pressure Q under amplitude load
+ * and dragged along x at 10 mm/s under amplitude drag, on the clamped lower
+ * one (30 x 30 mm), 2 mm elements, to the step time; history every interval
+ * increments; the plies' interaction inter. */
+static void drag_case(char *text, size_t n, const char *load, const char *drag, double step,
+                      int interval, const char *inter)
 {
-    (void)state;
-    char loads[8192], rest[12288], text[16384];
+    char loads[8192], rest[12288];
     nodal_loads(loads, sizeof loads);
     snprintf(rest, sizeof rest,
              "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1.5e-9\n*USER MATERIAL, CONSTANTS=2\n"
              " 1000., 0.\n"
-             "*AMPLITUDE, NAME=LOAD\n 0., 0., 0.004, 1., 1., 1.\n"
-             "*AMPLITUDE, NAME=DRAG\n 0., 0., 0.008, 0., 0.0085, 1., 1., 1.\n"
-             "*STEP\n*DYNAMIC, EXPLICIT\n , 0.012\n"
+             "*AMPLITUDE, NAME=LOAD\n %s\n*AMPLITUDE, NAME=DRAG\n %s\n"
+             "*STEP\n*DYNAMIC, EXPLICIT\n , %g\n"
              "*BOUNDARY\n PLY1, ENCASTRE\n PLY2, 2, 2\n"
              "*BOUNDARY, TYPE=VELOCITY, AMPLITUDE=DRAG\n PLY2, 1, 1, 10.\n%s"
-             "*OUTPUT, HISTORY, NUMBER INTERVAL=2400\n*END STEP\n", loads);
-    stack_case(text, sizeof text, 30, 20, 2, 0.3,
-               "*SURFACE INTERACTION, NAME=PF_FRIC_PLY\n*FRICTION\n 0.3\n"
-               "*CONTACT DAMPING, DEFINITION=CRITICAL DAMPING FRACTION\n 0.5\n", rest);
-    pf_form_case fc;
-    pf_form_membrane mb;
-    pf_form_plies *pl = NULL;
-    char err[1024];
-    form_test_read("press.inp", text, &fc);
-    form_test_open(&fc, &mb, 64);
-    assert_int_equal(pf_form_plies_open(&pl, &mb, fc.pairs, fc.npairs, err, sizeof err), 0);
+             "*OUTPUT, HISTORY, NUMBER INTERVAL=%d\n*END STEP\n", load, drag, step, loads,
+             interval);
+    stack_case(text, n, 30, 20, 2, 0.3, inter, rest);
+}
+
+static void test_pressed_and_dragged(void **state)
+{
+    (void)state;
+    char text[16384];
+    drag_case(text, sizeof text, "0., 0., 0.004, 1., 1., 1.", "0., 0., 0.008, 0., 0.0085, 1., "
+              "1., 1.", 0.012, 2400, "*SURFACE INTERACTION, NAME=PF_FRIC_PLY\n*FRICTION\n 0.3\n"
+              "*CONTACT DAMPING, DEFINITION=CRITICAL DAMPING FRACTION\n 0.5\n");
     press_log p;
     memset(&p, 0, sizeof p);
-    p.pl = pl, p.m = &fc.mesh, p.pmin = INFINITY, p.pmax = -INFINITY;
-    pf_form_job job = form_test_job(&fc, &mb, NULL, press_row, &p);
-    job.step.pl = pl;
-    form_test_run(&job);
+    p.pmin = INFINITY, p.pmax = -INFINITY;
+    run_stack("press.inp", text, 0, press_row, &p);
     double fn = p.fn_held / p.nheld, mu = -p.fs_slide / p.fn_slide;
     print_message("pressed ply: CPRESS %.6f .. %.6f MPa (force / area %g), normal force %.6f "
                   "N (load 100); dragged: friction / normal %.6f (mu 0.3), normal %.4f N\n",
@@ -268,9 +282,6 @@ static void test_pressed_and_dragged(void **state)
                   "ETOTAL %.3g N mm\n", e->allwk, e->allfd, e->allvd, e->allie, e->allke,
                   e->etotal);
     assert_true(fabs(e->etotal) < 1e-3 * e->allwk);
-    pf_form_plies_close(pl);
-    pf_form_membrane_close(&mb);
-    pf_form_case_free(&fc);
 }
 
 /* ---- plies parted under shear (PF_FRIC): the released energy ---- */
@@ -314,35 +325,15 @@ static int part_row(void *ctx, const pf_form_run *r)
 static void test_parted_under_shear(void **state)
 {
     (void)state;
-    char loads[8192], rest[12288], text[16384];
-    nodal_loads(loads, sizeof loads);
-    snprintf(rest, sizeof rest,
-             "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1.5e-9\n*USER MATERIAL, CONSTANTS=2\n"
-             " 1000., 0.\n"
-             "*AMPLITUDE, NAME=LOAD\n 0., 0., 0.004, 1., 0.01, 1., 0.0105, -0.004, 1., -0.004\n"
-             "*AMPLITUDE, NAME=DRAG\n 0., 0., 0.006, 0., 0.0065, 1., 1., 1.\n"
-             "*STEP\n*DYNAMIC, EXPLICIT\n , 0.014\n"
-             "*BOUNDARY\n PLY1, ENCASTRE\n PLY2, 2, 2\n"
-             "*BOUNDARY, TYPE=VELOCITY, AMPLITUDE=DRAG\n PLY2, 1, 1, 10.\n%s"
-             "*OUTPUT, HISTORY, NUMBER INTERVAL=280\n*END STEP\n", loads);
-    stack_case(text, sizeof text, 30, 20, 2, 0.3,
-               "*SURFACE INTERACTION, NAME=PF_FRIC_PLY, USER, PROPERTIES=7, DEPVAR=8\n"
-               " 1000., 10., 0.2, 0.01, 0.005, 0., 0.\n", rest);
-    pf_form_case fc;
-    pf_form_membrane mb;
-    pf_form_plies *pl = NULL;
-    char err[1024];
-    form_test_read("parted.inp", text, &fc);
-    for (int k = 0; k < fc.npairs; k++)
-        fc.pairs[k].law.user.vuinteraction = vuinteraction_;
-    form_test_open(&fc, &mb, 64);
-    assert_int_equal(pf_form_plies_open(&pl, &mb, fc.pairs, fc.npairs, err, sizeof err), 0);
+    char text[16384];
+    drag_case(text, sizeof text, "0., 0., 0.004, 1., 0.01, 1., 0.0105, -0.004, 1., -0.004",
+              "0., 0., 0.006, 0., 0.0065, 1., 1., 1.", 0.014, 280,
+              "*SURFACE INTERACTION, NAME=PF_FRIC_PLY, USER, PROPERTIES=7, DEPVAR=8\n"
+              " 1000., 10., 0.2, 0.01, 0.005, 0., 0.\n");
     part_log p;
     memset(&p, 0, sizeof p);
-    p.pl = pl, p.kt = 10.0;
-    pf_form_job job = form_test_job(&fc, &mb, NULL, part_row, &p);
-    job.step.pl = pl;
-    form_test_run(&job);
+    p.kt = 10.0;
+    run_stack("parted.inp", text, 1, part_row, &p);
     const pf_form_energy *e = &p.last;
     print_message("parted under shear: tangential spring energy before parting %.6g N mm; "
                   "ALLWK %.6g, ALLFD %.6g, ALLIE %.6g, ALLKE %.4g, ETOTAL %.3g N mm\n",
@@ -350,9 +341,6 @@ static void test_parted_under_shear(void **state)
     assert_true(p.closed_after == 0.0);          /* apart at the end */
     assert_true(p.stored > 0.05 * e->allwk);     /* what the balance missed: a lot */
     assert_true(fabs(e->etotal) < 1e-2 * p.stored);
-    pf_form_plies_close(pl);
-    pf_form_membrane_close(&mb);
-    pf_form_case_free(&fc);
 }
 
 /* ---- a user law against a tool, named from the case file ---- */
