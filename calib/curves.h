@@ -19,6 +19,9 @@ typedef struct {
 
 typedef struct {
     int ncurves, ncond;
+    int hold;                         /* the condition a gap diagnosis holds out and groups
+                                       * its regimes by (an index of cond; 0 unless its plan
+                                       * names another: *GAP, BY=) */
     char cond_names[PF_CURVE_MAX_COND][32];
     pf_curve *c;
 } pf_curves;

@@ -6,11 +6,13 @@
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_multimin.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define BAD_F 1e300
+#define PF_FIT_MAX_WORKERS 8
 
 typedef struct {
     const pf_fit_problem *pb;
@@ -309,6 +311,106 @@ static int check(const pf_fit_problem *pb, const double *p0, char *err, size_t e
     return 0;
 }
 
+/* ---- the starts, on one thread or several ------------------------------ */
+
+typedef struct {
+    const pf_fit_options *opt;
+    int n, next, stop;                  /* starts, the next to run, a stopped evaluation */
+    const double (*u)[PF_FIT_MAX_PARAMS];   /* each start's free variables */
+    pf_fit_result *r;
+    int *rc;
+    pthread_mutex_t lock;
+} start_list;
+
+/* A thread's share: its own problem (ctx), scratch and stop flag. */
+typedef struct {
+    pf_fit_problem pb;
+    fit_ctx c;
+    start_list *s;
+} start_worker;
+
+static void *run_starts(void *arg)
+{
+    start_worker *w = arg;
+    start_list *s = w->s;
+    for (;;) {
+        pthread_mutex_lock(&s->lock);
+        int k = s->stop ? s->n : s->next++;
+        pthread_mutex_unlock(&s->lock);
+        if (k >= s->n)
+            break;
+        pf_fit_result *r = &s->r[k];
+        memset(r, 0, sizeof *r);
+        s->rc[k] = s->opt->method == PF_FIT_NELDER_MEAD ? run_nm(&w->c, s->u[k], s->opt, r)
+                                                        : run_lm(&w->c, s->u[k], s->opt, r);
+        r->start = k;
+        pthread_mutex_lock(&s->lock);
+        s->stop |= w->c.stopped;
+        pthread_mutex_unlock(&s->lock);
+    }
+    return NULL;
+}
+
+/* Every start of s run by nw workers (threads when nw >= 2; those that
+ * cannot be made leave their share to the others). */
+static void deal_starts(start_worker *w, int nw)
+{
+    pthread_t t[PF_FIT_MAX_WORKERS];
+    int made = 0;
+    for (; nw > 1 && made < nw && pthread_create(&t[made], NULL, run_starts, &w[made]) == 0;
+         made++)
+        ;
+    if (made == 0)
+        run_starts(&w[0]);
+    for (int k = 0; k < made; k++)
+        pthread_join(t[k], NULL);
+}
+
+/* The starts of pb from p0 on min(pb->nworkers, starts) workers, the best
+ * in *res: 0, -1 out of memory (c->stopped set when an evaluation stopped). */
+static int all_starts(const pf_fit_problem *pb, const double *p0, const pf_fit_options *opt,
+                      fit_ctx *c, pf_fit_result *res, int *found)
+{
+    int n = opt->starts > 0 ? opt->starts : 1;
+    int nw = pb->nworkers > 1 && pb->worker_ctx ? pb->nworkers : 1;
+    nw = nw < n ? nw : n;
+    nw = nw < PF_FIT_MAX_WORKERS ? nw : PF_FIT_MAX_WORKERS;
+    start_list s = {opt, n, 0, 0, malloc((size_t)n * sizeof *s.u),
+                    malloc((size_t)n * sizeof *s.r), malloc((size_t)n * sizeof *s.rc),
+                    PTHREAD_MUTEX_INITIALIZER};
+    start_worker w[PF_FIT_MAX_WORKERS];
+    int rc = s.u && s.r && s.rc ? 0 : -1;
+    for (int t = 0; rc == 0 && t < nw; t++) {
+        w[t] = (start_worker){*pb, {pb, c->r, {0}, 0, "", 0}, &s};
+        if (nw > 1) {
+            w[t].pb.ctx = pb->worker_ctx[t];
+            w[t].c.pb = &w[t].pb;
+            w[t].c.r = malloc((size_t)pb->nr * sizeof(double));
+        }
+        if (!w[t].c.r)
+            nw = t, rc = -1;
+    }
+    /* the starts drawn in turn, before any runs: the same for any workers */
+    unsigned long long seed = 0x9E3779B97F4A7C15ULL ^ opt->seed;
+    for (int k = 0; rc == 0 && k < n; k++) {
+        double p[PF_FIT_MAX_PARAMS];
+        start_point(pb, p0, k, &seed, p);
+        for (int i = 0; i < pb->np; i++)
+            ((double(*)[PF_FIT_MAX_PARAMS])s.u)[k][i] = to_u(pb, i, p[i]);
+    }
+    if (rc == 0)
+        deal_starts(w, nw);
+    for (int k = 0; rc == 0 && k < s.next && k < n; k++)
+        if (s.rc[k] == 0 && (!*found || s.r[k].f < res->f))
+            *res = s.r[k], *found = 1;
+    c->stopped |= s.stop;
+    for (int t = 0; nw > 1 && t < nw; t++)
+        free(w[t].c.r);
+    free((void *)s.u), free(s.r), free(s.rc);
+    pthread_mutex_destroy(&s.lock);
+    return rc;
+}
+
 int pf_fit_run(const pf_fit_problem *pb, const double *p0, const pf_fit_options *opt,
                pf_fit_result *res, char *err, size_t errlen)
 {
@@ -325,20 +427,9 @@ int pf_fit_run(const pf_fit_problem *pb, const double *p0, const pf_fit_options 
      * Switched off for good, not restored: fits run on several threads at
      * once and the handler is process-wide. */
     gsl_set_error_handler_off();
-    unsigned long long seed = 0x9E3779B97F4A7C15ULL ^ opt->seed;
-    int starts = opt->starts > 0 ? opt->starts : 1, found = 0;
-    for (int k = 0; k < starts && !c.stopped; k++) {
-        double p[PF_FIT_MAX_PARAMS], u[PF_FIT_MAX_PARAMS];
-        start_point(pb, p0, k, &seed, p);
-        for (int i = 0; i < pb->np; i++)
-            u[i] = to_u(pb, i, p[i]);
-        pf_fit_result r = {0};
-        int rc = opt->method == PF_FIT_NELDER_MEAD ? run_nm(&c, u, opt, &r)
-                                                   : run_lm(&c, u, opt, &r);
-        r.start = k;
-        if (rc == 0 && (!found || r.f < res->f))
-            *res = r, found = 1;
-    }
+    int found = 0;
+    if (all_starts(pb, p0, opt, &c, res, &found))
+        c.stopped = 1, found = 0;
     int cov = found && !c.stopped ? covariance(&c, res) : -1;
     if (cov >= 0)
         res->have_covariance = cov;

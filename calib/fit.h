@@ -10,7 +10,8 @@
  * Levenberg-Marquardt: gsl_multifit_nlinear (trust region, LM), with the
  * covariance of the parameters s^2 (J^T J)^-1 in physical units, their
  * standard errors and correlation matrix.  Multi-start draws the starts from
- * a fixed-seed generator: same input and seed, same numbers. */
+ * a fixed-seed generator, every start before the first runs, and may run
+ * them on threads: same input and seed, same numbers. */
 #ifndef PF_CALIB_FIT_H
 #define PF_CALIB_FIT_H
 
@@ -35,6 +36,14 @@ typedef struct {
     /* NULL, or per parameter nonzero: bounded in log p (0 < lo), the
      * optimiser's steps relative ones (*FREE, LOG). */
     const unsigned char *logscale;
+    /* Multi-start on threads: nworkers >= 2 instances of the problem, ctx
+     * worker_ctx[t] for thread t (its residuals and progress called from
+     * that thread only); the starts dealt to min(nworkers, starts) threads.
+     * Each start runs on its own and the best is the lowest f, the first
+     * start on a tie: the same bits for any number of threads.  0: the
+     * starts in turn on ctx.  The covariance is computed on ctx. */
+    void *const *worker_ctx;
+    int nworkers;
 } pf_fit_problem;
 
 typedef enum { PF_FIT_NELDER_MEAD, PF_FIT_LEVENBERG_MARQUARDT } pf_fit_method;

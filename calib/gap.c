@@ -248,7 +248,7 @@ static int noise_weights(pf_gap_state *g, char *err, size_t errlen)
         for (int i = 0; i < c->n; i++) {
             double n2 = g->noise2;
             for (int r = 0; r < g->nhreg; r++)
-                if (c->cond[0] == g->hreg[r].cond && c->x[i] >= g->hreg[r].lo &&
+                if (c->cond[hc->hold] == g->hreg[r].cond && c->x[i] >= g->hreg[r].lo &&
                     c->x[i] < g->hreg[r].hi && g->hreg[r].noise > 0)
                     n2 = g->hreg[r].noise * g->hreg[r].noise;
             if (!(n2 > 0) || !isfinite(n2)) {

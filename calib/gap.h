@@ -11,8 +11,8 @@
  *   *EFFECT, NAME=rate dependence (Voigt-Kelvin), CASE=fit_vk.inp
  *   *EFFECT, NAME=vk + friction, CASE=..., AFTER=rate dependence (Voigt-Kelvin),
  *            ADDS=fixture friction, SEPARATE=text     (a second rung)
- *   held out: one value of COND1 at a time (*GAP, HOLDOUT=SPECIMEN: one
- *   curve at a time); or, with VALIDATE=case on
+ *   held out: one value of COND1 at a time (*GAP, BY=COND2: of another
+ *   condition; HOLDOUT=SPECIMEN: one curve at a time); or, with VALIDATE=case on
  *   *BASE and every *EFFECT, fitted on CASE's data and judged on VALIDATE's
  *   (another test: same law and props, another rig and data)
  *   *REGIMES                       phase edges of the abscissa
@@ -39,6 +39,7 @@
 #include <stddef.h>
 
 #include "driver/hosts/userlib.h"
+#include "calib/curves.h"
 #include "calib/measure.h"
 #include "driver/cases/schema.h"
 #include "driver/io/progress.h"
@@ -75,12 +76,20 @@ typedef struct {
     int windowed;                          /* *WINDOW: replaces every CASE's window */
     pf_window window;
     int by_specimen;                       /* HOLDOUT=SPECIMEN: one curve out at a time */
+    char by[32];                           /* BY=: the condition held out and grouped by
+                                            * (COND2, or a column's name); "": COND1 */
+    char by_at[1040];                      /* where BY= was given (file:line), for errors */
     char fabric_name[64], other_name[64];  /* a plan with two fabrics (OTHER= cases) */
 } pf_gap_plan;
 
 /* The plan checked against pf_gap_plan_schema and read; every case it
  * names is checked against its own schema too (pf_fit_case_check). */
 int pf_gap_plan_read(const char *path, pf_gap_plan *plan, char *err, size_t errlen);
+/* The condition column of cs that BY= names (0 without BY=), set as
+ * cs->hold: 0, or -1 naming the plan's line and the columns case_path's
+ * curves do have. */
+int pf_gap_plan_hold(const pf_gap_plan *plan, pf_curves *cs, const char *case_path, char *err,
+                     size_t errlen);
 extern const pf_schema pf_gap_plan_schema;
 
 #define PF_GAP_SUM_PRED 2048

@@ -58,6 +58,7 @@ typedef struct {
 
 typedef struct {
     double shrink, lo, hi;
+    double neff;            /* curves carrying the held-out error (gap_interval.c) */
     const char *verdict;    /* per regime: "accepted", "worse" or "-" */
 } pf_gap_interval;
 
@@ -139,6 +140,10 @@ int pf_gap_replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b)
  * 9.8 % for five, 2.0 % for six, the first below the 5 % tail it reads;
  * with fewer its interval bounds nothing (NaN, and the effect's note). */
 #define PF_GAP_T_MIN 6
+/* The percentile interval's: with two curves a resample of distinct ones is
+ * the data itself, and Student's quantile at one degree of freedom bounds
+ * nothing useful (the two-specimen twins covered 40 %). */
+#define PF_GAP_PCT_MIN 3
 
 /* gap_interval.c: shrink of eff against ref on the held-out curves, 90 %
  * interval (the plan's method); w (per held-out curve and point) weights the squared

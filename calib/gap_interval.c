@@ -6,13 +6,19 @@
  * (docs/gap.md, "Intervals").  With one curve held out at a time the
  * held-out curves trained the other folds, a coupling the resampling does
  * not see: the percentile interval's spread of log S is widened by the
- * factor the curves' leverages give (cross_factor).  One curve gives no
- * interval (NaN: nothing is accepted on it); the bootstrap-t needs
+ * factor the curves' leverages give (cross_factor).  Its spread is an
+ * estimate from the few curves that carry the pooled error, so its
+ * quantiles are Student's at their effective count less one, not the
+ * normal's (few_cluster_factor).  Fewer than PF_GAP_PCT_MIN curves give no
+ * interval (NaN: nothing is accepted on it, and the effect's note says
+ * why); the bootstrap-t needs
  * PF_GAP_T_MIN curves (with fewer, a twentieth of the resamples or more
  * hold one or two distinct curves, whose jackknife error is near zero, so
  * the t* tails run off: [0.44, 32043] on four or five curves) and below
  * that bounds nothing: NaN, and the effect's note says so. */
 #include "calib/gap_int.h"
+
+#include <gsl/gsl_cdf.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -130,6 +136,34 @@ static double cross_factor(const pf_gap_fitted *ref, const pf_gap_fitted *eff, c
     return sqrt(g2 * nc / (nc - 1.0));
 }
 
+/* Kish's effective number of curves carrying a model's held-out error,
+ * (sum c_k)^2 / sum c_k^2: n for equal curves, about one when one dominates. */
+static double effective_curves(const double *c, int nc)
+{
+    double s = 0, q = 0;
+    for (int k = 0; k < nc; k++)
+        s += c[k], q += c[k] * c[k];
+    return q > 0 ? s * s / q : 0.0;
+}
+
+/* The percentile interval reads the bootstrap's spread of log S* as if it
+ * were known, i.e. with the normal's quantiles.  It is an estimate: each
+ * curve's squared error is about one chi-square term (its specimen's own
+ * deviation), and the spread comes from the m curves that carry the pooled
+ * error, m = the smaller effective count of the two models (three at the
+ * fastest speed of a rate design, four or five of nine in the readings
+ * twins).  Studentizing by a spread estimated from m clusters gives
+ * Student's t with m - 1 degrees of freedom (the few-cluster rule, Cameron
+ * & Miller 2015; the effective count for unequal clusters, Carter,
+ * Schnepel & Steigerwald 2017), so the deviations of log S* are scaled by
+ * t_(m-1)(95 %) / z(95 %): 1.78 for m = 3, 1.29 for m = 5, 1.06 for 17;
+ * below m = 2 (one curve carries most of the error) one degree of freedom,
+ * 3.84. */
+static double few_cluster_factor(double m)
+{
+    return gsl_cdf_tdist_Pinv(0.95, fmax(m - 1.0, 1.0)) / gsl_cdf_ugaussian_Pinv(0.95);
+}
+
 /* The percentile interval: B resamples of the curves, each resampled
  * shrink's deviation from S in log widened by f. */
 static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
@@ -159,13 +193,29 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         c[k] = sse_in(ref->pred[idx[k]], &ref->hc->c[idx[k]], wk, q->lo, q->hi, &n);
         c[nc + k] = sse_in(eff->pred[idx[k]], &eff->hc->c[idx[k]], wk, q->lo, q->hi, &n);
     }
-    if (nc < 2 || (t_interval && nc < PF_GAP_T_MIN))
+    out->neff = fmin(effective_curves(c, nc), effective_curves(c + nc, nc));
+    if (nc < (t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN))
         out->lo = out->hi = NAN;
     else if (t_interval)
         boot_t(c, nc, B, st, c + 2 * nc, out);
     else
-        percentile(c, nc, B, st, out->shrink, cross_factor(ref, eff, c, idx, nc), c + 2 * nc,
-                   out);
+        percentile(c, nc, B, st, out->shrink,
+                   cross_factor(ref, eff, c, idx, nc) * few_cluster_factor(out->neff),
+                   c + 2 * nc, out);
+    const char *dump = getenv("PF_GAPCOV_DUMP");
+    FILE *fd = dump ? fopen(dump, "a") : NULL;
+    if (fd) {
+        fprintf(fd, "C %d %.17g %.17g %.17g", nc, out->shrink, out->lo, out->hi);
+        for (int k = 0; k < 2 * nc; k++)
+            fprintf(fd, " %.17g", c[k]);
+        for (int i = 0; i < 2; i++)
+            for (int k = 0; k < nc; k++) {
+                const pf_gap_fitted *m = i ? eff : ref;
+                fprintf(fd, " %.17g", idx[nc - 1] < m->nlev ? m->lev[idx[k]] : -1.0);
+            }
+        fprintf(fd, "\n");
+        fclose(fd);
+    }
     free(c);
 }
 
@@ -181,11 +231,12 @@ void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
         long n = 0;
         const double *wk = w ? w[k] : NULL;
         double r = sse_in(ref->pred[k], c, wk, q->lo, q->hi, &n);
-        if ((isnan(q->cond) || c->cond[0] == q->cond) && n > 0)
+        if ((isnan(q->cond) || c->cond[ref->hc->hold] == q->cond) && n > 0)
             idx[nc++] = k, sr += r, se += sse_in(eff->pred[k], c, wk, q->lo, q->hi, &n);
     }
     out->shrink = nc && se > 0 ? sqrt(sr / se) : NAN;
     out->lo = out->hi = out->shrink;
+    out->neff = nc;
     unsigned long long st = 0x2545F4914F6CDD1DULL ^ seed;
     if (nc)
         cluster(ref, eff, B, t_interval, st, q, w, idx, nc, out);
@@ -202,9 +253,10 @@ void pf_gap_shrink(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, in
     int nc = 0;
     for (int k = 0; k < ref->hc->ncurves; k++)
         nc += ref->hc->c[k].n > 0;
-    if (t_interval && nc >= 2 && nc < PF_GAP_T_MIN)
+    if (nc >= 2 && nc < (t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN))
         snprintf(g->note, sizeof g->note, "too few held-out curves (%d) to bound the shrink: "
-                 "INTERVAL=T needs %d", nc, PF_GAP_T_MIN);
+                 "%s needs %d", nc, t_interval ? "INTERVAL=T" : "the percentile interval",
+                 t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN);
     g->shrink = w ? v.shrink : ref->rmse / eff->rmse;
 }
 

@@ -16,9 +16,13 @@ int pf_gap_open(pf_gap_fitted *m, const pf_gap_model *pm, const pf_gap_plan *pla
     m->by_specimen = plan->by_specimen;
     int rc = pf_fit_case_read_window(pm->case_path, e, plan->windowed ? &plan->window : NULL,
                                      &m->fc, err, errlen);
+    if (rc == 0)
+        rc = pf_gap_plan_hold(plan, &m->fc.curves, pm->case_path, err, errlen);
     if (rc == 0 && pm->validate_path[0]) {
         rc = pf_fit_case_read(pm->validate_path, e, &m->vfc, err, errlen);
         m->validate = rc == 0;
+        if (rc == 0)
+            rc = pf_gap_plan_hold(plan, &m->vfc.curves, pm->validate_path, err, errlen);
     }
     /* a param fitted on the case's rig is set on the validation rig too */
     for (int k = 0; rc == 0 && m->validate && k < m->fc.nfree; k++) {
@@ -69,7 +73,7 @@ static int fit_some(pf_fit_case *fc, double c, int only, int without, pf_fit_res
     }
     sub.ncurves = 0;
     for (int k = 0; k < all.ncurves; k++)
-        if (k != without && (isnan(c) || (all.c[k].cond[0] == c) == only))
+        if (k != without && (isnan(c) || (all.c[k].cond[all.hold] == c) == only))
             sub.c[sub.ncurves++] = all.c[k];
     fc->curves = sub;
     int rc = pf_fit_case_run(fc, 1, &o, err, errlen);
@@ -149,7 +153,8 @@ static int fold_fit(pf_gap_fitted *m, pf_gap_fitted *w, int k, char *err, size_t
                               : pf_gap_fit_subset(&w->fc, m->cv[k], 0, r, err, errlen);
     const pf_fit_case *on = m->validate ? &w->vfc : &w->fc;
     for (int j = 0; rc == 0 && j < m->hc->ncurves; j++)
-        if (m->validate || (m->by_specimen ? j == k : m->hc->c[j].cond[0] == m->cv[k]))
+        if (m->validate ||
+            (m->by_specimen ? j == k : m->hc->c[j].cond[m->hc->hold] == m->cv[k]))
             rc = predict(m, w, on, r->p, j, err, errlen);
     return rc;
 }

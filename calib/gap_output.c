@@ -145,8 +145,8 @@ static int write_heldout(const pf_gap_state *g, pf_outset *s, const char *dir, c
         const pf_curve *cv = &g->base.hc->c[k];
         for (int i = 0; i < cv->n; i++) {
             const char *text[6] = {cv->id};
-            double v[6] = {0, cv->cond[0], cv->x[i], cv->y[i], g->base.pred[k][i],
-                           top->pred[k][i]};
+            double v[6] = {0, cv->cond[g->base.hc->hold], cv->x[i], cv->y[i],
+                           g->base.pred[k][i], top->pred[k][i]};
             pf_csv_row_mixed(c, 6, text, v);
         }
     }

@@ -18,8 +18,11 @@ static const pf_param_spec gap_params[] = {
     {"NAME", PF_PARAM_STRING, 1, 63, 0, NULL, "gap", 0, "the diagnosis' name (report, JSON)"},
     PF_P_CHOICE("POOL", "DATA", "NOISE: the pooled shrinks in noise units (docs/gap.md)",
                 "DATA", "NOISE"),
-    PF_P_CHOICE("HOLDOUT", "CONDITION", "held out in turn: one COND1 value, or one curve "
-                "(SPECIMEN)", "CONDITION", "SPECIMEN"),
+    PF_P_CHOICE("HOLDOUT", "CONDITION", "held out in turn: one value of the BY condition, or "
+                "one curve (SPECIMEN)", "CONDITION", "SPECIMEN"),
+    {"BY", PF_PARAM_STRING, 1, 31, 0, NULL, NULL, 0,
+     "the condition held out (HOLDOUT=CONDITION) and the regimes are grouped by: COND1 (the "
+     "default) to COND4, or the column's name"},
     {"FABRIC", PF_PARAM_STRING, 1, 63, 0, NULL, "this fabric", 0,
      "a plan with two fabrics: the name of the one CASE= reads"},
     {"OTHER FABRIC", PF_PARAM_STRING, 1, 63, 0, NULL, "the other fabric", 0,
@@ -157,7 +160,10 @@ static int read_gap(const pf_inp_kw *kw, pf_gap_plan *plan, char *err, size_t er
     snprintf(plan->name, sizeof plan->name, "gap");
     snprintf(plan->fabric_name, sizeof plan->fabric_name, "this fabric");
     snprintf(plan->other_name, sizeof plan->other_name, "the other fabric");
+    if (kw)
+        snprintf(plan->by_at, sizeof plan->by_at, "%s:%d", pf_inp_file(kw), pf_inp_line(kw));
     return kw && (text(kw, "NAME", plan->name, sizeof plan->name, err, errlen) ||
+                  text(kw, "BY", plan->by, sizeof plan->by, err, errlen) ||
                   text(kw, "FABRIC", plan->fabric_name, sizeof plan->fabric_name, err, errlen) ||
                   text(kw, "OTHER FABRIC", plan->other_name, sizeof plan->other_name, err,
                        errlen) ||
@@ -202,6 +208,33 @@ static int read_bootstrap(const pf_inp_kw *kw, pf_gap_plan *plan, char *err, siz
         return -1;
     }
     return 0;
+}
+
+/* BY= a column name, or CONDn (n from 1, matched before the names). */
+int pf_gap_plan_hold(const pf_gap_plan *plan, pf_curves *cs, const char *case_path, char *err,
+                     size_t errlen)
+{
+    int k = -1;
+    char tail;
+    if (!plan->by[0])
+        k = 0;
+    else if (sscanf(plan->by, "%*1[Cc]%*1[Oo]%*1[Nn]%*1[Dd]%d%c", &k, &tail) == 1)
+        k = k >= 1 && k <= cs->ncond ? k - 1 : -1;
+    else
+        for (int j = 0; j < cs->ncond && k < 0; j++)
+            k = strcasecmp(plan->by, cs->cond_names[j]) == 0 ? j : -1;
+    if (k >= 0) {
+        cs->hold = k;
+        return 0;
+    }
+    size_t len = (size_t)snprintf(err, errlen, "%s: *GAP, BY=%s: the curves of %s have no such "
+                                  "condition column (", plan->by_at, plan->by, case_path);
+    for (int j = 0; j < cs->ncond && len < errlen; j++)
+        len += (size_t)snprintf(err + len, errlen - len, "%sCOND%d=%s", j ? ", " : "", j + 1,
+                                cs->cond_names[j]);
+    if (len < errlen)
+        snprintf(err + len, errlen - len, "%s)", cs->ncond ? "" : "they have none");
+    return -1;
 }
 
 /* The effect named name other than effect self (-1: none), or -1. */

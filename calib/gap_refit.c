@@ -54,7 +54,7 @@ static int sse_on(const pf_fit_case *fc, const pf_fit_case *on, const double *p,
     double props[256];
     for (int k = 0; k < cs->ncurves; k++) {
         const pf_curve *c = &cs->c[k];
-        if (!isnan(cond) && c->cond[0] != cond)
+        if (!isnan(cond) && c->cond[cs->hold] != cond)
             continue;
         double *y = malloc(((size_t)c->n + 1) * sizeof *y);
         pf_gap_props_on(fc, on, p, c, props);

@@ -106,11 +106,19 @@ static const char *ref_name(const pf_gap_state *g, int ref)
 
 /* How the pooled intervals were made, in t. */
 /* How the effects were judged: the plan's hold-out scheme. */
-static const char *holdout_text(const pf_gap_state *g)
+static const char *holdout_text(const pf_gap_state *g, char *t, size_t n)
 {
-    return g->base.validate ? "fitted on the case's data, judged on the validation case's"
-           : g->base.by_specimen ? "leave one specimen (curve) out"
-                                 : "leave one condition out";
+    const char *how = g->base.validate ? "fitted on the case's data, judged on the validation "
+                                         "case's"
+                      : g->base.by_specimen ? "leave one specimen (curve) out"
+                                            : "leave one condition out";
+    const pf_curves *cs = &g->base.fc.curves;
+    if (!g->plan->by[0])   /* COND1: as before BY= was offered */
+        return how;
+    snprintf(t, n, "%s; %s COND%d (%s)", how,
+             g->base.validate || g->base.by_specimen ? "regimes by" : "the condition is",
+             cs->hold + 1, cs->cond_names[cs->hold]);
+    return t;
 }
 
 /* The measures: what the fits minimise (each case's; RSSN with |data|
@@ -297,7 +305,7 @@ static void print_other(const pf_gap_state *g)
 void pf_gap_report(const pf_gap_state *g)
 {
     const pf_gap_plan *p = g->plan;
-    const char *cond = g->base.fc.curves.cond_names[0];
+    const char *cond = g->base.fc.curves.cond_names[g->base.fc.curves.hold];
     char path[1024], props[48], curves[48], conds[48];
     printf("plyform gap %s: base %s (%s), %s, %s%s%s%s\n", p->name,
            shown_path(path, sizeof path, p->base.case_path),
@@ -306,10 +314,10 @@ void pf_gap_report(const pf_gap_state *g)
            counted(conds, sizeof conds, g->ncond, "condition"), cond[0] ? " (" : "", cond,
            cond[0] ? ")" : "");
     print_where(g);
-    char how[160];
+    char how[160], held[160];
     printf("\nWHICH / HOW FAR (%s; shrink = held-out RMSE of the model judged against / the "
            "effect's,\n90%% %s; dAIC, dBIC of the fit to every curve against the base)\n",
-           holdout_text(g), interval_text(p, how, sizeof how));
+           holdout_text(g, held, sizeof held), interval_text(p, how, sizeof how));
     print_measure(g);
     print_effects(g);
     print_params(g);
@@ -504,7 +512,8 @@ void pf_gap_json(const pf_gap_state *g, pf_json *j)
     for (int i = 0; i < p->neffects; i++)
         pf_json_string(j, NULL, p->effects[i].name);
     pf_json_end_array(j);
-    pf_json_string(j, "holdout", holdout_text(g));
+    char held[160];
+    pf_json_string(j, "holdout", holdout_text(g, held, sizeof held));
     pf_json_number(j, "bootstrap", p->bootstrap);
     pf_json_number(j, "refit", p->refit);
     pf_json_number(j, "seed", (double)p->seed);

@@ -18,10 +18,11 @@ int pf_gap_replicates(const pf_curves *cs, const pf_curve *a, const pf_curve *b)
     return 1;
 }
 
-/* Whether curve c covers x and belongs to condition cond. */
-static int covers(const pf_curve *c, double cond, double x)
+/* Whether curve c of cs covers x and belongs to condition cond (of the
+ * condition the plan holds out: cs->hold). */
+static int covers(const pf_curves *cs, const pf_curve *c, double cond, double x)
 {
-    return c->cond[0] == cond && c->n >= 2 && x >= c->x[0] && x <= c->x[c->n - 1];
+    return c->cond[cs->hold] == cond && c->n >= 2 && x >= c->x[0] && x <= c->x[c->n - 1];
 }
 
 /* The replicate scatter of condition `cond` on [lo, hi]: the pooled standard
@@ -37,13 +38,13 @@ double pf_gap_noise(const pf_curves *cs, double cond, double lo, double hi)
             const pf_curve *c = &cs->c[k];
             int first = 1;
             for (int j = 0; j < k && first; j++)
-                first = !(covers(&cs->c[j], cond, x) && pf_gap_replicates(cs, &cs->c[j], c));
-            if (!covers(c, cond, x) || !first)
+                first = !(covers(cs, &cs->c[j], cond, x) && pf_gap_replicates(cs, &cs->c[j], c));
+            if (!covers(cs, c, cond, x) || !first)
                 continue;
             double sum = 0, sum2 = 0;
             int n = 0;
             for (int j = k; j < cs->ncurves; j++)
-                if (covers(&cs->c[j], cond, x) && pf_gap_replicates(cs, &cs->c[j], c)) {
+                if (covers(cs, &cs->c[j], cond, x) && pf_gap_replicates(cs, &cs->c[j], c)) {
                     double y = interp(&cs->c[j], x);
                     sum += y, sum2 += y * y, n++;
                 }
@@ -63,7 +64,7 @@ static void regime_stats(pf_gap_regime *g, const pf_curves *cs, double *const *m
     g->n = 0;
     for (int k = 0; k < cs->ncurves; k++) {
         const pf_curve *c = &cs->c[k];
-        if (c->cond[0] != g->cond)
+        if (c->cond[cs->hold] != g->cond)
             continue;
         double rs[2048], mean = 0;
         int nr = 0;
@@ -90,16 +91,16 @@ static void regime_stats(pf_gap_regime *g, const pf_curves *cs, double *const *m
     g->autocorr = nac ? ac / nac : NAN;
 }
 
-/* Distinct first-condition values in curve order. */
+/* Distinct values of the held-out condition (cs->hold) in curve order. */
 int pf_gap_conditions(const pf_curves *cs, double *v, int max)
 {
     int n = 0;
     for (int k = 0; k < cs->ncurves; k++) {
         int seen = 0;
         for (int j = 0; j < n; j++)
-            seen |= v[j] == cs->c[k].cond[0];
+            seen |= v[j] == cs->c[k].cond[cs->hold];
         if (!seen && n < max)
-            v[n++] = cs->c[k].cond[0];
+            v[n++] = cs->c[k].cond[cs->hold];
     }
     return n;
 }
@@ -109,7 +110,7 @@ static int points_in(const pf_curves *cs, double cond, double lo, double hi)
 {
     int m = 0;
     for (int k = 0; k < cs->ncurves; k++)
-        for (int i = 0; cs->c[k].cond[0] == cond && i < cs->c[k].n; i++)
+        for (int i = 0; cs->c[k].cond[cs->hold] == cond && i < cs->c[k].n; i++)
             m += cs->c[k].x[i] >= lo && cs->c[k].x[i] < hi;
     return m;
 }
@@ -144,7 +145,8 @@ double pf_gap_floor(const void *ctx, const pf_curve *c, double x)
     const pf_gap_state *g = ctx;
     for (int r = 0; r < g->nreg; r++) {
         const pf_gap_regime *q = &g->reg[r];
-        if (c->cond[0] == q->cond && x >= q->lo && x < q->hi && q->noise > 0)
+        if (c->cond[g->base.fc.curves.hold] == q->cond && x >= q->lo && x < q->hi &&
+            q->noise > 0)
             return q->noise;
     }
     return g->floor_pooled;
@@ -220,7 +222,7 @@ double pf_gap_regime_rmse(const pf_gap_fitted *m, double cond, double lo, double
     long n = 0;
     for (int k = 0; k < m->hc->ncurves; k++) {
         const pf_curve *c = &m->hc->c[k];
-        for (int i = 0; c->cond[0] == cond && i < c->n; i++)
+        for (int i = 0; c->cond[m->hc->hold] == cond && i < c->n; i++)
             if (c->x[i] >= lo && c->x[i] < hi)
                 se += (m->pred[k][i] - c->y[i]) * (m->pred[k][i] - c->y[i]), n++;
     }

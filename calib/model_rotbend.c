@@ -44,7 +44,7 @@ typedef struct {
     int ncache, next;
     double rpm[RB_CACHE], temp[RB_CACHE];
     int rec_of[RB_CACHE];
-    double rig[RB_CACHE][8];     /* the free-able rig parameters of each run */
+    double rig[RB_CACHE][9];     /* the free-able rig parameters of each run */
     double *props[RB_CACHE];
     pf_rig_table t[RB_CACHE];
     int xc, yc;                  /* the rig table's columns the data are */
@@ -146,17 +146,17 @@ static int drive_open(const pf_inp *inp, const pf_inp_kw *rig, const pf_material
 
 /* The run at the curve's speed (its first condition, when there is one)
  * with these props: from the cache, or the rig to the case's ROTATION. */
-static void rig_values(const pf_rotbend_setup *s, double v[8])
+static void rig_values(const pf_rotbend_setup *s, double v[9])
 {
     v[0] = s->wn, v[1] = s->zeta, v[2] = s->J, v[3] = s->mf, v[4] = s->phi_f, v[5] = s->offset;
-    v[6] = s->phi0, v[7] = s->mdrift;
+    v[6] = s->phi0, v[7] = s->mdrift, v[8] = s->cdrive;
 }
 
 static const pf_rig_table *rotbend_table(rotbend_model *rm, const double *props, double rpm,
                                          double temp, int rec, char *err, size_t errlen)
 {
     size_t bytes = (size_t)rm->sec.nprops * sizeof(double);
-    double rig[8];
+    double rig[9];
     rig_values(&rm->s, rig);
     for (int i = 0; i < rm->ncache; i++)
         if (rm->rpm[i] == rpm && rm->temp[i] == temp && rm->rec_of[i] == rec &&
@@ -388,11 +388,11 @@ int pf_fit_rotbend_hold(void *ctx, const double *props, const pf_fit_test *t, in
 /* The fixture-effect parameters (docs/rotation-bending.md). */
 static double *rig_param(rotbend_model *rm, const char *name)
 {
-    static const char *const names[8] = {"WN", "ZETA", "J", "MF", "PHIF", "OFFSET", "PHI0",
-                                         "MDRIFT"};
-    double *slots[8] = {&rm->s.wn, &rm->s.zeta, &rm->s.J, &rm->s.mf, &rm->s.phi_f,
-                        &rm->s.offset, &rm->s.phi0, &rm->s.mdrift};
-    for (int i = 0; i < 8; i++)
+    static const char *const names[9] = {"WN", "ZETA", "J", "MF", "PHIF", "OFFSET", "PHI0",
+                                         "MDRIFT", "CDRIVE"};
+    double *slots[9] = {&rm->s.wn, &rm->s.zeta, &rm->s.J, &rm->s.mf, &rm->s.phi_f,
+                        &rm->s.offset, &rm->s.phi0, &rm->s.mdrift, &rm->s.cdrive};
+    for (int i = 0; i < 9; i++)
         if (strcasecmp(name, names[i]) == 0)
             return slots[i];
     return NULL;

@@ -23,6 +23,7 @@
 #include "cli/cmds.h"
 #include "cli/run_form_shell.h"
 #include "driver/cases/form_case.h"
+#include "driver/hosts/form_shell_alone.h"
 #include "driver/hosts/userlib.h"
 #include "driver/io/csv_write.h"
 #include "driver/io/plot.h"
@@ -44,6 +45,7 @@ typedef struct {
     const pf_form_membrane *mb;
     const pf_form_plies *pl;    /* contact between plies, NULL: none */
     pf_form_shell_out *so;      /* the shells' outputs, NULL: no shells */
+    const pf_form_shell *alone; /* shells alone: the cells are the shells' (NULL: none) */
     char stem[1024];        /* DIR/NAME */
     char dir[1024];         /* DIR */
     int made_dir;           /* DIR was made by this run */
@@ -88,7 +90,10 @@ static int frame_out(void *ctx, const pf_form_run *r, int frame)
         pf_form_plies_add_cpress(o->pl, o->cpress);
     for (int e = 0; e < ne; e++) {
         double *c = o->cell + (size_t)e * w;
-        pf_form_membrane_output(mb, e, c, c + 6, c + 12, c + 13);
+        if (o->alone)
+            pf_form_shell_cell(o->alone, e, c, c + 6, c + 12, c + 13);
+        else
+            pf_form_membrane_output(mb, e, c, c + 6, c + 12, c + 13);
         c[12] *= 180.0 / M_PI;
         c[14] = pf_form_membrane_hg_energy(mb, e);
         for (int j = 0; j < nsv; j++)
@@ -135,13 +140,16 @@ static int frame_out(void *ctx, const pf_form_run *r, int frame)
 
 #define PAIRS_MAX 16
 #define PLIES_MAX 16
-#define HIST_MAX (11 + 3 * 32 + 4 * PAIRS_MAX + PF_FORM_SHELL_HIST * PLIES_MAX)
+#define TOOLS_MAX 64
+#define HIST_MAX (11 + 3 * 32 + 4 * PAIRS_MAX + PF_FORM_SHELL_HIST * PLIES_MAX + TOOLS_MAX + 1)
 
 /* The energies, then per monitor U and RF (and CF, the blank's force, for a
  * tool), at most 32 monitors; then per ply contact pair (at most 16) CFN,
  * the normal force of the master on the slave ply, and CFS1..3, the
  * tangential one (global components), named by the slave surface; then
- * per shell ply (at most 16) its curvature columns (cli/run_form_shell.h). */
+ * per shell ply (at most 16) its curvature columns (cli/run_form_shell.h);
+ * then ALLFD per tool (at most 64) and of the contact between plies, which
+ * add up to ALLFD (the same sum in the same order, form_explicit.c). */
 static int history_header(form_out *o)
 {
     static const char *const base[] = {"time", "increment", "dt", "ALLKE", "ALLSE", "ALLAE",
@@ -166,6 +174,12 @@ static int history_header(form_out *o)
         }
     if (o->so)
         n += pf_form_shell_out_names(o->so, buf + n, names + n, PF_FORM_SHELL_HIST * PLIES_MAX);
+    for (int k = 0; k < o->fc->ntools && k < TOOLS_MAX; k++, n++) {
+        snprintf(buf[n], sizeof buf[0], "ALLFD_%s", o->fc->tools[k].tool.name);
+        names[n] = buf[n];
+    }
+    if (o->pl)
+        names[n++] = "ALLFD_PLIES";
     return pf_csv_header(o->hist, n, names);
 }
 
@@ -313,6 +327,16 @@ static int history_out(void *ctx, const pf_form_run *r)
         pf_form_plies_force(o->pl, q, &v[n], &v[n + 1]);
     if (o->so)
         n += pf_form_shell_out_values(o->so, v + n, PF_FORM_SHELL_HIST * PLIES_MAX);
+    for (int k = 0; k < o->fc->ntools && k < TOOLS_MAX; k++) {
+        pf_form_contact_energy ce;
+        pf_form_contact_energies(pf_form_run_contact(r, k), &ce);
+        v[n++] = ce.friction;
+    }
+    if (o->pl) {
+        pf_form_contact_energy ce;
+        pf_form_plies_energies(o->pl, &ce);
+        v[n++] = ce.friction;
+    }
     if (force_add(o, r))
         return -1;
     if (pf_csv_row(o->hist, n, v)) {
@@ -420,6 +444,13 @@ static int run_job(pf_form_case *fc, form_out *o, int nblock, int nthreads, char
         pf_form_membrane_close(&mb);
         return -1;
     }
+    if (pf_form_shell_carry(&mb, shells ? &sh : NULL, err, errlen)) {
+        if (shells)
+            pf_form_shell_close(&sh);
+        pf_form_membrane_close(&mb);
+        return -1;
+    }
+    o->alone = fc->alone ? &sh : NULL;
     if (fc->npairs > 0 && pf_form_plies_open(&pl, &mb, fc->pairs, fc->npairs, err, errlen)) {
         if (shells)
             pf_form_shell_close(&sh);

@@ -9,6 +9,7 @@
 #include "calib/gap.h"
 #include "cli/cmds.h"
 #include "driver/cases/contact_case.h"
+#include "driver/cases/form_case.h"
 #include "driver/cases/point_case.h"
 #include "driver/cases/section_case.h"
 #include "driver/rigs/rig.h"
@@ -65,6 +66,8 @@ static int collect(const char *command, schemas *l)
         add_fits(l);
     if (all || strcmp(command, "gap") == 0)
         add(l, &pf_gap_plan_schema);
+    if (all || strcmp(command, "form") == 0)
+        add(l, &pf_form_case_schema);
     return l->n;
 }
 
@@ -73,7 +76,9 @@ static int keywords_run(const pf_cli_args *a)
     static schemas l;
     if (!collect(a->arg[0], &l))
         return pf_cli_fail(a->cmd, "%s reads no case file (the commands that do: point, "
-                           "section, contact, rig, fit, gap)", a->arg[0]);
+                           "section, contact, rig, fit, gap, form)", a->arg[0]);
+    if (pf_cli_value(a, "--dict"))
+        return pf_schema_dict(stdout, l.s, l.n) ? pf_cli_fail(a->cmd, "out of memory") : 0;
     pf_schema_markdown(stdout, l.s, l.n);
     return 0;
 }
@@ -81,7 +86,10 @@ static int keywords_run(const pf_cli_args *a)
 const pf_cli_cmd pf_cli_keywords = {
     "help keywords", "the keywords and parameters of a command's case files (markdown): "
                      "type, range, default and meaning of each",
-    (const pf_cli_arg[]){{"COMMAND", "point, section, contact, rig, fit or gap (without it: "
-                                     "all of them, as in docs/case-files.md)", 1},
+    (const pf_cli_arg[]){{"COMMAND", "point, section, contact, rig, fit, gap or form (without "
+                                     "it: all of them, as in docs/case-files.md)", 1},
                          {0}},
-    NULL, NULL, {0}, keywords_run};
+    (const pf_cli_opt[]){{"--dict", NULL, NULL, "every keyword, parameter and choice as a "
+                          "libFuzzer dictionary (tests/fuzz/keywords.dict, `make docs`)"},
+                         {0}},
+    NULL, {0}, keywords_run};

@@ -12,7 +12,8 @@
  *         increment, far more data than any cache holds);
  *   cache the same pass over one block again and again (cache-resident).
  * The law itself runs on the same distinct points.  `bench_vumat FILE`
- * also writes the figures as JSON. */
+ * also writes the figures as JSON; `bench_vumat --host [NINC]` runs the host
+ * alone (host_only). */
 #include <plyform/abaqus.h>
 
 #include <math.h>
@@ -199,23 +200,22 @@ static int read_points(void *ctx, int inc, double time, int npoints, const pf_xh
     return 0;
 }
 
-/* ns per point-increment of the explicit host around null_vumat: 136
- * points on picture-frame paths, as `plyform point` runs them with *OUTPUT,
- * FREQUENCY=100 (the host forms the global stress and log strain for the
- * increments written only). */
-static double host_cost(int nb)
+/* ns per point-increment of the explicit host around vumat (null_vumat:
+ * the host's own cost), nincs increments of 136 points on picture-frame
+ * paths, as `plyform point` runs them with *OUTPUT, FREQUENCY=100 (the host
+ * forms the global stress and log strain for the increments written only). */
+static double host_cost(pf_vumat_fn vumat, const law *L, int nb, int nincs)
 {
-    enum { NP = 136, NINC = 2000 };
+    enum { NP = 136 };
     static pf_path paths[NP];
     for (int k = 0; k < NP; k++) {
         pf_path_init(&paths[k], PF_PATH_PICTURE_FRAME, 1.0);
         paths[k].amount = 50.0 * M_PI / 180.0, paths[k].scale = 1.0 + 1e-3 * k;
     }
-    const double props[13] = {0};
-    pf_xhost_config c = {.vumat = null_vumat, .material = "NULL", .props = props,
-                         .nprops = 13, .nstatev = 6, .density = 1.0, .char_length = 1.0,
-                         .plane_stress = 1, .npoints = NP, .paths = paths, .nblock = nb,
-                         .nthreads = 1, .step_time = 1.0, .nincrements = NINC,
+    pf_xhost_config c = {.vumat = vumat, .material = L->name, .props = L->props,
+                         .nprops = L->nprops, .nstatev = L->nsv, .density = 1.0,
+                         .char_length = 1.0, .plane_stress = 1, .npoints = NP, .paths = paths,
+                         .nblock = nb, .nthreads = 1, .step_time = 1.0, .nincrements = nincs,
                          .out_every = 100};
     double t[REPEATS], sum = 0.0;
     char err[512];
@@ -225,13 +225,37 @@ static double host_cost(int nb)
             fprintf(stderr, "bench: host: %s\n", err);
             exit(1);
         }
-        t[r] = (cpu() - t0) / ((double)NP * NINC);
+        t[r] = (cpu() - t0) / ((double)NP * nincs);
     }
     if (!isfinite(sum)) {
         fprintf(stderr, "bench: host: non-finite output\n");
         exit(1);
     }
     return 1e9 * median(t, REPEATS);
+}
+
+/* The null VUMAT's law: six states, as PF_WOVEN's. */
+static const law null_law = {"NULL", {0}, 13, 6};
+
+/* bench_vumat --host [NINC]: the host alone, around the null VUMAT, PF_ISO
+ * and PF_WOVEN (the laws' time included), nblock 1, 16, 136, 512; NINC
+ * increments (default 2000; callgrind: two runs, NINC apart, cancel the
+ * start-up). */
+static int host_only(const int sizes[4], int nincs)
+{
+    printf("explicit host, 136 points, %d increments, output every 100th: ns per "
+           "point-increment, CPU time, median of %d\n%-18s", nincs, REPEATS, "vumat");
+    for (int i = 0; i < 4; i++)
+        printf(" %9s%-4d", "nblock ", sizes[i]);
+    printf("\n");
+    for (int l = -1; l < 2; l++) {
+        const law *L = l < 0 ? &null_law : &laws[l];
+        printf("%-18s", l < 0 ? "null (host alone)" : L->name);
+        for (int i = 0; i < 4; i++)
+            printf(" %13.1f", host_cost(l < 0 ? null_vumat : vumat_, L, sizes[i], nincs));
+        printf("\n");
+    }
+    return 0;
 }
 
 /* Points: four times the last-level cache the system reports, at most 1/4
@@ -249,6 +273,8 @@ static long mem_points(void)
 int main(int argc, char **argv)
 {
     static const int sizes[4] = {1, 16, 136, 512};
+    if (argc > 1 && strcmp(argv[1], "--host") == 0)
+        return host_only(sizes, argc > 2 ? atoi(argv[2]) : 2000);
     FILE *js = argc > 1 ? fopen(argv[1], "w") : NULL;
     if (argc > 1 && !js) {
         fprintf(stderr, "bench: cannot write %s\n", argv[1]);
@@ -300,7 +326,7 @@ int main(int argc, char **argv)
     if (js)
         fprintf(js, "\n], \"host\": [");
     for (int i = 0; i < 4; i++) {
-        double h = host_cost(sizes[i]);
+        double h = host_cost(null_vumat, &null_law, sizes[i], 2000);
         printf("  nblock %4d: %8.1f ns per point-increment\n", sizes[i], h);
         if (js)
             fprintf(js, "%s{\"nblock\": %d, \"ns\": %.4g}", i ? ", " : "", sizes[i], h);

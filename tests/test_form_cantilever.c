@@ -31,16 +31,22 @@
  *     inextensible) as on the elastic strip; at t = 2, where the tip moves
  *     fastest, the inertia leads: 1.6e-3 short on any mesh, 2.5e-4 with a
  *     quarter of the density.
- *   VK: the same at t = 8, but early in the ramp the shells fall far short
- *     (28 % at t = 2): the shells' rotary inertia.  A dashpot on the
- *     rotations needs I >= c dt / 2 to be stable in central differences,
- *     and the host scales I to k d_m^2 with k the section's tangent bound,
- *     which for VK holds eta / dt (form_shell.h, "Rotary inertia"): here
- *     some 1e7 times the physical m t^2 / 12, and the strip's bending mode
- *     then carries far more rotary than translational inertia.  I goes
- *     with the square root of the density (d_m^2 / dt), and the deficit
- *     with it: asserted halved at a quarter of the density, the mark of
- *     that cause; a limit of the host, not of the law (docs/forming.md). */
+ *   VK: the same at t = 8; early in the ramp the shells fall short, by
+ *     the shells' rotary inertia (form_shell.h, "Rotary inertia").  A
+ *     dashpot on the rotations needs I >= c dt / 2 to be stable in central
+ *     differences; the host takes I = k_e d_m^2 + c d_m (c the section's
+ *     viscous part eta, probed apart from its tangent), some 1e6 times the
+ *     physical m t^2 / 12 here, and the strip's bending mode then carries
+ *     far more rotary than translational inertia: 5.0 % short at t = 2 on
+ *     8 elements (28 % with the host's rule before, which took k from the
+ *     whole tangent, eta / dt in it), 1.1 % at 4, 0.25 % at 6; the per-node
+ *     floor does not fall with the mesh, so finer meshes fall further
+ *     short (3.9 / 5.0 / 7.1 % on 4 / 8 / 16 elements at t = 2).  I goes
+ *     with the square root of the density (c d_m), and the deficit with it:
+ *     halved at a quarter of the density, and extrapolated to no rotary
+ *     inertia the strip agrees with the rig to 2e-3 at every time, the mark
+ *     of that cause; a limit of the explicit host (an implicit treatment of
+ *     the rotations' dashpot would remove it), not of the law. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -93,17 +99,8 @@ static char *strip_case(const law *l, int ne, double rho)
 {
     text_buf b;
     text_open(&b, 40000 + (size_t)ne * 200);
-    double h = LEN / ne, f = -QW * h * WID / 2.0;
-    text_put(&b, "*NODE\n");
-    for (int k = 0; k < 2 * (ne + 1); k++)
-        text_put(&b, " %d, %.17g, %.17g, 0.\n", k + 1, h * (k % (ne + 1)),
-                 WID * (k / (ne + 1)) - 0.5 * WID);
-    const char *blocks[2][2] = {{"M3D4R", "PLY"}, {"S4R", l->elset}};
-    for (int m = 0; m < 2; m++) {
-        text_put(&b, "*ELEMENT, TYPE=%s, ELSET=%s\n", blocks[m][0], blocks[m][1]);
-        for (int e = 1; e <= ne; e++)
-            text_put(&b, " %d, %d, %d, %d, %d\n", 1000 * m + e, e, e + 1, e + ne + 2, e + ne + 1);
-    }
+    double f = -QW * (LEN / ne) * WID / 2.0;
+    form_test_strip(&b, ne, LEN, WID, l->elset);
     text_put(&b, "*NSET, NSET=CLAMP\n 1, %d\n*NSET, NSET=TIP\n %d, %d\n"
                  "*NSET, NSET=MID, GENERATE\n 2, %d, 1\n*NSET, NSET=MID, GENERATE\n %d, %d, 1\n",
              ne + 2, ne + 1, 2 * ne + 2, ne, ne + 3, 2 * ne + 1);
@@ -129,6 +126,8 @@ static char *strip_case(const law *l, int ne, double rho)
 typedef struct {
     int ne, next;
     double t0, w0, w[NT];
+    long inc;
+    double emax, allwk;     /* the largest |ETOTAL| of the rows, ALLWK at the end */
 } tip;
 
 static int tip_row(void *ctx, const pf_form_run *r)
@@ -136,7 +135,9 @@ static int tip_row(void *ctx, const pf_form_run *r)
     tip *s = ctx;
     const double *x = pf_form_run_x(r);
     int a = s->ne, b = 2 * s->ne + 1;
-    double t = pf_form_run_energy(r)->time, w = -0.5 * (x[3 * a + 2] + x[3 * b + 2]);
+    const pf_form_energy *en = pf_form_run_energy(r);
+    double t = en->time, w = -0.5 * (x[3 * a + 2] + x[3 * b + 2]);
+    s->inc = en->inc, s->emax = fmax(s->emax, fabs(en->etotal)), s->allwk = en->allwk;
     while (s->next < NT && t >= t_at(s->next) - 1e-12) {
         double tn = t_at(s->next);
         s->w[s->next++] = t > s->t0 ? s->w0 + (w - s->w0) * (tn - s->t0) / (t - s->t0) : w;
@@ -166,6 +167,11 @@ static void strip_tip(const law *l, int ne, double rho, double w[NT])
     pf_form_case_free(&fc);
     assert_int_equal(s.next, NT);
     assert_true(fabs(s.t0 - TRAMP) < 1e-9);
+    /* stable: the energy stays balanced (no growth from the rotations) */
+    print_message("  %d shells%s: %ld increments (mean %.4g s), largest |ETOTAL| %.2e of "
+                  "ALLWK %.4g N mm\n", ne, rho < RHO ? " (density / 4)" : "", s.inc,
+                  TRAMP / (double)s.inc, s.emax, s.allwk);
+    assert_true(s.emax < 1e-3 * s.allwk);
     memcpy(w, s.w, sizeof s.w);
 }
 
@@ -257,29 +263,55 @@ static void test_cantilever_maxwell(void **state)
 static void test_cantilever_vk(void **state)
 {
     (void)state;
-    double ref[NT], w[NT], wq[NT];
+    double ref[NT], w[3][NT], wq[NT];
     rig_reference(&VK, ref);
-    strip_tip(&VK, 8, RHO, w);
-    show("8 shells:", w, ref);
+    for (int k = 0; k < 3; k++) {
+        char what[40];
+        strip_tip(&VK, 4 << k, RHO, w[k]);
+        snprintf(what, sizeof what, "%d shells:", 4 << k);
+        show(what, w[k], ref);
+    }
     strip_tip(&VK, 8, 0.25 * RHO, wq);
     show("8 shells, density / 4:", wq, ref);
-    double d = w[0] / ref[0] - 1.0, dq = wq[0] / ref[0] - 1.0;
+    double d = w[1][0] / ref[0] - 1.0, dq = wq[0] / ref[0] - 1.0;
     print_message("  deficit at t = %g: %.3e, with a quarter of the density %.3e (ratio %.3f; "
                   "the rotary inertia's square root of the density: 0.5)\n", t_at(0), d, dq,
                   dq / d);
     /* at the end of the ramp the lag has relaxed (exp(-T / tau) = 0.018):
-     * within 3e-4 of the rig (measured -1.3e-4 / -1.9e-4) */
-    assert_true(fabs(w[NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
+     * within 3e-4 of the rig on every mesh */
+    for (int k = 0; k < 3; k++)
+        assert_true(fabs(w[k][NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
     assert_true(fabs(wq[NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
-    /* early in the ramp the rotary inertia: short by some 28 %, halved with
-     * the density / 4 (I ~ sqrt(density)); smaller at every later time.
-     * This pins a known defect of the host, not the law (form_shell.h,
-     * "Rotary inertia": the scaling sees eta / dt): fixing it must turn
-     * these three assertions into agreement with the rig at every time. */
-    assert_true(d < -0.2 && d > -0.35);
-    assert_true(dq / d > 0.45 && dq / d < 0.55);
-    for (int i = 1; i < NT; i++)
-        assert_true(w[i] / ref[i] - 1.0 > w[i - 1] / ref[i - 1] - 1.0);
+    /* over the ramp: short of the rig by the rotary inertia's residual (the
+     * head comment), largest at t = 2 where the tip's rate changes fastest
+     * and shrinking with time, larger on the finer meshes (measured at t = 2,
+     * 4, 6: -3.9e-2, -8.8e-3, -1.8e-3 on 4 elements; -5.0e-2, -1.1e-2,
+     * -2.5e-3 on 8; -7.1e-2, -1.6e-2, -3.7e-3 on 16); at t = 8 the mesh
+     * (from above, as the Maxwell strip's) and that residual: +4.1e-4,
+     * +3.8e-5, -9.4e-5 */
+    static const double tol[NT] = {8e-2, 2e-2, 4.5e-3, 5e-4};
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < NT; i++) {
+            assert_true(fabs(w[k][i] / ref[i] - 1.0) < tol[i]);
+            if (i > 0)
+                assert_true(w[k][i] / ref[i] - 1.0 > w[k][i - 1] / ref[i - 1] - 1.0);
+            if (k > 0 && i < NT - 1)
+                assert_true(w[k][i] < w[k - 1][i]);
+        }
+    /* the mark of that cause: halved with the density / 4 (I ~ d_m ~
+     * sqrt(density)), and the strip extrapolated to no rotary inertia, w0 =
+     * 2 w(density / 4) - w (the deficit ~ sqrt(density)), agrees with the
+     * rig over the ramp as the Maxwell strip does (its translational
+     * inertia, ~ density, is what is left: 8 elements, measured +1.8e-3,
+     * +5.5e-4, +2.3e-4, +2.1e-4) */
+    assert_true(d < 0.0 && dq / d > 0.4 && dq / d < 0.6);
+    print_message("  8 shells extrapolated to no rotary inertia:");
+    for (int i = 0; i < NT; i++) {
+        double w0 = 2.0 * wq[i] - w[1][i];
+        print_message(" %10.6f (%+.2e)", w0, w0 / ref[i] - 1.0);
+        assert_true(fabs(w0 / ref[i] - 1.0) < 2.5e-3);
+    }
+    print_message("\n");
 }
 
 int main(void)

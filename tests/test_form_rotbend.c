@@ -55,12 +55,14 @@ typedef struct {
  * rig-fit fixture's two-branch Maxwell (fixtures/cases/
  * fit_maxwell_rotation_bending.inp).  Measured (worst from TS on; at the
  * end) on 4 / 8 elements: elastic 1.8e-3 / 9.1e-4; -1.6e-4 / -2.2e-5 (the
- * ringing the start leaves, the mesh); VK 1.2e-4 / 5.4e-4; -3.6e-5 /
- * -3.5e-5; Maxwell 1.4e-4 / 8.3e-5; -1.5e-5 / -9.6e-6. */
+ * ringing the start leaves, the mesh); VK 4.0e-5 / 5.9e-5; -3.6e-5 /
+ * -3.4e-5 (1.2e-4 / 5.4e-4 worst with the rotary inertia before the host
+ * split the tangent's viscous part off, form_shell.h); Maxwell 1.4e-4 /
+ * 8.3e-5; -1.5e-5 / -9.6e-6. */
 static const law LAWS[3] = {
     {"PF_BEND_ELASTIC_STRIP", 8, 3, {THK, 1, 0, 90, 1, 1, 0, 125}, {2.5e-3, 1.2e-3},
      {2.5e-4, 4e-5}},
-    {"PF_BEND_VK_T1", 12, 7, {THK, 1, 0, 90, 1, 1, 0, 125, 250, 0, 0, 1}, {2.5e-4, 8e-4},
+    {"PF_BEND_VK_T1", 12, 7, {THK, 1, 0, 90, 1, 1, 0, 125, 250, 0, 0, 1}, {8e-5, 1.2e-4},
      {6e-5, 6e-5}},
     {"PF_BEND_MAXWELL_TAPE", 17, 11,
      {THK, 1, 0, 90, 1, 1, 0, 50, 2, 500, 1000, 0, 0, 500, 100, 0, 0}, {2.5e-4, 1.5e-4},
@@ -99,16 +101,7 @@ static char *strip_case(const law *l, int ne)
     table(t, a, phi);
     text_buf b;
     text_open(&b, 40000);
-    text_put(&b, "*NODE\n");
-    for (int k = 0; k < 2 * (ne + 1); k++)
-        text_put(&b, " %d, %.17g, %.17g\n", k + 1, LEN * (k % (ne + 1)) / ne,
-                 WID * (k / (ne + 1)) - 0.5 * WID);
-    const char *blocks[2][2] = {{"M3D4R", "PLY"}, {"S4R", l->elset}};
-    for (int m = 0; m < 2; m++) {
-        text_put(&b, "*ELEMENT, TYPE=%s, ELSET=%s\n", blocks[m][0], blocks[m][1]);
-        for (int e = 1; e <= ne; e++)
-            text_put(&b, " %d, %d, %d, %d, %d\n", 1000 * m + e, e, e + 1, e + ne + 2, e + ne + 1);
-    }
+    form_test_strip(&b, ne, LEN, WID, l->elset);
     text_put(&b, "*NSET, NSET=CLAMP\n 1, %d\n*NSET, NSET=END\n %d, %d\n"
                  "*MEMBRANE SECTION, ELSET=PLY, MATERIAL=PF_ISO_PLY\n %g\n"
                  "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1.5e-9\n"

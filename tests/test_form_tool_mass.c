@@ -1,5 +1,5 @@
-/* A free tool's mass in the contact penalty (driver/hosts/form_tool.h,
- * pf_form_tool_share_masses).
+/* A free tool's mass in the contact penalty (driver/hosts/form_contact.h,
+ * pf_form_contact_share_mass).
  *   The oscillator: a light plane tool (1e-7 t) pressed by 1 N on 100 nodes
  *     held still (1e-6 t each), the contact of driver/hosts/form_contact.h,
  *     the tool moved by central differences.  The penalty on the two-body
@@ -9,6 +9,8 @@
  *     at c dt give the same kn) and unstable beyond; on the nodes' own
  *     masses (no share) it is unstable at the increment itself (omega dt =
  *     sqrt(alpha M_c / m) = 10).
+ *   The band: M_c counts every node within a thickness of the tool,
+ *     the ones the contact's clearance bound skips included.
  *   The host: a ply on the die under a holder of 1e-8 t (M_c / m = 300)
  *     pressed by 0.1 N, 4 ms: the energy balance holds and the holder rests
  *     on the ply. */
@@ -45,15 +47,18 @@ static double excursion(double c, int share, int nsteps)
     }
     pf_form_tool t = {.kind = PF_FORM_TOOL_PLANE, .name = "HOLDER", .axis = {0, 0, -1}};
     t.ref[2] = HALF_T;
-    double beta = share ? pf_form_tool_share_masses(&t, MTOOL, NN, x, off, m, mp) : 1.0;
+    /* every node lies within a thickness of the tool: M_c = NN MNODE */
+    double beta = share ? MTOOL / (MTOOL + NN * MNODE) : 1.0;
     for (int k = 0; k < NN; k++)
-        mp[k] = c * c * beta * m[k];
+        mp[k] = c * c * m[k];
     /* the static penetration F / sum kn, kn = alpha beta m / DT^2 */
     double pen = FORCE * DT * DT / (PF_FORM_CONTACT_ALPHA * beta * NN * MNODE);
     pf_form_law law = {.kind = PF_FORM_LAW_COULOMB};
     pf_form_contact *ct;
     char err[256];
     assert_int_equal(pf_form_contact_open(&ct, NN, &law, err, sizeof err), 0);
+    if (share)  /* the tool's mass times c^2 too: the same beta */
+        pf_form_contact_share_mass(ct, c * c * MTOOL);
     double z = -1.01 * pen, vz = 0.0, worst = 0.0;
     for (int n = 0; n < nsteps; n++) {
         double ft[3];
@@ -87,6 +92,61 @@ static void test_light_tool_oscillator(void **state)
     assert_true(e[0] < 0.02 && e[1] < 0.05 && e[2] < 0.1);
     assert_true(e[3] > 100.0 && e[4] > 100.0);
     assert_true(alone > 100.0);
+}
+
+/* ---- the band: M_c from the apply's own distances ---- */
+
+/* 200 nodes of distinct masses below a free plane tool (axis -z), node 0
+ * pressed into it, the others drifting up and down through the band of a
+ * thickness at their own speeds, the tool moving down: at every apply node
+ * 0's normal force is kn (-gap) with kn = alpha beta m_0 / dt^2, beta from
+ * M_c summed over every node whose distance is below 3 half thicknesses
+ * (worked out here for each node, as the contact's clearance bound skips
+ * most of them).  A node the bound skipped inside the band would change
+ * beta in its 3rd digit or more (each node's mass is 1/200 of M_c or so). */
+#define NB 200
+static void test_share_counts_the_band(void **state)
+{
+    (void)state;
+    double x[3 * NB], v[3 * NB] = {0}, m[NB], off[NB], f[3 * NB], w[NB];
+    for (int k = 0; k < NB; k++) {
+        x[3 * k] = k % 20, x[3 * k + 1] = k / 20;
+        x[3 * k + 2] = k == 0 ? 0.001 : -0.05 * (k % 37);   /* 0 to 1.8 below */
+        w[k] = k == 0 ? 0.0 : 4e-3 * ((k % 7) - 3);          /* per apply */
+        m[k] = MNODE * (1.0 + k / 100.0), off[k] = HALF_T;
+    }
+    pf_form_tool t = {.kind = PF_FORM_TOOL_PLANE, .name = "HOLDER", .axis = {0, 0, -1}};
+    t.ref[2] = HALF_T;
+    pf_form_law law = {.kind = PF_FORM_LAW_COULOMB};
+    pf_form_contact *ct;
+    char err[256];
+    assert_int_equal(pf_form_contact_open(&ct, NB, &law, err, sizeof err), 0);
+    pf_form_contact_share_mass(ct, MTOOL);
+    int nin_min = NB, nin_max = 0;
+    double worst = 0.0;
+    for (int n = 0; n < 400; n++) {
+        double ft[3], nrm[3], mc = 0.0;
+        t.offset[2] = -1e-5 * n;
+        for (int k = 1; k < NB; k++)
+            x[3 * k + 2] += w[k] * (n % 200 < 100 ? 1.0 : -1.0);
+        int nin = 0;
+        for (int k = 0; k < NB; k++)
+            if (pf_form_tool_gap(&t, x + 3 * k, nrm) < 3.0 * off[k])
+                mc += m[k], nin++;
+        nin_min = nin < nin_min ? nin : nin_min, nin_max = nin > nin_max ? nin : nin_max;
+        memset(f, 0, sizeof f);
+        assert_int_equal(pf_form_contact_apply(ct, &t, NB, x, v, m, off, DT, f, ft, err,
+                                               sizeof err), 0);
+        double gap = pf_form_tool_gap(&t, x, nrm) - off[0];
+        double kn = PF_FORM_CONTACT_ALPHA * MTOOL / (MTOOL + mc) * m[0] / (DT * DT);
+        worst = fmax(worst, fabs(pf_form_contact_force(ct, 0) / (kn * -gap) - 1.0));
+    }
+    pf_form_contact_close(ct);
+    print_message("nodes in the band: %d to %d of %d; node 0's force against kn (-gap) with "
+                  "M_c counted here: largest relative difference %.2g\n", nin_min, nin_max, NB,
+                  worst);
+    assert_true(nin_min < NB / 2 && nin_max > nin_min + 20);
+    assert_true(worst < 1e-12);
 }
 
 /* ---- the host: a ply under a light holder ---- */
@@ -154,6 +214,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_light_tool_oscillator),
+        cmocka_unit_test(test_share_counts_the_band),
         cmocka_unit_test(test_light_holder_in_the_host),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,5 +1,6 @@
 /* The shrink interval (calib/gap_interval.c) on held-out errors built by
- * hand: few curves, and the cross-fold correction of one specimen out on a
+ * hand: few curves, and the interval of one specimen out (the cross-fold
+ * correction and Student's quantiles at the curves' effective count) on a
  * linear model whose truth is known in closed form. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -42,9 +43,10 @@ static void few_curves(int nc, int t_interval, pf_gap_effect *g)
 }
 
 /* One curve gives no interval (NaN: nothing can be accepted on it); the
- * percentile interval is drawn from two curves on; the bootstrap-t bounds
- * nothing below PF_GAP_T_MIN curves (NaN, and the note says why: with four
- * curves it gave [0.44, 32043]) and from there on is a real interval. */
+ * percentile interval bounds nothing below PF_GAP_PCT_MIN curves (two
+ * specimens covered 40 % of their twins) and the bootstrap-t nothing below
+ * PF_GAP_T_MIN (with four curves it gave [0.44, 32043]): NaN, and the note
+ * says why; from there on each is a real interval. */
 static void test_interval_few_curves(void **state)
 {
     (void)state;
@@ -52,7 +54,11 @@ static void test_interval_few_curves(void **state)
     few_curves(1, 0, &g);
     assert_true(isnan(g.lo) && isnan(g.hi));
     few_curves(2, 0, &g);
-    print_message("two curves, percentile: %.3f [%.3f, %.3f]\n", g.shrink, g.lo, g.hi);
+    assert_true(isnan(g.lo) && isnan(g.hi));
+    assert_non_null(strstr(g.note, "too few held-out curves (2) to bound"));
+    few_curves(PF_GAP_PCT_MIN, 0, &g);
+    print_message("%d curves, percentile: %.3f [%.3f, %.3f]\n", PF_GAP_PCT_MIN, g.shrink, g.lo,
+                  g.hi);
     assert_true(g.lo < g.shrink && g.hi > g.shrink && g.note[0] == 0);
     for (int nc = 2; nc < PF_GAP_T_MIN; nc++) {
         few_curves(nc, 1, &g);
@@ -126,20 +132,23 @@ static double linear_coverage(int corrected, int R)
     return (double)covered / R;
 }
 
-/* The curve bootstrap misses the cross-fold coupling (docs/gap.md,
- * "Intervals"); with the leverages it is widened by the derived factor
- * (about 1.2 here), which restores part of the coverage: the rest is the
- * skew of a ratio of a few chi-square terms, which no factor on the spread
- * mends (90 % would need 1.4 here).  2000 twins, the same for both: a
- * binomial standard error of about 0.9 points each. */
+/* The curve bootstrap's percentiles read a spread estimated from the few
+ * curves that carry the error as if known, and miss the cross-fold
+ * coupling (docs/gap.md, "Intervals"): Student's quantiles at the curves'
+ * effective count less one (a median 3.9 of the nine one-point curves,
+ * chi-square terms unequal by chance: a median factor 1.46 on the spread)
+ * and the cross-fold factor (about 1.2) together bring the linear twin
+ * into the 90-98 % band (before either: 78.7 %; the cross-fold factor
+ * alone: 84.9 %).  2000 twins, the same for both: a binomial standard
+ * error of about 0.6 points each. */
 static void test_interval_cross_fold(void **state)
 {
     (void)state;
     double plain = linear_coverage(0, 2000), fixed = linear_coverage(1, 2000);
-    print_message("linear twin, one specimen out: coverage %.1f %% plain, %.1f %% with the "
-                  "cross-fold factor\n", 100 * plain, 100 * fixed);
-    assert_true(plain < 0.82);
-    assert_true(fixed > plain + 0.04 && fixed <= 0.98);
+    print_message("linear twin, one specimen out: coverage %.1f %% without the cross-fold "
+                  "factor, %.1f %% with it\n", 100 * plain, 100 * fixed);
+    assert_true(fixed >= 0.90 && fixed <= 0.98);
+    assert_true(fixed > plain + 0.02);
 }
 
 int main(void)

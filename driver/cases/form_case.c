@@ -3,6 +3,7 @@
 #include "driver/cases/material.h"
 #include "driver/cases/schema.h"
 #include "driver/cases/form_ply_case.h"
+#include "driver/cases/form_alone_case.h"
 #include "driver/cases/form_shell_case.h"
 #include "driver/cases/section_case.h"
 
@@ -170,7 +171,7 @@ static const pf_kw_spec kw_mesh[] = {
     {"BLANK", "a generated rectangular M3D4R blank centred on the z axis", 0, PF_REPEAT_ANY,
      NULL, PF_DATA_NONE, 0, "", P1(p_blank)},
     KW_ANY("ORIENTATION", "material axes", "a1, a2, a3, b1, b2, b3 / 3, angle", p_orient),
-    {"MEMBRANE SECTION", "thickness and material of an element set", 1, PF_REPEAT_ANY, NULL,
+    {"MEMBRANE SECTION", "thickness and material of an element set", 0, PF_REPEAT_ANY, NULL,
      PF_DATA_ONE, 1, "thickness", P1(p_msec)},
     {"HOURGLASS STIFFNESS", "the hourglass modulus r G of the section's M3D4R (default: "
      "0.005 x the packaging call's G)", 0, PF_REPEAT_ANY, "MEMBRANE SECTION", PF_DATA_ONE, 1,
@@ -214,8 +215,9 @@ static const pf_kw_piece piece_mesh = {"forming mesh", "nodes, elements, sets, s
                                        kw_mesh};
 static const pf_kw_piece piece_step = {"explicit step", "the step, its loads and outputs",
                                        kw_step};
-static const pf_schema form_schema = {
-    "form", NULL, "forming", "an explicit membrane forming job",
+const pf_schema pf_form_case_schema = {
+    "form", NULL, "forming",
+    "an explicit forming job: membranes, shells, ply stacks, rigid tools",
     (const pf_kw_piece *const[]){&piece_mesh, &pf_material_piece, &pf_section_piece, &piece_step,
                                  NULL}};
 
@@ -275,16 +277,18 @@ static int read_nodes(pf_form_mesh *m, const pf_inp_kw *kw, char *err, size_t er
     return 0;
 }
 
-static int read_elements(pf_form_mesh *m, const pf_inp_kw *kw, char *err, size_t errlen)
+/* carry: S4R blocks go into the mesh too (shells alone, form_alone_case.h). */
+static int read_elements(pf_form_mesh *m, const pf_inp_kw *kw, int carry, char *err,
+                         size_t errlen)
 {
     int type = 0;
     const char *elset = NULL;
     if (pf_kw_choice(&piece_mesh, kw, "TYPE", &type, err, errlen) ||
         pf_kw_string(&piece_mesh, kw, "ELSET", &elset, err, errlen))
         return -1;
-    if (type == 2)
+    if (type == 2 && !carry)
         return 0;   /* S4R: read with its section (driver/cases/form_shell_case.h) */
-    int nen = type == 0 ? 4 : 3;
+    int nen = type == 1 ? 3 : 4;
     char w[300];
     where(kw, w, sizeof w);
     pf_form_set *s = elset ? pf_form_mesh_set(m, PF_FORM_ELSET, elset, w) : NULL;
@@ -292,7 +296,7 @@ static int read_elements(pf_form_mesh *m, const pf_inp_kw *kw, char *err, size_t
         int id, nodes[4];
         if (pf_inp_data_fields(kw, l) != nen + 1)
             return fail(kw, l, err, errlen, "a %s element takes its number and %d nodes",
-                        nen == 4 ? "M3D4R" : "M3D3", nen);
+                        elem_types[type], nen);
         if (field_int(kw, l, 0, &id, err, errlen))
             return -1;
         for (int a = 0; a < nen; a++)
@@ -417,7 +421,7 @@ static int read_mesh(pf_form_case *fc, const pf_inp *inp, char *err, size_t errl
         if (strcmp(k, "NODE") == 0)
             rc = read_nodes(&fc->mesh, kw, err, errlen);
         else if (strcmp(k, "ELEMENT") == 0)
-            rc = read_elements(&fc->mesh, kw, err, errlen);
+            rc = read_elements(&fc->mesh, kw, fc->alone, err, errlen);
         else if (strcmp(k, "NSET") == 0)
             rc = read_set(&fc->mesh, kw, PF_FORM_NSET, err, errlen);
         else if (strcmp(k, "ELSET") == 0)
@@ -573,7 +577,7 @@ static int read_sections(pf_form_case *fc, const pf_inp *inp, char *err, size_t 
          i = pf_inp_find(inp, "MEMBRANE SECTION", i))
         if (read_section(fc, inp, i, err, errlen))
             return -1;
-    for (int e = 0; e < fc->mesh.nelem; e++)
+    for (int e = 0; e < fc->mesh.nelem && !fc->alone; e++)   /* alone: form_alone_case.h */
         if (!(fc->sec[e].thickness > 0.0)) {
             snprintf(err, errlen, "%s: element %d is in no *MEMBRANE SECTION",
                      pf_inp_file(pf_inp_kw_at(inp, 0)), fc->mesh.elem_id[e]);
@@ -1067,9 +1071,11 @@ static int read_case(const pf_inp *inp, pf_form_case *fc, char *err, size_t errl
         snprintf(err, errlen, "the case file is empty");
         return -1;
     }
-    if (pf_schema_check(inp, &form_schema, err, errlen) || read_mesh(fc, inp, err, errlen) ||
+    fc->alone = pf_form_shell_alone(inp);
+    if (pf_schema_check(inp, &pf_form_case_schema, err, errlen) || read_mesh(fc, inp, err, errlen) ||
         read_sections(fc, inp, err, errlen) ||
         pf_form_shell_case_read(inp, &fc->mesh, &fc->shell, err, errlen) ||
+        pf_form_alone_sections(inp, fc, err, errlen) ||
         pf_form_inters_read(inp, &fc->inter, err, errlen) ||
         read_tools(fc, inp, err, errlen) ||
         pf_form_plies_read(inp, &fc->mesh, &fc->inter, &fc->pairs, &fc->npairs, err, errlen) ||

@@ -20,8 +20,12 @@
 #include <stddef.h>
 
 #include "driver/cases/form_ply_case.h"
+#include "driver/cases/schema.h"
 #include "driver/hosts/form_explicit.h"
 #include "driver/hosts/material.h"
+
+/* The keywords a forming case may hold (`plyform help keywords form`). */
+extern const pf_schema pf_form_case_schema;
 
 /* A history column: the mean displacement and total reaction of a node set
  * (or a tool's reference point) in one direction, for every *BOUNDARY or
@@ -52,6 +56,7 @@ typedef struct {
     int npairs;
     pf_form_ply_pair *pairs;    /* contact between plies (stacks) */
     pf_form_step step;
+    int alone;              /* 1: S4R shells alone, no membrane elements (form_alone_case.h) */
 } pf_form_case;
 
 int pf_form_case_read(const char *path, pf_form_case *fc, char *err, size_t errlen);

@@ -16,6 +16,19 @@ int pf_form_shell_is_s4r(const pf_inp_kw *kw)
     return strcmp(pf_inp_keyword(kw), "ELEMENT") == 0 && t && strcasecmp(t, "S4R") == 0;
 }
 
+int pf_form_shell_alone(const pf_inp *inp)
+{
+    int s4r = 0, membranes = pf_inp_find(inp, "BLANK", -1) >= 0;
+    for (int i = 0; i < pf_inp_count(inp); i++) {
+        const pf_inp_kw *kw = pf_inp_kw_at(inp, i);
+        if (pf_form_shell_is_s4r(kw))
+            s4r = 1;
+        else if (strcmp(pf_inp_keyword(kw), "ELEMENT") == 0)
+            membranes = 1;
+    }
+    return s4r && !membranes;
+}
+
 static int grow(int **p, size_t n)
 {
     int *a = realloc(*p, n * sizeof(int));
@@ -42,7 +55,7 @@ static int add_element(pf_form_shell_def *d, int id, const int *nodes, int tag)
 }
 
 /* The S4R lines of kw; tag: its keyword index (resolved to a section below). */
-static int read_block(const pf_inp_kw *kw, int tag, const pf_form_mesh *mesh,
+static int read_block(const pf_inp_kw *kw, int tag, const pf_form_mesh *mesh, int alone,
                       pf_form_shell_def *d, char *err, size_t errlen)
 {
     if (!pf_inp_param(kw, "ELSET"))
@@ -55,7 +68,7 @@ static int read_block(const pf_inp_kw *kw, int tag, const pf_form_mesh *mesh,
                               "nodes");
         if (pf_kw_data_int(kw, l, 0, 1, 1000000000, "number", &id, err, errlen))
             return -1;
-        if (pf_form_mesh_elem_index(mesh, id) >= 0)
+        if (!alone && pf_form_mesh_elem_index(mesh, id) >= 0)
             return pf_kw_fail(kw, l, err, errlen, "element %d is a membrane element too", id);
         for (int a = 0; a < 4; a++) {
             int n;
@@ -131,9 +144,10 @@ int pf_form_shell_case_read(const pf_inp *inp, const pf_form_mesh *mesh, pf_form
                             char *err, size_t errlen)
 {
     memset(d, 0, sizeof *d);
+    const int alone = pf_form_shell_alone(inp);
     for (int i = 0; i < pf_inp_count(inp); i++)
         if (pf_form_shell_is_s4r(pf_inp_kw_at(inp, i)) &&
-            read_block(pf_inp_kw_at(inp, i), i, mesh, d, err, errlen))
+            read_block(pf_inp_kw_at(inp, i), i, mesh, alone, d, err, errlen))
             return -1;
     if (d->nel == 0)
         return 0;

@@ -23,6 +23,9 @@ int pf_form_orient_read(const pf_inp *inp, const char *name, pf_form_orient *o, 
 
 /* The keyword's TYPE is S4R. */
 int pf_form_shell_is_s4r(const pf_inp_kw *kw);
+/* 1: the file has S4R elements and no membrane elements (no other *ELEMENT
+ * and no *BLANK): shells alone (driver/cases/form_alone_case.h). */
+int pf_form_shell_alone(const pf_inp *inp);
 
 /* Fills d (empty when the file has no S4R); 0, or -1 with "file:line: ...". */
 int pf_form_shell_case_read(const pf_inp *inp, const pf_form_mesh *mesh, pf_form_shell_def *d,

@@ -674,3 +674,60 @@ void pf_schema_markdown(FILE *f, const pf_schema *const *s, int n)
                 print_piece(f, p);
         }
 }
+
+/* ---- the fuzzing dictionary ---- */
+
+typedef struct {
+    char (*w)[96];
+    int n, cap;
+} words;
+
+static int add_word(words *l, const char *pre, const char *name, const char *post)
+{
+    if (l->n == l->cap) {
+        int cap = l->cap ? 2 * l->cap : 512;
+        char (*w)[96] = realloc(l->w, (size_t)cap * sizeof *w);
+        if (!w)
+            return -1;
+        l->w = w, l->cap = cap;
+    }
+    snprintf(l->w[l->n++], sizeof l->w[0], "\"%s%s%s\"", pre, name, post);
+    return 0;
+}
+
+static int add_piece_words(words *l, const pf_kw_piece *p)
+{
+    int rc = 0;
+    for (const pf_kw_spec *ks = p->kws; ks->name && !rc; ks++) {
+        rc = add_word(l, "*", ks->name, "");
+        for (int t = 0; ks->params && ks->params[t]; t++)
+            for (const pf_param_spec *ps = ks->params[t]; ps->name && !rc; ps++) {
+                rc = add_word(l, "", ps->name, ps->type == PF_PARAM_FLAG ? "" : "=");
+                for (int c = 0; ps->choices && ps->choices[c] && !rc; c++)
+                    rc = add_word(l, "", ps->choices[c], "");
+            }
+    }
+    return rc;
+}
+
+static int cmp_word(const void *a, const void *b)
+{
+    return strcmp(a, b);
+}
+
+int pf_schema_dict(FILE *f, const pf_schema *const *s, int n)
+{
+    words l = {NULL, 0, 0};
+    int rc = 0;
+    for (int i = 0; i < n && !rc; i++)
+        for (int j = 0; s[i]->pieces[j] && !rc; j++)
+            rc = add_piece_words(&l, s[i]->pieces[j]);
+    if (!rc) {
+        qsort(l.w, (size_t)l.n, sizeof l.w[0], cmp_word);
+        for (int k = 0; k < l.n; k++)
+            if (k == 0 || strcmp(l.w[k], l.w[k - 1]) != 0)
+                fprintf(f, "%s\n", l.w[k]);
+    }
+    free(l.w);
+    return rc;
+}

@@ -174,4 +174,11 @@ int pf_kw_data_int(const pf_inp_kw *kw, int line, int field, int min, int max,
  * parameters) once, in order of first use. */
 void pf_schema_markdown(FILE *f, const pf_schema *const *s, int n);
 
+/* The words of n schemas as a libFuzzer dictionary, one quoted entry a line,
+ * sorted, each once: every keyword ("*NODE"), parameter ("TYPE=", a flag
+ * without "=") and choice ("M3D4R"), so the fuzzer builds valid keyword
+ * lines of every reader (tests/fuzz/keywords.dict holds it).  0, or -1 when
+ * out of memory. */
+int pf_schema_dict(FILE *f, const pf_schema *const *s, int n);
+
 #endif

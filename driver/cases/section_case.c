@@ -106,7 +106,8 @@ static const pf_param_spec shell_params[] = {
     PF_P_INT("IPROPERTIES", 0, PF_MAX_CONSTANTS, "0", "integer props: JPROPS(1..n)"),
     PF_P_INT("VARIABLES", 0, PF_MAX_DEPVAR, "0", "state variables (SDV1..), initialised to 0"),
     PF_P_FLAG("UNSYMM", "Abaqus's switch for an unsymmetric tangent; accepted, not used"),
-    PF_P_GE0("DENSITY", NULL, "Abaqus's section density; accepted, not used (no mass)"),
+    PF_P_GE0("DENSITY", NULL, "Abaqus's section density: the mass of the forming host's "
+             "shells alone (no membranes on their nodes); else accepted, not used"),
     PF_P_NAME("ORIENTATION", 0, "its *ORIENTATION: the local 1 axis of the forming host's "
               "shells (the section host has no element, no axes)"),
     {0},

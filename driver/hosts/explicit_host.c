@@ -22,11 +22,17 @@ const char *const pf_xhost_columns[PF_XHOST_NCOLUMNS] = {
 typedef struct xthread xthread;
 
 /* Two sets of points: the state after the last accepted increment (cur) and
- * the answer of the latest try (1 - cur); accepting swaps them. */
+ * the answer of the latest try (1 - cur); accepting swaps them.  Of each
+ * set, F, R and U are kept per point (the kinematics read them); the
+ * stress, state, energies, stretch and defgrad as vumat_'s arrays of each
+ * block (img), copied into and out of the block buffers whole, and into
+ * the points (s_gn, state, energies) only for the increments read. */
 struct pf_xhost {
     const pf_xhost_config *cfg;
     pf_xhost_point *pts[2];
     double *state[2];        /* npoints x nstatev each, point-major */
+    double *img[2];          /* npoints x per_point each, block by block */
+    size_t per_point;
     int cur;
     xthread *th;
     int nth;
@@ -48,14 +54,82 @@ static int two_d(const pf_xhost_config *c)
     return c->plane_stress || c->plane_strain;
 }
 
-/* Kinematics of point k over [t0, t1], staged in the block buffers. */
-static int stage_point(const xhost *h, pf_xblock *w, int nb, int i, int k, double t1,
+/* A block's part of one set's img: vumat_'s stressNew, stateNew,
+ * enerInternNew, enerInelasNew, stretchNew, defgradNew for its n points. */
+typedef struct {
+    double *s, *sv, *eint, *einel, *U, *F;
+    int n;
+} ximage;
+
+static ximage image_of(const xhost *h, int set, int first)
+{
+    const pf_xhost_config *c = h->cfg;
+    int nshr = two_d(c) ? 1 : 3, n = c->npoints - first;
+    size_t nc = 3 + (size_t)nshr;
+    ximage m;
+    m.n = n < c->nblock ? n : c->nblock;
+    m.s = h->img[set] + (size_t)first * h->per_point;
+    m.sv = m.s + nc * (size_t)m.n;
+    m.eint = m.sv + (size_t)c->nstatev * (size_t)m.n;
+    m.einel = m.eint + m.n;
+    m.U = m.einel + m.n;
+    m.F = m.U + nc * (size_t)m.n;
+    return m;
+}
+
+/* The Old arrays of the block at first: the accepted set's image. */
+static void stage_old(const xhost *h, pf_xblock *w, int first)
+{
+    const pf_xhost_config *c = h->cfg;
+    ximage m = image_of(h, h->cur, first);
+    size_t n = (size_t)m.n, nshr = two_d(c) ? 1 : 3, d = sizeof(double);
+    memcpy(w->stress0, m.s, (3 + nshr) * n * d);
+    memcpy(w->state0, m.sv, (size_t)c->nstatev * n * d);
+    memcpy(w->eint0, m.eint, n * d);
+    memcpy(w->einel0, m.einel, n * d);
+    memcpy(w->stretch0, m.U, (3 + nshr) * n * d);
+    memcpy(w->defgrad0, m.F, (3 + 2 * nshr) * n * d);
+}
+
+/* The New arrays of the block at first into the tried set's image. */
+static void unstage_new(xhost *h, const pf_xblock *w, int first)
+{
+    const pf_xhost_config *c = h->cfg;
+    ximage m = image_of(h, 1 - h->cur, first);
+    size_t n = (size_t)m.n, nshr = two_d(c) ? 1 : 3, d = sizeof(double);
+    memcpy(m.s, w->stress1, (3 + nshr) * n * d);
+    memcpy(m.sv, w->state1, (size_t)c->nstatev * n * d);
+    memcpy(m.eint, w->eint1, n * d);
+    memcpy(m.einel, w->einel1, n * d);
+    memcpy(m.U, w->stretch1, (3 + nshr) * n * d);
+    memcpy(m.F, w->defgrad1, (3 + 2 * nshr) * n * d);
+}
+
+/* Point k's stress, state and energies from its set's image. */
+static void read_point(xhost *h, int set, int k)
+{
+    const pf_xhost_config *c = h->cfg;
+    int first = k - k % c->nblock, i = k - first, nc = two_d(c) ? 4 : 6;
+    ximage m = image_of(h, set, first);
+    pf_xhost_point *p = &h->pts[set][k];
+    for (int j = 0; j < nc; j++)
+        p->s_gn[j] = m.s[i + j * m.n];
+    for (int j = 0; j < c->nstatev; j++)
+        h->state[set][(size_t)k * c->nstatev + j] = m.sv[i + j * m.n];
+    p->e_intern = m.eint[i], p->e_inelas = m.einel[i];
+}
+
+/* Kinematics of point k over [t0, t1], staged in the block buffers (the
+ * Old arrays: stage_old); F, R and U at t1 formed in place in the tried set
+ * (the packaging call's are I, as there already). */
+static int stage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1,
                        int packaging, char *err, size_t errlen)
 {
     const pf_xhost_config *c = h->cfg;
     const pf_xhost_point *p = &h->pts[h->cur][k];
-    int nshr = two_d(c) ? 1 : 3, nc = 3 + nshr;
-    double *F1 = w->F1 + 9 * i, *R1 = w->R1 + 9 * i, *U1 = w->U1 + 9 * i;
+    pf_xhost_point *p1 = &h->pts[1 - h->cur][k];
+    int nshr = two_d(c) ? 1 : 3;
+    double *F1 = p1->F, *R1 = p1->R, *U1 = p1->U;
     double D[9], S[9];
     if (packaging) {
         /* Fictitious strains, as Abaqus' data-check call: only a stable,
@@ -83,17 +157,10 @@ static int stage_point(const xhost *h, pf_xblock *w, int nb, int i, int k, doubl
             return 0;
         }
     }
-    pf_xblock_stage(w, nb, i, nshr, D, S, packaging ? U1 : p->U, U1, packaging ? F1 : p->F,
-                    F1);
+    pf_xblock_stage_new(w, nb, i, nshr, D, S, U1, F1);
     double *e33 = &w->strain[i + 2 * nb];
     if (c->plane_stress && !packaging && *e33 == 0.0 && !signbit(*e33))
         *e33 = THICK_SENTINEL;
-    for (int j = 0; j < nc; j++)
-        w->stress0[i + j * nb] = packaging ? 0.0 : p->s_gn[j];
-    for (int j = 0; j < c->nstatev; j++)
-        w->state0[i + j * nb] = h->state[h->cur][(size_t)k * c->nstatev + j];
-    w->eint0[i] = packaging ? 0.0 : p->e_intern;
-    w->einel0[i] = packaging ? 0.0 : p->e_inelas;
     w->charlen[i] = c->char_length;
     w->density[i] = c->density;
     w->temp[i] = c->temperature;
@@ -102,9 +169,10 @@ static int stage_point(const xhost *h, pf_xblock *w, int nb, int i, int k, doubl
     return 1;
 }
 
-/* Takes the VUMAT's answer for point k into the tried set; thick[0] counts
- * the plane-stress answers with strainInc(k,3) written, thick[1] those
- * where the sentinel came back. */
+/* Checks the VUMAT's answer for point k and integrates its thickness (into
+ * the tried set's F and U, and the block's defgradNew and stretchNew, which
+ * unstage_new keeps); thick[0] counts the plane-stress answers with
+ * strainInc(k,3) written, thick[1] those where the sentinel came back. */
 static int unstage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1,
                          long thick[2], char *err, size_t errlen)
 {
@@ -112,16 +180,13 @@ static int unstage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1
     pf_xhost_point *p = &h->pts[1 - h->cur][k];
     const pf_xhost_point *p0 = &h->pts[h->cur][k];
     int nc = two_d(c) ? 4 : 6;
-    double s[6] = {0, 0, 0, 0, 0, 0};
     for (int j = 0; j < nc; j++)
-        s[j] = w->stress1[i + j * nb];
-    for (int j = 0; j < 6; j++)
-        if (!isfinite(s[j])) {
+        if (!isfinite(w->stress1[i + j * nb])) {
             snprintf(err, errlen, "point %d at t = %g: the VUMAT returned a non-finite "
                      "stressNew(%d)", k + 1, t1, j + 1);
             return 0;
         }
-    double *F1 = w->F1 + 9 * i, *U1 = w->U1 + 9 * i, *R1 = w->R1 + 9 * i;
+    double *F1 = p->F, *U1 = p->U;   /* R as stage_point formed it */
     if (c->plane_stress) {
         /* Mid-point rule for the thickness: de33 = dF33 / F33_mid. */
         double e = w->strain[i + 2 * nb];
@@ -135,15 +200,8 @@ static int unstage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1
             return 0;
         }
         U1[8] = F1[8];
+        w->defgrad1[i + 2 * nb] = w->stretch1[i + 2 * nb] = F1[8];   /* both 33 */
     }
-    memcpy(p->F, F1, sizeof p->F);
-    memcpy(p->U, U1, sizeof p->U);
-    memcpy(p->R, R1, sizeof p->R);
-    memcpy(p->s_gn, s, sizeof s);
-    for (int j = 0; j < c->nstatev; j++)
-        h->state[1 - h->cur][(size_t)k * c->nstatev + j] = w->state1[i + j * nb];
-    p->e_intern = w->eint1[i];
-    p->e_inelas = w->einel1[i];
     return 1;
 }
 
@@ -196,6 +254,8 @@ static int run_block(xhost *h, pf_xblock *w, int first, int n, double t1, double
                      int packaging, long thick[2], char *err, size_t errlen)
 {
     const pf_xhost_config *c = h->cfg;
+    pf_xblock_shape(w, n);
+    stage_old(h, w, first);
     for (int i = 0; i < n; i++)
         if (!stage_point(h, w, n, i, first + i, t1, packaging, err, errlen))
             return 0;
@@ -218,6 +278,8 @@ static int run_block(xhost *h, pf_xblock *w, int first, int n, double t1, double
             return 0;
         }
     }
+    if (!packaging)
+        unstage_new(h, w, first);
     return 1;
 }
 
@@ -298,15 +360,23 @@ static int check_config(const pf_xhost_config *c, char *err, size_t errlen)
     return 0;
 }
 
+/* Both sets at the initial state: F = R = U = I, the rest 0. */
 static void init_points(xhost *h)
 {
-    for (int set = 0; set < 2; set++)
-        for (int k = 0; k < h->cfg->npoints; k++) {
+    const pf_xhost_config *c = h->cfg;
+    for (int set = 0; set < 2; set++) {
+        for (int k = 0; k < c->npoints; k++) {
             pf_xhost_point *p = &h->pts[set][k];
             memset(p, 0, sizeof *p);
             pf_mat3_identity(p->F), pf_mat3_identity(p->R), pf_mat3_identity(p->U);
-            p->state = h->state[set] + (size_t)k * h->cfg->nstatev;
+            p->state = h->state[set] + (size_t)k * c->nstatev;
         }
+        for (int first = 0; first < c->npoints; first += c->nblock) {
+            ximage m = image_of(h, set, first);
+            for (int j = 0; j < 3 * m.n; j++)   /* the 11, 22, 33 columns */
+                m.U[j] = m.F[j] = 1.0;
+        }
+    }
 }
 
 /* Once per run: a plane-stress VUMAT that never wrote strainInc(k,3). */
@@ -331,7 +401,7 @@ void pf_xhost_close(pf_xhost *h)
         pf_xblock_free(&h->th[i].w);
     free(h->th);
     for (int set = 0; set < 2; set++)
-        free(h->pts[set]), free(h->state[set]);
+        free(h->pts[set]), free(h->state[set]), free(h->img[set]);
     free(h);
 }
 
@@ -344,12 +414,15 @@ int pf_xhost_open(const pf_xhost_config *cfg, pf_xhost **out, char *err, size_t 
     int ok = h != NULL;
     if (ok) {
         h->cfg = cfg, h->nth = cfg->nthreads;
+        size_t nshr = two_d(cfg) ? 1 : 3;   /* stress, stretch; defgrad; state, energies */
+        h->per_point = 2 * (3 + nshr) + 3 + 2 * nshr + (size_t)cfg->nstatev + 2;
         pf_xblock_name(cfg->material, h->name);
         for (int set = 0; set < 2; set++) {
             h->pts[set] = calloc((size_t)cfg->npoints, sizeof *h->pts[set]);
             h->state[set] = calloc((size_t)cfg->npoints * (size_t)cfg->nstatev + 1,
                                    sizeof(double));
-            ok = ok && h->pts[set] && h->state[set];
+            h->img[set] = calloc((size_t)cfg->npoints * h->per_point, sizeof(double));
+            ok = ok && h->pts[set] && h->state[set] && h->img[set];
         }
         h->th = calloc((size_t)h->nth, sizeof *h->th);
         ok = ok && h->th;
@@ -395,8 +468,10 @@ static int try_increment(pf_xhost *h, int n, int derive, char *err, size_t errle
     double dt = c->step_time / c->nincrements;
     if (!run_increment(h->th, h->nth, pf_xhost_time(h, n), dt, 0, err, errlen))
         return -1;
-    for (int k = 0; derive && k < c->npoints; k++)
+    for (int k = 0; derive && k < c->npoints; k++) {
+        read_point(h, 1 - h->cur, k);
         derive_point(&h->pts[1 - h->cur][k]);
+    }
     return 0;
 }
 

@@ -12,6 +12,13 @@
  * the node (as the contact-point host passes it). */
 #define STICK_FORCE 1e30
 
+/* A node the clearance bound did not clear: its distance to the tool (less
+ * its offset), the normal there and its movement relative to the tool. */
+typedef struct {
+    double gap, n[3], dx[3];
+    int k;
+} near_node;
+
 struct pf_form_contact {
     int n;
     pf_form_law law;        /* labels, area point into our copies */
@@ -19,6 +26,8 @@ struct pf_form_contact {
     char name[PF_CWORK_NAMELEN];
     pf_cwork w;
     int *slot;              /* node of each block slot */
+    near_node *near;        /* an apply's nodes not cleared (first pass), in node order */
+    double tool_mass;       /* > 0: a free tool, the masses shared (pf_form_contact_share_mass) */
     int *labels;
     double *area, *xprev, *ft, *fn, *slip, *state;
     double *gap0, *moved;   /* clear_of_tool's bound of each node's gap */
@@ -35,6 +44,7 @@ typedef struct {
     const double *x, *v, *mass, *offset;
     double dt, dtool[3], vtool[3];
     double tsize;           /* |ref|_1 + |offset|_1 + radius + fillet: the tool's scale */
+    double beta;            /* the nodes' mass factor: 1, or a free tool's share */
     double *f;
     double tf[3];           /* the sum for tool_force, copied out once (not stored per node) */
     int moving;             /* the nodes have previous positions (c->inc > 1) */
@@ -85,8 +95,10 @@ static int alloc_arrays(pf_form_contact *c, int cap, int nsv)
     c->status = calloc(n, sizeof *c->status);
     c->gap0 = calloc(n, sizeof *c->gap0);
     c->moved = calloc(n, sizeof *c->moved);
+    c->near = calloc(n, sizeof *c->near);
     return c->slot && c->labels && c->area && c->xprev && c->ft && c->fn && c->slip &&
-           c->state && c->status && c->gap0 && c->moved && pf_cwork_alloc(&c->w, cap, 3, nsv);
+           c->state && c->status && c->gap0 && c->moved && c->near &&
+           pf_cwork_alloc(&c->w, cap, 3, nsv);
 }
 
 int pf_form_contact_open(pf_form_contact **out, int nnodes, const pf_form_law *law, char *err,
@@ -141,12 +153,18 @@ void pf_form_contact_close(pf_form_contact *c)
     free(c->status);
     free(c->gap0);
     free(c->moved);
+    free(c->near);
     free(c);
 }
 
 void pf_form_contact_set_area(pf_form_contact *c, const double *area)
 {
     memcpy(c->area, area, (size_t)c->n * sizeof *area);
+}
+
+void pf_form_contact_share_mass(pf_form_contact *c, double tool_mass)
+{
+    c->tool_mass = tool_mass;
 }
 
 static void add_force(step *s, int k, const double n[3], double fn, const double ft[3])
@@ -186,17 +204,16 @@ static inline int clear_of_tool(double *moved, const double *gap0, int k,
     return moved[k] * (1.0 + 1e-6) < gap0[k];
 }
 
-/* The normal part at node k, which moved by dx relative to the tool and is
- * not cleared: 0 open, 1 in contact with the normal n, the normal force in
- * c->fn[k], the tangential slip increment relative to the tool ds and the
- * penalty stiffness *kn; -1 on bad input. */
-static int normal_contact(pf_form_contact *c, const step *s, int k, const double dx[3],
-                          double n[3], double ds[3], double *kn, char *err, size_t errlen)
+/* The normal part at the near node q (node k): 0 open, 1 in contact with
+ * the normal q->n, the normal force in c->fn[k], the tangential slip
+ * increment relative to the tool ds and the penalty stiffness *kn; -1 on bad
+ * input. */
+static int normal_contact(pf_form_contact *c, const step *s, const near_node *q, double ds[3],
+                          double *kn, char *err, size_t errlen)
 {
-    const double *x = s->x + 3 * k, *v = s->v + 3 * k, m = s->mass[k];
-    double gap = pf_form_tool_gap(s->t, x, n) - s->offset[k];
-    double size = fabs(x[0]) + fabs(x[1]) + fabs(x[2]) + s->tsize + fabs(s->offset[k]);
-    c->gap0[k] = gap - 1e-9 * size, c->moved[k] = 0.0;
+    const int k = q->k;
+    const double *v = s->v + 3 * k, *n = q->n, *dx = q->dx, gap = q->gap;
+    const double m = s->beta * s->mass[k];   /* 1 x m is m */
     if (!isfinite(gap) || !isfinite(dot3(v, v))) {
         snprintf(err, errlen, "node %d: non-finite position or velocity at tool %s",
                  c->labels[k], s->t->name);
@@ -324,19 +341,26 @@ static int begin_step(pf_form_contact *c, step *s, int nnodes, char *err, size_t
     return 0;
 }
 
-/* The nodes' pass of an apply: the law on each node the tool acts on.  The
- * clearance test every node takes is written out here on local copies,
- * which the compiler keeps in registers across the node's stores. */
-static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_t errlen)
+/* The first pass of an apply: each node the tool acts on that the
+ * clearance test does not clear, with its distance, normal and movement
+ * relative to the tool, in node order (the count returned), and *mc the mass
+ * of those whose face lies within a thickness of the tool (for a free tool's
+ * share, pf_form_contact_share_mass).  For a free tool each node's bound is
+ * kept against that band (its gap less twice its offset), so that a node
+ * cleared is outside it: M_c is the sum over every node, in node order, as
+ * if each distance were worked out.  The test is written out here on local
+ * copies, which the compiler keeps in registers across the node's stores. */
+static int near_nodes(pf_form_contact *c, const step *s, int nnodes, double *mc)
 {
-    const double *x = s->x, *v = s->v, *gap0 = c->gap0;
-    double *xprev = c->xprev, *moved = c->moved;
-    const double d0 = s->dtool[0], d1 = s->dtool[1], d2 = s->dtool[2];
+    const double *x = s->x, *v = s->v, *off = s->offset, *mass = s->mass;
+    double *xprev = c->xprev, *moved = c->moved, *gap0 = c->gap0, sum = 0.0;
+    const double d0 = s->dtool[0], d1 = s->dtool[1], d2 = s->dtool[2], tsize = s->tsize;
+    const double band = c->tool_mass > 0.0 ? 2.0 : 0.0;
     const unsigned char *touch = s->t->touch;
     const int moving = s->moving;
-    int nb = 0;
+    int nn = 0;
     for (int k = 0; k < nnodes; k++) {
-        double n[3], ds[3], kn, dx[3] = {0.0, 0.0, 0.0};
+        double dx[3] = {0.0, 0.0, 0.0};
         if (touch && !touch[k])
             continue;   /* not on the slave surface of the tool's pair: stays open */
         const double *xk = x + 3 * k, *vk = v + 3 * k;
@@ -348,16 +372,40 @@ static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_
             open_node(c, k);
             continue;
         }
-        int in = normal_contact(c, s, k, dx, n, ds, &kn, err, errlen);
+        near_node *q = c->near + nn++;
+        double d = pf_form_tool_gap(s->t, xk, q->n);
+        double size = fabs(xk[0]) + fabs(xk[1]) + fabs(xk[2]) + tsize + fabs(off[k]);
+        q->gap = d - off[k], q->k = k;
+        q->dx[0] = dx[0], q->dx[1] = dx[1], q->dx[2] = dx[2];
+        gap0[k] = q->gap - band * off[k] - 1e-9 * size, moved[k] = 0.0;
+        if (band > 0.0 && d < 3.0 * off[k])
+            sum += mass[k];
+    }
+    *mc = sum;
+    return nn;
+}
+
+/* The second pass: the law on each near node the tool touches, in node
+ * order, with the nodes' masses or, for a free tool, their two-body shares
+ * beta m (form_contact.h). */
+static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_t errlen)
+{
+    double mc;
+    int nnear = near_nodes(c, s, nnodes, &mc), nb = 0;
+    s->beta = c->tool_mass > 0.0 ? c->tool_mass / (c->tool_mass + mc) : 1.0;
+    for (int i = 0; i < nnear; i++) {
+        const near_node *q = c->near + i;
+        double ds[3], kn;
+        int in = normal_contact(c, s, q, ds, &kn, err, errlen);
         if (in < 0)
             return -1;
         if (in == 0)
             continue;
         if (c->law.kind == PF_FORM_LAW_COULOMB) {
-            coulomb(c, s, k, n, ds, kn);
+            coulomb(c, s, q->k, q->n, ds, kn);
             continue;
         }
-        stage(c, s, nb++, k, n, ds);
+        stage(c, s, nb++, q->k, q->n, ds);
         if (nb == c->w.cap) {
             if (flush(c, s, nb, err, errlen))
                 return -1;
@@ -371,7 +419,7 @@ int pf_form_contact_apply(pf_form_contact *c, const pf_form_tool *t, int nnodes,
                           const double *v, const double *mass, const double *offset, double dt,
                           double *f, double tool_force[3], char *err, size_t errlen)
 {
-    step s = {t, x, v, mass, offset, dt, {0, 0, 0}, {0, 0, 0}, 0.0, f, {0, 0, 0}, 0};
+    step s = {t, x, v, mass, offset, dt, {0, 0, 0}, {0, 0, 0}, 0.0, 1.0, f, {0, 0, 0}, 0};
     if (begin_step(c, &s, nnodes, err, errlen))
         return -1;
     int rc = apply_nodes(c, &s, nnodes, err, errlen);

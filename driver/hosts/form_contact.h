@@ -80,10 +80,29 @@ void pf_form_contact_close(pf_form_contact *c);
  * N / area, and a user law receives the area as areaCont. */
 void pf_form_contact_set_area(pf_form_contact *c, const double *area);
 
+/* Makes the tool free: a rigid body of mass tool_mass (> 0) that the
+ * contact forces move; 0: a fixed or driven tool (the default).  Each apply
+ * then gives every node the mass beta m[k] in its penalty: beta = tool_mass
+ * / (tool_mass + M_c), M_c the mass of the nodes the tool touches whose face
+ * lies within a thickness of its surface (distance < 3 offset, offset the
+ * half thickness), at this apply's positions.  Why: the penalty kn = alpha
+ * M / dt^2 of every node acts on the tool too, whose mode then has
+ * (omega dt)^2 = alpha (1 + M_c / tool_mass) on nodes held still: no
+ * increment bounds that, since kn grows as the increment shrinks.  With the
+ * two-body mass beta m each node's spring keeps omega dt <= sqrt(alpha)
+ * against a single node, as against a fixed tool, and the tool's own mode
+ * has (omega dt)^2 = alpha M_c / (tool_mass + M_c) < alpha (Abaqus/
+ * Explicit's penalty also softens against a light rigid body: it penetrates
+ * more).  The tool's penetration under a force F is then about F dt^2 /
+ * (alpha tool_mass), its own inertia's.  M_c comes from the distances the
+ * apply works out anyway: a free tool's clearance bound is kept against the
+ * band, so a node it skips is certainly outside. */
+void pf_form_contact_share_mass(pf_form_contact *c, double tool_mass);
+
 /* One increment: x, v the nodes' positions and velocities (3 per node,
- * node-major), mass their lumped masses, offset their half thicknesses (the
- * same at every apply: a node's gap is bounded between applies from how far
- * it moved), dt the time increment; the tool at its current offset, which
+ * node-major), mass their lumped masses (a free tool shares them, above),
+ * offset their half thicknesses (the same at every apply: a node's gap is
+ * bounded between applies from how far it moved), dt the time increment; the tool at its current offset, which
  * moved by offset - (its offset at the previous apply) since then.  Adds the
  * contact and friction forces on the nodes to f, sets tool_force to the force
  * of the blank on the tool.  Only the nodes the tool touches

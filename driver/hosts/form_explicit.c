@@ -33,7 +33,6 @@ struct pf_form_run {
     int nn, nt, ntot;       /* blank nodes, tools, all */
     double *x, *v, *m, *fint, *fext, *react, *half_t;
     double *fload;          /* the concentrated loads alone (fext less contact) */
-    double *mshare;         /* the masses a free tool's penalty sees (form_tool.h) */
     int *presc;             /* 3 per node: index of its bc or -1 */
     int *slot;              /* CSR: offsets into fe of each node's contributions */
     pf_form_contact **contact;
@@ -395,13 +394,7 @@ static int external_forces(pf_form_run *r, char *err, size_t errlen)
         for (int i = 0; i < 3; i++)
             t->offset[i] = r->x[3 * (r->nn + k) + i] - t->ref[i];
         double *tf = r->tool_f + 3 * k;
-        const double *m = r->m;
-        if (tool_is_free(r, k)) {
-            pf_form_tool_share_masses(t, j->tools[k].mass, r->nn, r->x, r->half_t, r->m,
-                                      r->mshare);
-            m = r->mshare;
-        }
-        if (pf_form_contact_apply(r->contact[k], t, r->nn, r->x, r->v, m, r->half_t, r->dt,
+        if (pf_form_contact_apply(r->contact[k], t, r->nn, r->x, r->v, r->m, r->half_t, r->dt,
                                   r->fext, tf, err, errlen))
             return -1;
         for (int i = 0; i < 3; i++)
@@ -463,7 +456,7 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
 static int alloc_run(pf_form_run *r)
 {
     size_t n3 = 3 * (size_t)r->ntot + 1;
-    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload, &r->mshare};
+    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         if (!(*d[i] = calloc(n3, sizeof(double))))
             return -1;
@@ -490,7 +483,7 @@ static int alloc_run(pf_form_run *r)
 static void free_run(pf_form_run *r)
 {
     free(r->x), free(r->v), free(r->fint), free(r->fext), free(r->react), free(r->m);
-    free(r->fload), free(r->mshare);
+    free(r->fload);
     free(r->half_t), free(r->presc), free(r->slot), free(r->tool), free(r->tool_f);
     for (int k = 0; r->contact && k < r->nt; k++)
         pf_form_contact_close(r->contact[k]);
@@ -537,6 +530,8 @@ static int setup_tools(pf_form_run *r, char *err, size_t errlen)
              pf_form_contact_check_clear(&r->tool[k], r->nn, r->x, r->half_t, m->node_id, err,
                                          errlen) ||
              pf_form_contact_open(&r->contact[k], r->nn, &law, err, errlen);
+        if (rc == 0 && tool_is_free(r, k))  /* its penalty on the two-body masses */
+            pf_form_contact_share_mass(r->contact[k], j->tools[k].mass);
         for (int i = 0; i < 3; i++)
             r->x[3 * (r->nn + k) + i] = r->tool[k].ref[i] + r->tool[k].offset[i];
         for (int i = 0; rc == 0 && i < 3; i++)

@@ -128,7 +128,7 @@ static int hg_coefficient(pf_form_membrane *mb, int e, char *err, size_t errlen)
     const pf_form_section *sec = &mb->sec[e];
     const pf_form_matl *ml = &mb->matl[sec->mat];
     double sum = 0.0, s = sec->hg.scale > 0.0 ? sec->hg.scale : 1.0;
-    if (pf_form_mesh_nen(mb->mesh, e) != 4)
+    if (pf_form_mesh_nen(mb->mesh, e) != 4 || ml->carrier)
         return 0;
     for (int j = 0; j < 8; j++)
         sum += mb->dn[8 * e + j] * mb->dn[8 * e + j];
@@ -209,7 +209,7 @@ static int make_blocks(pf_form_membrane *mb)
         return -1;
     for (int mat = 0; mat < mb->nmat; mat++) {
         int start = k;
-        for (int e = 0; e < ne; e++)
+        for (int e = 0; e < ne && !mb->matl[mat].carrier; e++)
             if (mb->sec[e].mat == mat)
                 mb->order[k++] = e;
         for (int f = start; f < k; f += mb->nblock, nb++) {
@@ -338,7 +338,7 @@ int pf_form_membrane_open(pf_form_membrane *mb, const pf_form_mesh *mesh,
     }
     int rc = 0;
     for (int k = 0; rc == 0 && k < nmat; k++)
-        rc = package(mb, k, &w, err, errlen);
+        rc = matl[k].carrier ? 0 : package(mb, k, &w, err, errlen);
     pf_xblock_free(&w);
     for (int e = 0; rc == 0 && e < mb->nelem; e++)
         rc = setup_element(mb, e, err, errlen) || hg_coefficient(mb, e, err, errlen);

@@ -94,6 +94,11 @@ typedef struct {
     double shear;           /* G, from the packaging call */
     double vtime;           /* V / M, the viscous part's time (form_viscous.h; 0: none) */
     double ebar[2];         /* uniaxial moduli along 1 and 2 (0: none), packaging call */
+    /* 1: no law, the carrier of shells alone (driver/hosts/form_shell_alone.h):
+     * its elements lump the shell section's mass, give the contact its
+     * thickness and faces and M its in-plane wave speed, and are in no block
+     * (no vumat_ call, no force, no hourglass control). */
+    int carrier;
 } pf_form_matl;
 
 /* Hourglass control of a section (*SECTION CONTROLS, *HOURGLASS

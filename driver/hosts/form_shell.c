@@ -198,6 +198,21 @@ static double row_bound(const shbuf *b, int n, int i, int r0)
     return best;
 }
 
+/* row_bound of slot i's bending block less the section's viscous part
+ * C / dt: the elastic bending bound of a call over dt > 0 (exactly
+ * row_bound for an elastic law, C = 0). */
+static double elastic_bound(const pf_form_shsec *sec, const shbuf *b, int n, int i, double dt)
+{
+    double best = 0.0;
+    for (int r = 0; r < 3; r++) {
+        double s = 0.0;
+        for (int c = 0; c < 3; c++)
+            s += fabs(b->ddn[i + n * (3 + r + 6 * (3 + c))] - sec->visc[3 * r + c] / dt);
+        best = fmax(best, s);
+    }
+    return best;
+}
+
 static int finite_n(const double *a, int k, int n, int i)
 {
     for (int j = 0; j < k; j++)
@@ -244,7 +259,8 @@ static int call_section(pf_form_shell *sh, const pf_form_shsec *sec, const shbuf
                 b->strain, b->curv, b->temp, b->field, b->def0, b->direct, &np,
                 np > 0 ? sec->props : zero, b->thick, b->temp, b->field, b->def1, b->f0, b->m0,
                 b->s0, b->e0, b->i0, b->f1, b->m1, b->s1, b->e1, b->i1, b->ddn, b->tvs, 80);
-    const char *what = inc > 0 ? "call" : "packaging call (t = 0)";
+    const char *what = inc > 0 ? "call" : dt > 0.0 ? "probe call (t = 0, dt > 0)"
+                                                    : "packaging call (t = 0)";
     if (pf_abqerr_failed()) {
         snprintf(err, errlen, "section %s (%s): vugens_ %s, elements %d..: %s", sec->name,
                  sec->where, what, jelem[0], pf_abqerr_message());
@@ -305,8 +321,64 @@ static int ref_element(pf_form_shell *sh, int e, char *err, size_t errlen)
     return 0;
 }
 
+/* The first increment of the probes (s): small against any increment the
+ * shells will take, so that C / dt dominates K_e in both probes unless the
+ * law's viscous time is below 1e-6 of it, and C comes out to rounding. */
+#define PROBE_DT 1e-6
+
+/* One call of section s on element e's slot of b at F = I, zero forces and
+ * the state the element has (the open's: zero), with fictitious increments
+ * over dt (0: the packaging call).  Its outputs stay in b, a scratch
+ * buffer: nothing the host keeps changes. */
+static int probe(pf_form_shell *sh, const pf_form_shsec *sec, int e, const shbuf *b, double dt,
+                 char *err, size_t errlen)
+{
+    static const double de[4] = {1e-6, -3e-7, 0.0, 2e-7}, dk[3] = {1e-6, -5e-7, 3e-7};
+    static const double I2[4] = {1.0, 0.0, 0.0, 1.0};
+    double c[3] = {0.0, 0.0, 0.0};
+    stage(sh, b, 1, 0, e, c, de, dk, I2);
+    for (int j = 0; j < 3; j++)
+        b->f0[j] = b->f1[j] = b->m0[j] = b->m1[j] = 0.0;
+    int id = sh->def->id[e];
+    return call_section(sh, sec, b, 1, &id, 0, 0.0, dt, err, errlen);
+}
+
+/* The viscous part C of section s's bending tangent: ddndde = K_e + C / dt
+ * at two increments, C = 2 h (K(h) - K(2 h)), exactly 0 for a tangent that
+ * does not depend on dt (the elastic and Maxwell laws' bound). */
+static int probe_viscous(pf_form_shell *sh, pf_form_shsec *sec, int e, const shbuf *b,
+                         char *err, size_t errlen)
+{
+    double k1[9];
+    if (probe(sh, sec, e, b, PROBE_DT, err, errlen))
+        return -1;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            k1[3 * r + c] = b->ddn[3 + r + 6 * (3 + c)];
+    if (probe(sh, sec, e, b, 2.0 * PROBE_DT, err, errlen))
+        return -1;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            sec->visc[3 * r + c] = 2.0 * PROBE_DT * (k1[3 * r + c] - b->ddn[3 + r + 6 * (3 + c)]);
+    /* |C~|_2 <= sqrt(|C~|_1 |C~|_inf), C~ = S C S^-1, S = diag(1, 1, sqrt 2): C in
+     * the components (k11, k22, sqrt2 k12), which an in-plane rotation turns
+     * orthogonally, so the bound holds in any in-plane basis */
+    static const double sw[3] = {1.0, 1.0, M_SQRT2};
+    double row = 0.0, col = 0.0;
+    for (int r = 0; r < 3; r++) {
+        double sr = 0.0, sc = 0.0;
+        for (int c = 0; c < 3; c++)
+            sr += fabs(sw[r] * sec->visc[3 * r + c] / sw[c]),
+            sc += fabs(sw[c] * sec->visc[3 * c + r] / sw[r]);
+        row = fmax(row, sr), col = fmax(col, sc);
+    }
+    sec->vnorm = sqrt(row * col);
+    return 0;
+}
+
 /* The packaging call of section s: fictitious increments at F = I, the
- * tangents D = dM11/dk11 and C = dN11/de11 from its ddndde. */
+ * tangents D = dM11/dk11 and C = dN11/de11 from its ddndde; then the
+ * probes of its viscous part. */
 static int package(pf_form_shell *sh, int s, char *err, size_t errlen)
 {
     pf_form_shsec *sec = &sh->def->secs[s];
@@ -317,14 +389,7 @@ static int package(pf_form_shell *sh, int s, char *err, size_t errlen)
         return 0;
     shbuf b;
     buf_carve(sh->blk, 1, sh->nsv, &b);
-    static const double de[4] = {1e-6, -3e-7, 0.0, 2e-7}, dk[3] = {1e-6, -5e-7, 3e-7};
-    static const double I2[4] = {1.0, 0.0, 0.0, 1.0};
-    double c[3] = {0.0, 0.0, 0.0};
-    stage(sh, &b, 1, 0, e, c, de, dk, I2);
-    for (int j = 0; j < 3; j++)
-        b.f0[j] = b.f1[j] = b.m0[j] = b.m1[j] = 0.0;
-    int id = sh->def->id[e];
-    if (call_section(sh, sec, &b, 1, &id, 0, 0.0, 0.0, err, errlen))
+    if (probe(sh, sec, e, &b, 0.0, err, errlen))
         return -1;
     sec->bend = b.ddn[3 + 6 * 3], sec->memb = fmax(0.0, b.ddn[0]);
     if (sec->kts[0] == 0.0 && sec->kts[1] == 0.0 && sec->kts[2] == 0.0) {
@@ -334,7 +399,7 @@ static int package(pf_form_shell *sh, int s, char *err, size_t errlen)
     for (int k = 0; k < sh->nel; k++)
         if (sh->def->sec[k] == s)
             sh->tan[2 * k] = row_bound(&b, 1, 0, 3), sh->tan[2 * k + 1] = row_bound(&b, 1, 0, 0);
-    return 0;
+    return probe_viscous(sh, sec, e, &b, err, errlen);
 }
 
 static double kmax(const pf_form_shsec *s)
@@ -357,6 +422,15 @@ static void bounds(pf_form_shell *sh, int e, const double *B, const double *gam,
     const double *tn = sh->tan + 2 * e;
     sh->kt[e] = A * K * S + k[0] * G + 2.0 * A * tn[1] * S + k[2] * G + k[3] * S;
     sh->kr[e] = 2.5 * A * tn[0] * S + 2.0 * k[1] * G + 0.5 * A * K + k[3];
+    sh->cr[e] = 0.0;
+    if (sec->vnorm > 0.0) {     /* max over a of A |C~| |B_a| sum_b |B_b| (form_shell.h) */
+        double bmax = 0.0, bsum = 0.0;
+        for (int a = 0; a < 4; a++) {
+            double nb = hypot(B[a], B[4 + a]);
+            bmax = fmax(bmax, nb), bsum += nb;
+        }
+        sh->cr[e] = A * sec->vnorm * bmax * bsum;
+    }
 }
 
 static int build_nodes(pf_form_shell *sh)
@@ -395,9 +469,10 @@ static int alloc_shell(pf_form_shell *sh)
         {&sh->f33, ne}, {&sh->N, 3 * ne}, {&sh->M, 3 * ne}, {&sh->Q, 2 * ne},
         {&sh->H, 5 * ne}, {&sh->Dr, 4 * ne}, {&sh->sv, ne * (size_t)(sh->nsv + 1)}, {&sh->eint, ne},
         {&sh->einel, ne}, {&sh->wq, ne}, {&sh->wh, ne}, {&sh->tan, 2 * ne}, {&sh->kt, ne},
-        {&sh->kr, ne}, {&sh->fe, 24 * ne}, {&sh->kin, K_N * ne}, {&sh->K, 3 * ne},
+        {&sh->kr, ne}, {&sh->cr, ne}, {&sh->fe, 24 * ne}, {&sh->kin, K_N * ne}, {&sh->K, 3 * ne},
         {&sh->Kdot, 3 * ne}, {&sh->w, 3 * nn},
-        {&sh->rot, 3 * nn}, {&sh->I, nn}, {&sh->tn, nn}, {&sh->mint, 3 * nn}, {&sh->react, 3 * nn},
+        {&sh->rot, 3 * nn}, {&sh->I, nn}, {&sh->crn, nn}, {&sh->tn, nn}, {&sh->mint, 3 * nn},
+        {&sh->react, 3 * nn},
         {&sh->blk, buf_per(sh->nsv) * (size_t)sh->nblock}};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         if (!(*d[i].p = calloc(d[i].n, sizeof(double))))
@@ -483,9 +558,9 @@ int pf_form_shell_open(pf_form_shell *sh, const pf_form_mesh *mesh,
 void pf_form_shell_close(pf_form_shell *sh)
 {
     double *d[] = {sh->X0, sh->dn, sh->area0, sh->F, sh->f33, sh->N, sh->M, sh->Q, sh->H, sh->Dr,
-                   sh->sv, sh->eint, sh->einel, sh->wq, sh->wh, sh->tan, sh->kt, sh->kr,
-                   sh->fe, sh->kin, sh->K, sh->Kdot, sh->w, sh->rot, sh->I, sh->tn, sh->mint,
-                   sh->react, sh->blk};
+                   sh->sv, sh->eint, sh->einel, sh->wq, sh->wh, sh->tan, sh->kt, sh->kr, sh->cr,
+                   sh->fe, sh->kin, sh->K, sh->Kdot, sh->w, sh->rot, sh->I, sh->crn, sh->tn,
+                   sh->mint, sh->react, sh->blk};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(sh->on), free(sh->presc), free(sh->jelem), free(sh->ne_start), free(sh->ne);
@@ -495,25 +570,41 @@ void pf_form_shell_close(pf_form_shell *sh)
 
 /* ---- the increment ---- */
 
+/* The rotary inertia: I = max(m t^2 / 12, k d_m^2 + c d_m), k and c the
+ * sums of the node's shells' kr and cr (the c term only where c > 0: an
+ * elastic section's I is k d_m^2 to the bit). */
+static void rotary_inertia(pf_form_shell *sh, const double *m, double d_m)
+{
+    const int *conn = sh->def->conn;
+    double *c = sh->crn;
+    for (int k = 0; k < sh->nnode; k++)
+        sh->I[k] = 0.0, c[k] = 0.0;
+    for (int e = 0; e < sh->nel; e++)
+        for (int a = 0; a < 4; a++)
+            sh->I[conn[4 * e + a]] += sh->kr[e], c[conn[4 * e + a]] += sh->cr[e];
+    double dm2 = isfinite(d_m) ? d_m * d_m : 0.0, dm = isfinite(d_m) ? d_m : 0.0;
+    for (int k = 0; k < sh->nnode; k++)
+        if (sh->on[k]) {
+            double i = sh->I[k] * dm2;
+            if (c[k] > 0.0)
+                i += c[k] * dm;
+            sh->I[k] = fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, i);
+        }
+}
+
 double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m)
 {
     const int *conn = sh->def->conn;
-    for (int k = 0; k < sh->nnode; k++)
-        sh->I[k] = 0.0;
-    for (int e = 0; e < sh->nel; e++)
-        for (int a = 0; a < 4; a++)
-            sh->I[conn[4 * e + a]] += sh->kr[e];
-    double dm2 = isfinite(d_m) ? d_m * d_m : 0.0;
-    for (int k = 0; k < sh->nnode; k++)
-        if (sh->on[k])
-            sh->I[k] = fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, sh->I[k] * dm2);
+    rotary_inertia(sh, m, d_m);
     double ds = INFINITY;
     for (int e = 0; e < sh->nel; e++) {
         double mmin = INFINITY, imin = INFINITY;
         for (int a = 0; a < 4; a++)
             mmin = fmin(mmin, m[conn[4 * e + a]]), imin = fmin(imin, sh->I[conn[4 * e + a]]);
-        double lam = sh->kt[e] / mmin + sh->kr[e] / imin;
-        if (lam > 0.0)
+        double lam = sh->kt[e] / mmin + sh->kr[e] / imin, gam = sh->cr[e] / imin;
+        if (gam > 0.0)          /* damped: lam dt^2 + 2 gam dt <= 4 */
+            ds = fmin(ds, 4.0 / (sqrt(gam * gam + 4.0 * lam) + gam));
+        else if (lam > 0.0)
             ds = fmin(ds, 2.0 / sqrt(lam));
     }
     if (!isfinite(d_m))
@@ -671,7 +762,8 @@ int pf_form_shell_block(pf_form_shell *sh, int k, int tid, const double *x, cons
         sh->eint[e] = b.e1[i], sh->einel[e] = b.i1[i];
         memcpy(sh->F + 4 * e, sh->kin + (size_t)K_N * e + K_FN, 4 * sizeof(double));
         sh->f33[e] *= exp(b.strain[i + PF_VUGENS_E33 * n]);
-        sh->tan[2 * e] = row_bound(&b, n, i, 3), sh->tan[2 * e + 1] = row_bound(&b, n, i, 0);
+        sh->tan[2 * e] = elastic_bound(sec, &b, n, i, dt);
+        sh->tan[2 * e + 1] = row_bound(&b, n, i, 0);
         forces(sh, e, dt);
     }
     return 0;
@@ -713,4 +805,9 @@ void pf_form_shell_energies(const pf_form_shell *sh, double *ke, double *se, dou
             *ke += 0.5 * sh->I[k] * dot3(sh->w + 3 * k, sh->w + 3 * k);
     for (int e = 0; e < sh->nel; e++)
         *se += sh->area0[e] * sh->eint[e] + sh->wq[e], *ae += sh->wh[e];
+}
+
+const double *pf_form_shell_basis(const pf_form_shell *sh, int e)
+{
+    return sh->kin + (size_t)K_N * e + K_F;
 }

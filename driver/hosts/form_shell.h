@@ -65,20 +65,49 @@
  * membrane tangent, 0 bending only).  gamma is orthogonal to linear fields:
  * a homogeneous curvature (linear rotations) is untouched.
  *
- * Rotary inertia: I_a = max(m_a t^2 / 12, k_a d_m^2), m_a the node's lumped
- * mass (the membranes'; the shell section adds none), k_a the rotational
- * stiffness bound of its shells and d_m the translational stable increment:
- * the rotational frequencies stay at or below half the translational one
- * (the rotary mass scaling LS-DYNA and Abaqus/Explicit apply to thin
- * shells), so they do not set the increment; statics do not depend on it.
- * It is recomputed from the current section tangent before each increment;
- * for a viscous law that tangent holds eta / dt, so the rotary inertia grows
- * with eta dt: the increment is kept, the rotations' dynamics are slowed
- * (quasi-static use only).  How much (tests/test_form_cantilever.c): a
- * Voigt-Kelvin strip (tau = 2 s) under an 8 s self-weight ramp falls 28 %
- * short of the quasi-static rig at t = 2 s, the deficit proportional to I;
- * a dashpot needs only I >= c dt / 2 (docs/forming.md says what would
- * lower it).
+ * Rotary inertia: I_a = max(m_a t^2 / 12, k_a d_m^2 + c_a d_m), m_a the
+ * node's lumped mass (the membranes'; the shell section adds none), d_m the
+ * translational stable increment, k_a and c_a the sums of its shells'
+ * elastic rotational stiffness bound kr and rotational damping bound cr.
+ * Why two terms: central differences see a dashpot c through the velocity
+ * of the half-increment before, and one degree of freedom is stable iff
+ * k dt^2 / I + 2 c dt / I < 4 (z^2 - (2 - a - b) z + 1 - b, a = k dt^2 / I,
+ * b = c dt / I, has its roots in the unit disc iff 0 < b < 2, a > 0 and
+ * a + 2 b < 4): a dashpot needs I >= c dt / 2, a spring I >= k dt^2 / 4.
+ * The elastic term is the rotary mass scaling LS-DYNA and Abaqus/Explicit
+ * apply to thin shells (the rotational frequencies at half the
+ * translational one or below, k d_m^2); the viscous term keeps the same
+ * margin (the dashpot's limit 2 I / c at 2 d_m).  Statics do not depend on
+ * I; a viscous section's rotations are slowed by it (below).
+ *   The split: vugens_ returns only ddndde = K_e + C / dt (Abaqus/Explicit
+ * reads ddndde as the effective modulus of its stable increment, and
+ * documents nothing that tells a viscous part apart or scales rotary
+ * inertia with it).  At open, two probe calls on one element of each
+ * section (F = I, zero state, outputs discarded in a scratch block: the
+ * kept state never sees them) at dt = h = 1e-6 s and 2 h give C = 2 h
+ * (K(h) - K(2 h)), exactly 0 for a tangent that does not depend on dt: the
+ * elastic and Maxwell laws' bounds, whose inertia, increments and outputs
+ * are the single-term rule's to the bit.  Each call's bending row bound
+ * less C / dt is K_e (kr, as before); cr = max_a A |C~| |B_a| sum_b |B_b|,
+ * a block-Gershgorin bound (the dashpot's element blocks C_ab = A G_a^T
+ * W C G_b, G_a the corner's curvature-rate map, W = diag(1, 1, 2)) written
+ * in the components (k11, k22, sqrt2 k12), which an in-plane rotation
+ * turns orthogonally: |G~_a|_2 = |B_a| and |C~|_2 hold in any in-plane
+ * basis, so the probe's C at F = I serves in the frame the section has
+ * later.  A C that changes in the run moves stiffness between the two
+ * terms and stays stable (k d_m^2 covers a dashpot read as c / dt, c d_m a
+ * spring read as k dt).
+ *   Before (one term, k from the whole ddndde) a Voigt-Kelvin section's I
+ * was about c d_m^2 / dt, 2.3 times c d_m with a trace bound 2.5 times
+ * cr's: a VK strip (tau = 2 s) under an 8 s self-weight ramp
+ * (tests/test_form_cantilever.c, 8 elements) fell 28 % short of the
+ * quasi-static rig at t = 2 s; now 5 %.  The residual is still this
+ * inertia (halved with a quarter of the density: I ~ d_m ~ sqrt(density);
+ * extrapolated to I = 0 the strip agrees with the rig to 2e-3 over the
+ * ramp); it grows on finer meshes (3.9 / 5.0 / 7.1 % on 4 / 8 / 16
+ * elements: the floor c dt / 2 per node does not fall with h while the
+ * nodes multiply); only an implicit treatment of the rotations' dashpot
+ * would remove it.
  *
  * Every call's ddndde must give dM11/dk11 > 0 and dM22/dk22 > 0: the
  * bounds below are built on them (a refused call leaves the elements'
@@ -89,9 +118,11 @@
  * Stable increment: per element lambda = K_t / m_min + K_r / I_min with the
  * trace bounds K_t = A K S + k_w G + 2 A C S + k_mem G, K_r = 2.5 A D' S + 2
  * k_rot G + A K / 2 (G = sum gamma_a^2, D' the largest row sum of the
- * returned ddndde's bending block, which for a viscous law holds eta / dt),
- * dt_s = min 2 / sqrt(lambda); the time loop takes 1 / sqrt(1/d_m^2 +
- * 1/dt_s^2), an upper bound of the overlaid frequencies' sum.
+ * returned ddndde's bending block less C / dt), and gamma = cr / I_min:
+ * dt_s = min 4 / (sqrt(gamma^2 + 4 lambda) + gamma), the sufficient
+ * lambda dt^2 + 2 gamma dt <= 4 of M - dt^2 K / 4 - dt C / 2 >= 0 (2 /
+ * sqrt(lambda) without a viscous part); the time loop takes 1 / sqrt(1/d_m^2
+ * + 1/dt_s^2), an upper bound of the overlaid frequencies' sum.
  *
  * Threads: the blocks (runs of consecutive elements of one section,
  * nblock at most) are independent, each writes only its own elements'
@@ -119,6 +150,9 @@ typedef struct {
     pf_form_orient orient;  /* ORIENTATION=: the local 1 axis (none: global x) */
     pf_vugens_fn vugens;    /* the caller binds it */
     double bend, memb;      /* packaging call: dM11/dk11, dN11/de11 */
+    double visc[9];         /* probe calls: the viscous part C of ddndde's bending block
+                             * (ddndde = K_e + C / dt; row-major, 0 for an elastic law) */
+    double vnorm;           /* a bound of C's norm, the same in any in-plane basis */
 } pf_form_shsec;
 
 /* The S4R elements of a case: numbers, nodes (indices), section. */
@@ -144,8 +178,10 @@ typedef struct {
     double *Dr;             /* 4: drilling moments about n at the corners */
     double *sv, *eint, *einel;
     double *wq, *wh;        /* transverse shear and hourglass work (per element) */
-    double *tan;            /* 2: bending row-sum bound and membrane tangent, last call */
-    double *kt, *kr;        /* translational and rotational stiffness bounds */
+    double *tan;            /* 2: the elastic bending row-sum bound (ddndde's bending block
+                             * less C / dt) and membrane tangent, last call */
+    double *kt, *kr, *cr;   /* translational and rotational stiffness bounds, rotational
+                             * damping bound (the tangent's viscous part, N mm s) */
     double *fe;             /* 24: force and moment on each node (global) */
     double *kin;            /* 36 per element: the pass's kinematics (see form_shell.c) */
     double *K, *Kdot;       /* 3: curvature k11, k22, k12 (tensor twist; the sum of the
@@ -154,6 +190,7 @@ typedef struct {
     /* nodes */
     int *on;                /* 1: the node carries rotations */
     double *w, *rot, *I;    /* angular velocity, sum of w dt, rotary inertia */
+    double *crn;            /* its shells' rotational damping bounds cr, summed */
     double *tn;             /* thickness of its thickest shell */
     double *mint, *react;   /* internal moments, reaction moments (3 per node) */
     int *presc;             /* 3 per node: the index of its *BOUNDARY or -1 */
@@ -193,5 +230,8 @@ void pf_form_shell_gather(pf_form_shell *sh, double *fint);
 
 /* Rotational kinetic energy, section + transverse shear energy, hourglass. */
 void pf_form_shell_energies(const pf_form_shell *sh, double *ke, double *se, double *ae);
+/* Element e's current basis (rows f1, f2, n) of the last pass; zeros
+ * before the first. */
+const double *pf_form_shell_basis(const pf_form_shell *sh, int e);
 
 #endif

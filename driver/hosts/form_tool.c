@@ -81,11 +81,26 @@ static double axis_distance(const double p[3], const double a[3], double lo, dou
 
 /* The die in its meridian plane: rho from the axis, zeta along it.  The solid
  * is the quadrant {rho >= radius + fillet, zeta <= -fillet} dilated by the
- * fillet, so its signed distance is the quadrant's minus the fillet. */
+ * fillet, so its signed distance is the quadrant's minus the fillet.
+ * Over the flat face (rho clearly beyond radius + fillet, above the
+ * quadrant's corner: where a blank holder or the die's face holds the
+ * flange, most of the calls) that is w - fillet, w = zeta + fillet, with the
+ * normal the axis: the general formula's values to the bit without its
+ * square roots and divisions.  There u >= 0 and w > 0, so sd = sqrt(0 + w^2)
+ * = w exactly (the square root of a rounded square is the number again in
+ * binary floating point, short of underflow and overflow: hence the bounds
+ * on w), nz = w / sd = 1 and nr = -0 / sd = -0, and n = -0 e + a, whose
+ * zeros carry the sign of -q (e = q / |q|, |q| > 0). */
 static double die_gap(const pf_form_tool *t, const double p[3], double n[3])
 {
-    const double *a = t->axis, f = t->fillet;
+    const double *a = t->axis, f = t->fillet, c = t->radius + f;
     double zeta = dot3(p, a), e[3];
+    double w0 = zeta + f, q[3] = {p[0] - zeta * a[0], p[1] - zeta * a[1], p[2] - zeta * a[2]};
+    if (w0 > 1e-100 && w0 < 1e100 && dot3(q, q) > c * c * (1.0 + 1e-9)) {
+        for (int r = 0; r < 3; r++)
+            n[r] = -0.0 * q[r] + a[r];
+        return w0 - f;
+    }
     double rho = axis_distance(p, a, zeta, zeta, e);
     double u = rho - (t->radius + f), w = zeta + f; /* Q = {u >= 0, w <= 0} */
     double du = u < 0.0 ? -u : 0.0, dw = w > 0.0 ? w : 0.0, sd, nr, nz;
@@ -124,17 +139,4 @@ double pf_form_tool_gap(const pf_form_tool *t, const double x[3], double n[3])
     }
     n[0] = n[1] = 0.0, n[2] = 1.0;
     return INFINITY;
-}
-
-double pf_form_tool_share_masses(const pf_form_tool *t, double mass, int nn, const double *x,
-                                 const double *half_t, const double *m, double *out)
-{
-    double mc = 0.0, n[3];
-    for (int k = 0; k < nn; k++)
-        if (pf_form_tool_touches(t, k) && pf_form_tool_gap(t, x + 3 * k, n) < 3.0 * half_t[k])
-            mc += m[k];
-    double beta = mass / (mass + mc);
-    for (int k = 0; k < nn; k++)
-        out[k] = beta * m[k];
-    return beta;
 }

@@ -74,22 +74,6 @@ int pf_form_tool_check(const pf_form_tool *t, char *err, size_t errlen);
  * of the die's opening) n is one of the candidates, chosen reproducibly. */
 double pf_form_tool_gap(const pf_form_tool *t, const double x[3], double n[3]);
 
-/* The masses a free tool's contact penalty sees (out[k] = beta m[k], k <
- * nn): beta = mass / (mass + M_c), M_c the mass of the nodes the tool
- * touches whose face (x, half thickness half_t) lies within a thickness of
- * its surface (gap < 2 half_t).  Why: the penalty kn = alpha M / dt^2 of
- * every node (form_contact.h) acts on the tool too, whose mode then has
- * (omega dt)^2 = alpha (1 + M_c / mass) on nodes held still: no increment
- * bounds that, since kn grows as the increment shrinks.  With the two-body
- * mass beta m each node's spring keeps omega dt <= sqrt(alpha) against a
- * single node, as against a fixed tool, and the tool's own mode has
- * (omega dt)^2 = alpha M_c / (mass + M_c) < alpha (Abaqus/Explicit's
- * penalty also softens against a light rigid body: it penetrates more).
- * The tool's penetration under a force F is then about F dt^2 / (alpha
- * mass), its own inertia's.  beta is returned. */
-double pf_form_tool_share_masses(const pf_form_tool *t, double mass, int nn, const double *x,
-                                 const double *half_t, const double *m, double *out);
-
 /* A unit vector normal to the unit vector a, chosen reproducibly (from the
  * coordinate axis least aligned with a). */
 void pf_form_tool_perpendicular(const double a[3], double e[3]);

@@ -68,12 +68,12 @@ static void base_eval(const pf_path *p, double t, double F[9])
 
 void pf_path_eval(const pf_path *p, double t, double F[9])
 {
-    double F0[9];
-    base_eval(p, t, F0);
     if (p->rot_angle == 0.0) {
-        memcpy(F, F0, sizeof F0);
+        base_eval(p, t, F);
         return;
     }
+    double F0[9];
+    base_eval(p, t, F0);
     double Q[9], f = p->duration > 0.0 ? t / p->duration : 1.0;
     pf_mat3_rotation(p->rot_axis, p->rot_angle * f, Q);
     pf_mat3_mul(Q, F0, F);

@@ -6,13 +6,13 @@
  * host's SFD) is summed the same way. */
 #include "driver/hosts/replay.h"
 
-#include "core/polar.h"
 #include "core/tensor.h"
 #include "vumat/layout.h"
 #include "vugens/layout.h"
 #include "driver/hosts/contact_host.h"
 #include "driver/hosts/explicit_host.h"
 #include "driver/hosts/section_host.h"
+#include "driver/hosts/xblock.h"
 #include "driver/io/csvrun.h"
 #include "driver/io/record_read.h"
 
@@ -145,7 +145,7 @@ static int x_row(const csv_job *j, pf_csv *csv, int r, double *v)
         U[PF_IDX(p, q)] = U[PF_IDX(q, p)] = at(c, 26, k, r, 0);   /* stretchNew */
         s[PF_IDX(p, q)] = s[PF_IDX(q, p)] = gn[k] = at(c, 29, k, r, 1);   /* stressNew */
     }
-    if (pf_polar_decompose(F, R, Ur).code != PF_OK)
+    if (pf_xblock_polar(F, R, Ur).code != PF_OK)   /* the host's R, to the bit */
         pf_mat3_identity(R);
     pf_mat3_rotate(R, s, S);
     pf_mat3_sym_log(U, lnU);

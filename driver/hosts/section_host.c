@@ -382,6 +382,8 @@ static int check_config(const pf_shost_config *c, char *err, size_t errlen)
         snprintf(err, errlen, "negative nstatev or nprops, or no input histories");
     else if (!(c->thickness > 0.0) || !(c->char_length > 0.0))
         snprintf(err, errlen, "need thickness > 0 and a characteristic length > 0");
+    else if (c->revise && c->entry != PF_SENTRY_UGENS)
+        snprintf(err, errlen, "an input revised from a zero increment needs UGENS");
     else
         return 1;
     return 0;
@@ -403,6 +405,21 @@ static int inputs_at(const pf_shost_config *c, double t, pf_shost_input *in, cha
                      det2(in[k].F));
             return 0;
         }
+    }
+    return 1;
+}
+
+/* cfg->revise on point k's end-of-increment input, from the zero-increment
+ * call just made (its FORCE and DDNDDE still in the arguments); 0 with a
+ * message on error. */
+static int revised(shost *h, int k, double t, pf_shost_input *in1, char *err, size_t errlen)
+{
+    const pf_shost_config *c = h->cfg;
+    if (!c->revise)
+        return 1;
+    if (c->revise(c->input_ctx, k, t, &h->pts[k].in, h->g[G_FORCE].a, h->g[G_DDNDDE].a, in1)) {
+        snprintf(err, errlen, "no revised input for point %d at t = %g", k + 1, t);
+        return 0;
     }
     return 1;
 }
@@ -468,8 +485,9 @@ int pf_shost_run(const pf_shost_config *cfg, pf_shost_output_fn out, void *ctx, 
                 goto done;
         } else {
             for (int k = 0; k < np; k++) {
-                int zero = n == 1 || cfg->zero_increments;
+                int zero = n == 1 || cfg->zero_increments || cfg->revise;
                 if ((zero && !ugens_call(&h, k, n, t0, t1 - t0, &in1[k], 1, err, errlen)) ||
+                    !revised(&h, k, t1, &in1[k], err, errlen) ||
                     !ugens_call(&h, k, n, t0, t1 - t0, &in1[k], 0, err, errlen))
                     goto done;
             }

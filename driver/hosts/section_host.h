@@ -43,6 +43,14 @@ typedef struct {
 
 /* Fills *in for point k (0-based) at time t; nonzero return stops the run. */
 typedef int (*pf_shost_input_fn)(void *ctx, int k, double t, pf_shost_input *in);
+/* UGENS only: revises point k's input at an increment's end t (*in1, as
+ * the input gave it) from the section's answer to a zero increment from
+ * the increment's start in0: its FORCE zf (N11, N22, N12, M11, M22, M12)
+ * and DDNDDE zd (column-major 6 x 6), for a rig whose input depends on the
+ * section's response (a compliant drive: one Newton step an increment);
+ * nonzero return stops the run. */
+typedef int (*pf_shost_revise_fn)(void *ctx, int k, double t, const pf_shost_input *in0,
+                                  const double zf[6], const double zd[36], pf_shost_input *in1);
 
 typedef struct {
     pf_sentry entry;
@@ -63,6 +71,8 @@ typedef struct {
     int nincrements;
     pf_shost_input_fn input;
     void *input_ctx;
+    pf_shost_revise_fn revise;   /* NULL, or (UGENS) called with input_ctx after a
+                                    zero-increment call made every increment */
 } pf_shost_config;
 
 /* One point after an increment. */

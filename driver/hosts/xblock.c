@@ -111,15 +111,6 @@ static pf_status increments(const double U0[9], const double U1[9], double D[9],
     return pf_status_ok();
 }
 
-pf_status pf_xblock_kinematics(const double U0[9], const double F1[9], double R1[9],
-                               double U1[9], double D[9], double S[3])
-{
-    pf_status st = pf_polar_decompose(F1, R1, U1);
-    if (st.code != PF_OK)
-        return st;
-    return increments(U0, U1, D, S);
-}
-
 /* increments() for in-plane U0, U1 (13, 23, 31, 32 zero: U1 from the
  * closed form below, U0 its last value or I), bit for bit: the same
  * operations less the products of two zeros.  Each sum of the product and
@@ -158,8 +149,9 @@ static pf_status increments_plane(const double U0[9], const double U1[9], double
     return pf_status_ok();
 }
 
-pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], double R1[9],
-                                     double U1[9], double D[9], double S[3])
+/* R1, U1 of an in-plane F1 in closed form (pf_xblock_kinematics_plane);
+ * inline in each of its callers, the fast paths. */
+static inline __attribute__((always_inline)) pf_status polar_plane(const double F1[9], double R1[9], double U1[9])
 {
     double det = F1[0] * F1[4] - F1[1] * F1[3];
     if (!(det > 0.0) || !(F1[8] > 0.0) || !isfinite(det * F1[8]))
@@ -173,14 +165,63 @@ pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], dou
     U1[4] = -s * F1[1] + c * F1[4];
     U1[1] = U1[3] = 0.5 * (u12 + u21);
     U1[8] = F1[8];
+    return pf_status_ok();
+}
+
+pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], double R1[9],
+                                     double U1[9], double D[9], double S[3])
+{
+    pf_status st = polar_plane(F1, R1, U1);
+    if (st.code != PF_OK)
+        return st;
     if (U0[2] == 0.0 && U0[5] == 0.0 && U0[6] == 0.0 && U0[7] == 0.0)
         return increments_plane(U0, U1, D, S);
     return increments(U0, U1, D, S);
 }
 
-static inline void stage_as(pf_xblock *w, int nb, int i, int nshr, const double D[9],
-                            const double S[3], const double U0[9], const double U1[9],
-                            const double F0[9], const double F1[9])
+static int in_plane(const double F[9])
+{
+    return F[2] == 0.0 && F[5] == 0.0 && F[6] == 0.0 && F[7] == 0.0;
+}
+
+/* The closed form where it applies, and where it fails the general
+ * decomposition, whose answer (its message) the failure then is. */
+pf_status pf_xblock_polar(const double F[9], double R[9], double U[9])
+{
+    if (in_plane(F)) {
+        pf_status st = polar_plane(F, R, U);
+        if (st.code == PF_OK)
+            return st;
+    }
+    return pf_polar_decompose(F, R, U);
+}
+
+/* Out of line: its frame (the general inverse's temporaries) is not set up
+ * on the in-plane path. */
+static __attribute__((noinline)) pf_status kinematics_general(const double U0[9],
+                                                              const double F1[9],
+                                                              double R1[9], double U1[9],
+                                                              double D[9], double S[3])
+{
+    pf_status st = pf_polar_decompose(F1, R1, U1);
+    if (st.code != PF_OK)
+        return st;
+    return increments(U0, U1, D, S);
+}
+
+pf_status pf_xblock_kinematics(const double U0[9], const double F1[9], double R1[9],
+                               double U1[9], double D[9], double S[3])
+{
+    if (in_plane(F1)) {
+        pf_status st = pf_xblock_kinematics_plane(U0, F1, R1, U1, D, S);
+        if (st.code == PF_OK)
+            return st;
+    }
+    return kinematics_general(U0, F1, R1, U1, D, S);
+}
+
+static inline void stage_new_as(pf_xblock *w, int nb, int i, int nshr, const double D[9],
+                                const double S[3], const double U1[9], const double F1[9])
 {
     int nc = 3 + nshr;
     pack_sym(w->strain, nb, i, nc, D);
@@ -189,10 +230,17 @@ static inline void stage_as(pf_xblock *w, int nb, int i, int nshr, const double 
     else
         for (int j = 0; j < 3; j++)
             w->spin[i + j * nb] = S[j];
-    pack_sym(w->stretch0, nb, i, nc, U0);
     pack_sym(w->stretch1, nb, i, nc, U1);
-    pack_def(w->defgrad0, nb, i, nshr, F0);
     pack_def(w->defgrad1, nb, i, nshr, F1);
+}
+
+static inline void stage_as(pf_xblock *w, int nb, int i, int nshr, const double D[9],
+                            const double S[3], const double U0[9], const double U1[9],
+                            const double F0[9], const double F1[9])
+{
+    stage_new_as(w, nb, i, nshr, D, S, U1, F1);
+    pack_sym(w->stretch0, nb, i, 3 + nshr, U0);
+    pack_def(w->defgrad0, nb, i, nshr, F0);
 }
 
 void pf_xblock_stage(pf_xblock *w, int nb, int i, int nshr, const double D[9],
@@ -203,6 +251,15 @@ void pf_xblock_stage(pf_xblock *w, int nb, int i, int nshr, const double D[9],
         stage_as(w, nb, i, 1, D, S, U0, U1, F0, F1);
     else
         stage_as(w, nb, i, 3, D, S, U0, U1, F0, F1);
+}
+
+void pf_xblock_stage_new(pf_xblock *w, int nb, int i, int nshr, const double D[9],
+                         const double S[3], const double U1[9], const double F1[9])
+{
+    if (nshr == 1)
+        stage_new_as(w, nb, i, 1, D, S, U1, F1);
+    else
+        stage_new_as(w, nb, i, 3, D, S, U1, F1);
 }
 
 enum { XB_NGUARD = 19 };

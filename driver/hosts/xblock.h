@@ -49,14 +49,22 @@ void pf_xblock_shape(pf_xblock *w, int n);
 void pf_xblock_pack_sym(double *a, int nb, int i, int nc, const double M[9]);
 void pf_xblock_pack_def(double *a, int nb, int i, int nshr, const double F[9]);
 
-/* The increment's kinematics: R1, U1 of F1 and the rate D and relative spin
- * S (axial vector) times dt.  PF_ERR_SINGULAR / PF_ERR_NOCONV from the polar
- * decomposition (its value det F), or PF_ERR_SINGULAR with index 1 when the
- * mid-increment stretch is singular. */
+/* The host's polar decomposition F = R U: pf_xblock_kinematics_plane's
+ * closed form where F is in plane (F13 = F23 = F31 = F32 = 0), the general
+ * one (core/polar.h) otherwise and where the closed form fails (its
+ * PF_ERR_SINGULAR / PF_ERR_NOCONV, value det F).  For whoever rebuilds R
+ * from a recorded F: the R the host had, to the bit. */
+pf_status pf_xblock_polar(const double F[9], double R[9], double U[9]);
+
+/* The increment's kinematics: R1, U1 of F1 as pf_xblock_polar has them and
+ * the rate D and relative spin S (axial vector) times dt: in plane, those of
+ * pf_xblock_kinematics_plane.  PF_ERR_SINGULAR / PF_ERR_NOCONV from the
+ * general polar decomposition (its value det F), or PF_ERR_SINGULAR with
+ * index 1 when the mid-increment stretch is singular. */
 pf_status pf_xblock_kinematics(const double U0[9], const double F1[9], double R1[9],
                                double U1[9], double D[9], double S[3]);
 
-/* The same for an in-plane F (F13 = F23 = F31 = F32 = 0): R1 a rotation
+/* The kinematics for an in-plane F (F13 = F23 = F31 = F32 = 0): R1 a rotation
  * about e3 in closed form, tan theta = (F21 - F12) / (F11 + F22), U1 = R1^T F1
  * (F33 its own stretch).  Exact to rounding for any in-plane F with det > 0,
  * and a fraction of the general decomposition's cost.  With an in-plane U0
@@ -70,6 +78,11 @@ pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], dou
 void pf_xblock_stage(pf_xblock *w, int nb, int i, int nshr, const double D[9],
                      const double S[3], const double U0[9], const double U1[9],
                      const double F0[9], const double F1[9]);
+
+/* The same less stretchOld and defgradOld: for a host that keeps a block's
+ * last answer in vumat_'s layout and copies it into the Old arrays whole. */
+void pf_xblock_stage_new(pf_xblock *w, int nb, int i, int nshr, const double D[9],
+                         const double S[3], const double U1[9], const double F1[9]);
 
 /* vumat_ on the n staged points at time t (stepTime = totalTime = t) with
  * increment dt; name is the 80-character blank-padded material name.  0, or

@@ -145,6 +145,23 @@ typedef struct {
     pf_rig_table *t;
 } rb_out;
 
+/* COMPLIANCE: the specimen's rotation at the increment's end solves
+ * phi_s = phi - c M(phi_s), M linearised on the section's answer to a zero
+ * increment from the increment's start (its moment, the jump a viscous law
+ * makes when the rate drops, and its tangent dM/dphi_s): one Newton step,
+ * exact for a law linear in the increment (elastic, Voigt-Kelvin). */
+static int revise(void *ctx, int k, double t, const pf_shost_input *in0, const double zf[6],
+                  const double zd[36], pf_shost_input *in1)
+{
+    (void)k, (void)t;
+    const rotbend *r = ctx;
+    double c = r->s->cdrive, w = r->s->width, phi0 = in0->k[0] * r->L;
+    double M0 = zf[3] * w, K = zd[21] * w / r->L;   /* FORCE(4), DDNDDE(4,4) */
+    double den = 1.0 + c * K, phi_s = (in1->k[0] * r->L - c * (M0 - K * phi0)) / den;
+    in1->k[0] = phi_s / r->L;
+    return den > 0 && isfinite(phi_s) ? 0 : -1;
+}
+
 static int output(void *ctx, int inc, double time, int np, const pf_shost_point *pts)
 {
     (void)np;
@@ -189,6 +206,7 @@ int pf_rotbend_run(const pf_section_case *sec, const pf_entries *e, const pf_rot
         kinematics(&r);
     pf_shost_config c = pf_rig_section_config(sec, s->entry);
     c.npoints = 1, c.step_time = r.T, c.nincrements = s->n, c.input = input, c.input_ctx = &r;
+    c.revise = s->compliance ? revise : NULL;
     pf_rig_table_init(out, 5, cols);
     rb_out o = {&r, out};
     int rc = pf_rig_section_run(&c, e, output, &o, err, errlen);
@@ -228,6 +246,9 @@ static const pf_param_spec rig_params[] = {
     PF_P_REAL("PHI0", "0", "the rotation reading's zero offset (rad)"),
     PF_P_FLAG("DRIFT", "a moment drift: the moment column reads M + MDRIFT t"),
     PF_P_REAL("MDRIFT", "0", "the moment reading's drift (N mm/s)"),
+    PF_P_FLAG("COMPLIANCE", "a compliant drive: the specimen turns by the rotation read minus "
+              "CDRIVE times its moment"),
+    PF_P_GE0("CDRIVE", "0", "the drive's compliance 1 / k_drive (rad/(N mm))"),
     PF_P_CHOICE("DRIVE", "COMMAND", "RECORD: each curve's measured rotation drives the rig "
                 "(plyform fit only; TIME= names its time column)", "COMMAND", "RECORD"),
     PF_P_TEXT("TIME", NULL, "DRIVE=RECORD: the data's time column"),
@@ -276,6 +297,8 @@ int pf_rotbend_case(const pf_inp_kw *kw, pf_rotbend_setup *s, char *err, size_t 
         pf_kw_real(p, kw, "PHI0", &s->phi0, err, errlen) ||
         pf_kw_flag(p, kw, "DRIFT", &s->drift, err, errlen) ||
         pf_kw_real(p, kw, "MDRIFT", &s->mdrift, err, errlen) ||
+        pf_kw_flag(p, kw, "COMPLIANCE", &s->compliance, err, errlen) ||
+        pf_kw_real(p, kw, "CDRIVE", &s->cdrive, err, errlen) ||
         pf_kw_choice(p, kw, "DRIVE", &s->record, err, errlen) ||
         pf_kw_string(p, kw, "TIME", &time, err, errlen))
         return -1;
@@ -286,6 +309,10 @@ int pf_rotbend_case(const pf_inp_kw *kw, pf_rotbend_setup *s, char *err, size_t 
     if (s->record && s->zero)
         return pf_kw_fail(kw, -1, err, errlen, "rotation bending ZERO shifts the commanded "
                           "rotation's reading; with DRIVE=RECORD the record is the reading");
+    if (s->compliance && s->entry != PF_SENTRY_UGENS)
+        return pf_kw_fail(kw, -1, err, errlen, "rotation bending COMPLIANCE solves each "
+                          "increment from the section's answer to a zero increment, which "
+                          "ugens_ gives: ENTRY=UGENS");
     if ((s->inertia && !s->record && !(s->wn > 0)) || (s->friction && !(s->phi_f > 0)) ||
         (s->pivot && !(s->length + s->offset > 0)))
         return pf_kw_fail(kw, -1, err, errlen, "rotation bending needs WN > 0 with INERTIA "
@@ -318,11 +345,11 @@ static int rotbend_rig(const pf_inp *inp, const pf_inp_kw *kw, const pf_rig_opts
         char note[512];
         snprintf(note, sizeof note, "plyform rig rotation-bending: section %s through %s, "
                  "%g rpm, bending length %g mm, width %g mm (Doerr et al. 2017, section 3.1; "
-                 "uniform curvature kappa = phi / L_b)%s%s%s%s%s", sec.elset,
+                 "uniform curvature kappa = phi / L_b)%s%s%s%s%s%s", sec.elset,
                  pf_sentry_name(s.entry), s.rpm, s.length, s.width,
                  s.inertia ? "; drive inertia" : "", s.friction ? "; fixture friction" : "",
                  s.pivot ? "; pivot offset" : "", s.zero ? "; rotation zero offset" : "",
-                 s.drift ? "; moment drift" : "");
+                 s.drift ? "; moment drift" : "", s.compliance ? "; drive compliance" : "");
         rc = pf_rig_write(opts, &t, note, &(pf_rig_axes){"rotation", "moment",
                           "rotation (rad)", "moment (N mm)"}, err, errlen);
         pf_rig_table_free(&t);

@@ -18,7 +18,15 @@
  *   read), so the lab curve is the true one shifted by phi0 in rotation;
  * - moment drift: the load cell's reading grows by mdrift t with the test's
  *   time (thermal drift of the transducer), alike at every speed in time,
- *   so largest in rotation at the slowest speed.
+ *   so largest in rotation at the slowest speed;
+ * - drive compliance: the drive train between the encoder and the clamp
+ *   twists under the specimen's moment, so the specimen turns by
+ *   phi_s = phi - cdrive M (cdrive = 1 / k_drive) while the rotation column
+ *   reads the motor's phi (UGENS only).  Each increment's phi_s is the
+ *   root of that equation linearised on the section's answer to a zero
+ *   increment from the increment's start (its moment and DDNDDE(4,4); the
+ *   section host's revise call): exact for laws linear in the increment
+ *   (elastic, Voigt-Kelvin), one Newton step for the others.
  *
  * Measured drive (DRIVE=RECORD, a fit option): the rotation follows a lab
  * record (time, rotation) instead of the command, through cubic Hermite
@@ -53,6 +61,8 @@ typedef struct {
     double phi0;            /* rad: the rotation reading's zero offset */
     int drift;
     double mdrift;          /* N mm/s: the moment reading's drift */
+    int compliance;
+    double cdrive;          /* rad/(N mm): the drive's compliance, 1 / k_drive */
     int record;             /* DRIVE=RECORD: rec_t / rec_phi drive the rig */
     int rec_n;              /* rows of the record (>= 3, time ascending) */
     const double *rec_t, *rec_phi;   /* not owned */

@@ -5,6 +5,7 @@
 #include "core/frames.h"
 #include "core/tensor.h"
 #include "core/thermal.h"
+#include "core/vatan2.h"
 
 #include <assert.h>
 #include <math.h>
@@ -112,12 +113,13 @@ static void sym6_to_mat(const double v[6], double M[9])
     M[1] = M[3] = v[3], M[5] = M[7] = v[4], M[2] = M[6] = v[5];
 }
 
-/* Angle between the yarns of a frame, accurate near 0 and 90 degrees. */
+/* Angle between the yarns of a frame, accurate near 0 and 90 degrees;
+ * pf_vatan2, not atan2, so that the chunk kernel's lanes give these bits. */
 static double yarn_angle(const pf_frame *f)
 {
     double x[3];
     pf_vec3_cross(f->g1, f->g2, x);
-    return atan2(pf_vec3_norm(x), f->cos12);
+    return pf_vatan2(pf_vec3_norm(x), f->cos12);
 }
 
 /* The props-only part of an update (pf_xprep): the yarn directions a_i, a_i
@@ -310,7 +312,7 @@ static pf_status membrane_update(const double *props, pf_xpoint *p, int track)
 /* The chunk kernel: membrane_update's operations on PF_XCHUNK points at
  * once, each lane a point (laws/membrane/xchunk.h).  What membrane_update
  * does by branch (the knock-down, the locking, its failures) is a select
- * or a flag here; atan2 (a libm call) runs one lane at a time. */
+ * or a flag here; the angles are pf_vatan2's, in lanes too. */
 enum { W = PF_XCHUNK };
 
 /* One of the four yarn stiffness sets k[0..3] (knock-down of yarn 1: bit
@@ -392,9 +394,11 @@ static void woven_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
     pf_xchunk_frame_of(c->U1, pr->v + WP_U1, pr->v + WP_U2, &end, c->bad);
     pf_xchunk_roots(mid.s, W);
     pf_xchunk_roots(end.s, W);
+    pf_vatan2_lanes(W, mid.s, mid.c, gm);
+    pf_vatan2_lanes(W, end.s, end.c, ge);
+    const double angle0 = pr->v[WP_ANGLE0];
     for (int i = 0; i < W; i++)
-        gm[i] = pr->v[WP_ANGLE0] - atan2(mid.s[i], mid.c[i]),
-        ge[i] = pr->v[WP_ANGLE0] - atan2(end.s[i], end.c[i]);
+        gm[i] = angle0 - gm[i], ge[i] = angle0 - ge[i];
     chunk_law(pr, &mid, &end, gm, ge, c);
 }
 

@@ -39,3 +39,17 @@ void form_test_run(const pf_form_job *job)
     int rc = pf_form_explicit_run(job, err, sizeof err);
     PF_ASSERT_OK(rc, err);
 }
+
+void form_test_strip(text_buf *b, int ne, double len, double wid, const char *elset)
+{
+    text_put(b, "*NODE\n");
+    for (int k = 0; k < 2 * (ne + 1); k++)
+        text_put(b, " %d, %.17g, %.17g, 0.\n", k + 1, len * (k % (ne + 1)) / ne,
+                 wid * (k / (ne + 1)) - 0.5 * wid);
+    const char *blocks[2][2] = {{"M3D4R", "PLY"}, {"S4R", elset}};
+    for (int m = 0; m < 2; m++) {
+        text_put(b, "*ELEMENT, TYPE=%s, ELSET=%s\n", blocks[m][0], blocks[m][1]);
+        for (int e = 1; e <= ne; e++)
+            text_put(b, " %d, %d, %d, %d, %d\n", 1000 * m + e, e, e + 1, e + ne + 2, e + ne + 1);
+    }
+}

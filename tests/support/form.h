@@ -6,6 +6,7 @@
 #define PF_TESTS_FORM_H
 
 #include "driver/cases/form_case.h"
+#include "tests/support/text.h"
 
 /* The case from the file path, or from text (named path in messages) when
  * text is not NULL; every material calls vumat_.  Fails the test, printing
@@ -19,5 +20,11 @@ pf_form_job form_test_job(const pf_form_case *fc, pf_form_membrane *mb,
                           pf_form_frame_fn frame, pf_form_history_fn history, void *ctx);
 /* Runs the job to its end; fails the test, printing the message, if not. */
 void form_test_run(const pf_form_job *job);
+/* A strip of ne x 1 M3D4R (numbers 1 .. ne, ELSET=PLY) and S4R (1001 ..,
+ * ELSET=elset) on the same nodes, len along x from x = 0, wid along y
+ * centred on y = 0, z = 0: the *NODE and *ELEMENT lines, appended to b.
+ * Nodes 1 .. ne + 1 along y = -wid / 2, then ne + 2 .. 2 ne + 2; node k of
+ * a row at x = len k / ne (one rounding: the far end at len exactly). */
+void form_test_strip(text_buf *b, int ne, double len, double wid, const char *elset);
 
 #endif
