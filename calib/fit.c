@@ -316,7 +316,7 @@ static int check(const pf_fit_problem *pb, const double *p0, char *err, size_t e
 typedef struct {
     const pf_fit_options *opt;
     int n, next, stop;                  /* starts, the next to run, a stopped evaluation */
-    const double (*u)[PF_FIT_MAX_PARAMS];   /* each start's free variables */
+    double (*u)[PF_FIT_MAX_PARAMS];     /* each start's free variables */
     pf_fit_result *r;
     int *rc;
     pthread_mutex_t lock;
@@ -366,8 +366,27 @@ static void deal_starts(start_worker *w, int nw)
         pthread_join(t[k], NULL);
 }
 
+/* The workers' problems and scratch: worker t on pb->worker_ctx[t] with a
+ * residual vector of its own, or one worker on c itself: 0, -1 out of memory. */
+static int workers_open(const pf_fit_problem *pb, fit_ctx *c, start_list *s, start_worker *w,
+                        int nw)
+{
+    int rc = 0;
+    for (int t = 0; t < nw; t++) {
+        w[t] = (start_worker){*pb, *c, s};
+        w[t].c.pb = &w[t].pb;
+        if (nw > 1) {
+            w[t].pb.ctx = pb->worker_ctx[t];
+            w[t].c.r = rc ? NULL : malloc((size_t)pb->nr * sizeof(double));
+            rc |= !w[t].c.r;
+        }
+    }
+    return rc ? -1 : 0;
+}
+
 /* The starts of pb from p0 on min(pb->nworkers, starts) workers, the best
- * in *res: 0, -1 out of memory (c->stopped set when an evaluation stopped). */
+ * in *res (*found): 0, -1 out of memory; c->stopped set when an evaluation
+ * stopped the fit. */
 static int all_starts(const pf_fit_problem *pb, const double *p0, const pf_fit_options *opt,
                       fit_ctx *c, pf_fit_result *res, int *found)
 {
@@ -375,38 +394,29 @@ static int all_starts(const pf_fit_problem *pb, const double *p0, const pf_fit_o
     int nw = pb->nworkers > 1 && pb->worker_ctx ? pb->nworkers : 1;
     nw = nw < n ? nw : n;
     nw = nw < PF_FIT_MAX_WORKERS ? nw : PF_FIT_MAX_WORKERS;
-    start_list s = {opt, n, 0, 0, malloc((size_t)n * sizeof *s.u),
-                    malloc((size_t)n * sizeof *s.r), malloc((size_t)n * sizeof *s.rc),
-                    PTHREAD_MUTEX_INITIALIZER};
+    double(*u)[PF_FIT_MAX_PARAMS] = malloc((size_t)n * sizeof *u);
+    start_list s = {opt, n, 0, 0, u, malloc((size_t)n * sizeof *s.r),
+                    malloc((size_t)n * sizeof *s.rc), PTHREAD_MUTEX_INITIALIZER};
     start_worker w[PF_FIT_MAX_WORKERS];
-    int rc = s.u && s.r && s.rc ? 0 : -1;
-    for (int t = 0; rc == 0 && t < nw; t++) {
-        w[t] = (start_worker){*pb, {pb, c->r, {0}, 0, "", 0}, &s};
-        if (nw > 1) {
-            w[t].pb.ctx = pb->worker_ctx[t];
-            w[t].c.pb = &w[t].pb;
-            w[t].c.r = malloc((size_t)pb->nr * sizeof(double));
-        }
-        if (!w[t].c.r)
-            nw = t, rc = -1;
-    }
-    /* the starts drawn in turn, before any runs: the same for any workers */
+    int rc = workers_open(pb, c, &s, w, nw) == 0 && u && s.r && s.rc ? 0 : -1;
+    /* the starts drawn in turn before any runs: the same for any workers */
     unsigned long long seed = 0x9E3779B97F4A7C15ULL ^ opt->seed;
     for (int k = 0; rc == 0 && k < n; k++) {
         double p[PF_FIT_MAX_PARAMS];
         start_point(pb, p0, k, &seed, p);
         for (int i = 0; i < pb->np; i++)
-            ((double(*)[PF_FIT_MAX_PARAMS])s.u)[k][i] = to_u(pb, i, p[i]);
+            u[k][i] = to_u(pb, i, p[i]);
     }
     if (rc == 0)
         deal_starts(w, nw);
+    /* every start below s.next has run (a stop leaves the later ones out) */
     for (int k = 0; rc == 0 && k < s.next && k < n; k++)
         if (s.rc[k] == 0 && (!*found || s.r[k].f < res->f))
             *res = s.r[k], *found = 1;
     c->stopped |= s.stop;
     for (int t = 0; nw > 1 && t < nw; t++)
         free(w[t].c.r);
-    free((void *)s.u), free(s.r), free(s.rc);
+    free(u), free(s.r), free(s.rc);
     pthread_mutex_destroy(&s.lock);
     return rc;
 }

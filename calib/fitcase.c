@@ -307,6 +307,10 @@ int pf_fit_case_read_window(const char *path, const pf_entries *e, const pf_wind
                             pf_fit_case *fc, char *err, size_t errlen)
 {
     memset(fc, 0, sizeof *fc);
+    snprintf(fc->case_path, sizeof fc->case_path, "%s", path);
+    fc->entries = e;
+    if (w)
+        fc->window = *w, fc->has_window = 1;
     pf_inp *inp = pf_inp_read(path, err, errlen);
     if (!inp)
         return -1;

@@ -65,6 +65,14 @@ typedef struct {
      * relative error to blow up; NULL: the plain measure. */
     double (*floor)(const void *ctx, const pf_curve *c, double x);
     const void *floor_ctx;
+    /* Multi-start on threads (0, 1: the starts in turn): pf_fit_case_run
+     * opens a copy of the model per thread from what the case was read with
+     * (a model keeps state, its runs' cache, and is never shared). */
+    int threads;
+    char case_path[1024];
+    const pf_entries *entries;
+    pf_window window;            /* the window it was read with (has_window) */
+    int has_window;
 } pf_fit_case;
 
 /* The props of one curve: the start values with the fit's params p applied

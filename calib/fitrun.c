@@ -11,25 +11,44 @@
 
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+/* Threads the starts of `plyform fit` run on (pf_fit_case.threads). */
+#define RUN_THREADS 2
+
+/* The progress line the fit's threads share. */
 typedef struct {
-    pf_fit_case *fc;
-    double *props;          /* full vector, free props overwritten per trial */
-    double *y;              /* model scratch, longest curve */
+    pf_progress line;
+    pthread_mutex_t lock;
+} run_line;
+
+typedef struct {
+    const pf_fit_case *fc;      /* the case, or a copy of it on a model of its own */
+    double props[256];          /* full vector, free props overwritten per trial */
+    double *y;                  /* model scratch, longest curve */
     long evals;
-    int last_iter;          /* an iteration count that starts again: the next start */
-    pf_progress progress;
+    int last_iter;              /* an iteration count that starts again: the next start */
+    int threaded;               /* on a thread of the fit's own: the law's messages quiet there */
+    run_line *line;
     char err[512];
 } run_ctx;
 
-static int total_points(const pf_fit_case *fc)
+static int nr_of(const pf_fit_case *fc)
 {
     int n = 0;
     for (int i = 0; i < fc->curves.ncurves; i++)
         n += fc->curves.c[i].n;
+    return n;
+}
+
+static int longest_curve(const pf_fit_case *fc)
+{
+    int n = 0;
+    for (int i = 0; i < fc->curves.ncurves; i++)
+        n = fc->curves.c[i].n > n ? fc->curves.c[i].n : n;
     return n;
 }
 
@@ -49,8 +68,10 @@ static double residual(const pf_fit_case *fc, const pf_curve *cv, int i, double 
 static int residuals(void *ctx, const double *p, double *r)
 {
     run_ctx *c = ctx;
-    pf_fit_case *fc = c->fc;
+    const pf_fit_case *fc = c->fc;
     c->evals++;
+    if (c->threaded)   /* per thread, as pf_fit_case_run does on its own */
+        pf_abqerr_set_quiet(1);
     for (int k = 0, j = 0; k < fc->curves.ncurves; k++) {
         const pf_curve *cv = &fc->curves.c[k];
         pf_fit_case_props(fc, p, cv, c->props);
@@ -71,13 +92,15 @@ static void progress(void *ctx, const char *method, int iter, double f, const do
 {
     run_ctx *c = ctx;
     char detail[128];
+    pthread_mutex_lock(&c->line->lock);
     if (iter < c->last_iter)
-        c->progress.done++;
+        c->line->line.done++;
     c->last_iter = iter;
     /* the time left from the starts finished: when one converges is unknown */
     snprintf(detail, sizeof detail, "%s iteration %d, objective %.6e, %ld rig runs", method,
              iter, f, c->evals);
-    pf_progress_step(&c->progress, c->progress.done, detail);
+    pf_progress_step(&c->line->line, c->line->line.done, detail);
+    pthread_mutex_unlock(&c->line->lock);
     (void)p;
 }
 
@@ -96,15 +119,64 @@ static double rssn_of(const double *m, const double *d, int n)
     return k ? s / k : NAN;
 }
 
-int pf_fit_case_run(pf_fit_case *fc, int quiet, pf_fit_outcome *out, char *err, size_t errlen)
+/* The residuals' contexts: one on fc, or (fc->threads > 1, several starts)
+ * one a thread, thread t > 0 on a copy of fc whose model is opened again
+ * from the case's file (own[t], freed by runs_close).  A copy that cannot
+ * be opened leaves the starts to fewer threads: the same result. */
+typedef struct {
+    int n;
+    run_ctx c[RUN_THREADS];
+    void *ctx[RUN_THREADS];
+    pf_fit_case own[RUN_THREADS], view[RUN_THREADS];
+} run_set;
+
+static int runs_open(pf_fit_case *fc, run_line *line, run_set *rs)
 {
-    memset(out, 0, sizeof *out);
-    int longest = 0, nr = total_points(fc), nc = fc->curves.ncurves;
-    for (int i = 0; i < nc; i++)
-        longest = fc->curves.c[i].n > longest ? fc->curves.c[i].n : longest;
-    double trial[256];
-    run_ctx c = {fc, trial, calloc((size_t)longest, sizeof(double)), 0, 0, {0}, ""};
-    pf_progress_begin(&c.progress, "plyform fit", "starts", fc->opt.starts > 1 ? fc->opt.starts : 0,
+    int want = fc->threads < RUN_THREADS ? fc->threads : RUN_THREADS, longest = longest_curve(fc);
+    want = fc->opt.starts < want ? fc->opt.starts : want;
+    rs->n = 0;
+    for (int t = 0; t < (want > 1 ? want : 1); t++) {
+        const pf_fit_case *on = fc;
+        char err[256];
+        if (t > 0 && pf_fit_case_read_window(fc->case_path, fc->entries,
+                                             fc->has_window ? &fc->window : NULL, &rs->own[t],
+                                             err, sizeof err))
+            break;
+        if (t > 0) {   /* fc's curves (a gap's subset, say) on the copy's model */
+            rs->view[t] = *fc;
+            rs->view[t].model_ctx = rs->own[t].model_ctx;
+            on = &rs->view[t];
+        }
+        rs->c[t] = (run_ctx){on, {0}, calloc((size_t)longest + 1, sizeof(double)), 0, 0,
+                             want > 1, line, ""};
+        rs->ctx[t] = &rs->c[t];
+        rs->n = t + 1;
+        if (!rs->c[t].y)
+            return t == 0 ? -1 : (rs->n = t, 0);
+    }
+    return 0;
+}
+
+static void runs_close(run_set *rs, pf_fit_outcome *out)
+{
+    for (int t = 0; t < rs->n; t++) {
+        out->evaluations += rs->c[t].evals;
+        free(rs->c[t].y);
+        rs->c[t].y = NULL;
+    }
+    for (int t = 1; t < RUN_THREADS; t++)
+        if (rs->own[t].model)
+            pf_fit_case_free(&rs->own[t]);
+}
+
+/* The fit of fc's free params into out->fit (out->evaluations: the rig runs
+ * asked for); progress on stderr unless quiet. */
+static int fit_params(pf_fit_case *fc, int quiet, pf_fit_outcome *out, char *err, size_t errlen)
+{
+    run_line line = {.lock = PTHREAD_MUTEX_INITIALIZER};
+    run_set rs;
+    memset(&rs, 0, sizeof rs);
+    pf_progress_begin(&line.line, "plyform fit", "starts", fc->opt.starts > 1 ? fc->opt.starts : 0,
                       quiet);
     const char *names[PF_FIT_MAX_PARAMS];
     double p0[PF_FIT_MAX_PARAMS];
@@ -112,28 +184,41 @@ int pf_fit_case_run(pf_fit_case *fc, int quiet, pf_fit_outcome *out, char *err, 
         names[i] = fc->names[i];
         p0[i] = fmin(fmax(fc->start[i], fc->lo[i]), fc->hi[i]);
     }
-    pf_fit_problem pb = {fc->nfree, nr,     names,    fc->lo,       fc->hi,
-                         residuals, &c, progress, fc->logscale};
+    int rc = runs_open(fc, &line, &rs);
+    pf_fit_problem pb = {fc->nfree, nr_of(fc),    names,  fc->lo, fc->hi, residuals,
+                         rs.ctx[0], progress, fc->logscale, rs.ctx, rs.n};
     /* Trial props the law refuses (or cannot integrate) are bad points for
      * the optimiser, not news for the terminal. */
     pf_abqerr_set_quiet(1);
-    int rc = c.y ? 0 : -1;
-    if (!c.y)
+    if (rc)
         pf_errbuf(err, errlen, "out of memory for the model's curves");
-    if (rc == 0 && fc->nfree > 0)
+    else if (fc->nfree > 0)
         rc = pf_fit_run(&pb, p0, &fc->opt, &out->fit, err, errlen);
-    else if (rc == 0)   /* nothing free: the objective of the model as given */
+    else   /* nothing free: the objective of the model as given */
         out->fit.f = pf_fit_objective(&pb, p0), out->fit.converged = 1;
     pf_abqerr_set_quiet(0);
-    pf_progress_end(&c.progress);
-    if (rc && c.err[0])
-        pf_errbuf(err, errlen, "%s", c.err);
-    out->evaluations = c.evals;
+    pf_progress_end(&line.line);
+    for (int t = 0; rc && t < rs.n; t++)
+        if (rs.c[t].err[0]) {
+            pf_errbuf(err, errlen, "%s", rs.c[t].err);
+            break;
+        }
+    runs_close(&rs, out);
+    pthread_mutex_destroy(&line.lock);
+    return rc;
+}
+
+/* The fitted model on every curve: out->props, out->model, the RSSN per
+ * curve and over all; each allocation checked, naming what ran out. */
+static int evaluate(pf_fit_case *fc, pf_fit_outcome *out, char *err, size_t errlen)
+{
+    int nr = nr_of(fc), nc = fc->curves.ncurves > 0 ? fc->curves.ncurves : 0, rc = 0;
+    double trial[256];
     out->rssn_curve = calloc((size_t)nc, sizeof(double));
     out->model = calloc((size_t)nc, sizeof(double *));
     pf_fit_case_props(fc, out->fit.p, nc ? &fc->curves.c[0] : NULL, out->props);
     double *all_m = calloc((size_t)nr, sizeof(double)), *all_d = calloc((size_t)nr, sizeof(double));
-    if (rc == 0 && (!out->rssn_curve || !out->model || !all_m || !all_d)) {
+    if (!out->rssn_curve || !out->model || !all_m || !all_d) {
         pf_errbuf(err, errlen, "out of memory for the fitted model's %d points", nr);
         rc = -1;
     }
@@ -154,8 +239,15 @@ int pf_fit_case_run(pf_fit_case *fc, int quiet, pf_fit_outcome *out, char *err, 
     }
     if (rc == 0)
         out->rssn = rssn_of(all_m, all_d, nr);
-    free(all_m), free(all_d), free(c.y);
+    free(all_m), free(all_d);
     return rc;
+}
+
+int pf_fit_case_run(pf_fit_case *fc, int quiet, pf_fit_outcome *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    int rc = fit_params(fc, quiet, out, err, errlen);
+    return rc ? rc : evaluate(fc, out, err, errlen);
 }
 
 void pf_fit_outcome_free(const pf_fit_case *fc, pf_fit_outcome *out)

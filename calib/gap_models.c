@@ -128,6 +128,15 @@ int pf_gap_plan_fits(pf_gap_fitted *m, char *err, size_t errlen)
     m->ncv = m->validate ? 1
              : m->by_specimen ? m->fc.curves.ncurves
                               : pf_gap_conditions(&m->fc.curves, m->cv, PF_GAP_MAX_COND);
+    if (!m->validate && !m->by_specimen && m->ncv < 2 && m->fc.nfree > 0) {
+        const pf_curves *cs = &m->fc.curves;
+        pf_errbuf(err, errlen, "HOLDOUT=CONDITION: the curves have %d value%s of COND%d (%s), "
+                  "and a fit without %s has no curve: hold out another condition (*GAP, BY=) "
+                  "or one curve at a time (HOLDOUT=SPECIMEN)", m->ncv, m->ncv == 1 ? "" : "s",
+                  cs->hold + 1, cs->ncond ? cs->cond_names[cs->hold] : "none given",
+                  m->ncv == 1 ? "it" : "them");
+        return -1;
+    }
     m->nfit = m->ncv + 1;
     m->pred = calloc((size_t)m->hc->ncurves, sizeof *m->pred);
     m->fres = calloc((size_t)m->nfit, sizeof *m->fres);

@@ -48,6 +48,7 @@ static int fit_run(const pf_cli_args *a)
      * is standard output, which it follows. */
     int to_stdout = (json && strcmp(json, "-") == 0) || (csv && strcmp(csv, "-") == 0);
     if (pf_fit_case_read(case_path, &e, &fc, err, sizeof err) == 0) {
+        fc.threads = 2;   /* the starts on both cores: the same result (calib/fit.h) */
         int ran = pf_fit_case_run(&fc, quiet, &o, err, sizeof err) == 0;
         pf_fit_design d;
         if (ran && design) {

@@ -50,7 +50,7 @@ static void test_linear_standard_errors(void **state)
     double rab = -sx / sqrt(sxx * N);
     const double lo[2] = {-HUGE_VAL, -HUGE_VAL}, hi[2] = {HUGE_VAL, HUGE_VAL}, p0[2] = {0, 0};
     const char *names[2] = {"a", "b"};
-    pf_fit_problem pb = {2, N, names, lo, hi, linear, NULL, NULL, NULL};
+    pf_fit_problem pb = {2, N, names, lo, hi, linear, NULL, NULL, NULL, NULL, 0};
     pf_fit_options o = {PF_FIT_LEVENBERG_MARQUARDT, 0, 1e-12, 1, 0};
     pf_fit_result r;
     char err[256];
@@ -86,7 +86,7 @@ static void test_recovers_relaxation(void **state)
     }
     const double lo[3] = {0.01, 0.01, 0.0}, hi[3] = {10, 10, 5}, p0[3] = {1, 2, 1};
     const char *names[3] = {"A", "tau", "C"};
-    pf_fit_problem pb = {3, N, names, lo, hi, relax, NULL, NULL, NULL};
+    pf_fit_problem pb = {3, N, names, lo, hi, relax, NULL, NULL, NULL, NULL, 0};
     for (int m = 0; m < 2; m++) {
         pf_fit_options o = {m ? PF_FIT_LEVENBERG_MARQUARDT : PF_FIT_NELDER_MEAD, 0, 1e-12, 1,
                             0};
@@ -110,7 +110,7 @@ static void test_reproducible_multistart_and_bounds(void **state)
         ys[i] = 2.0 * exp(-xs[i] / 0.7) + 0.3 + 0.01 * noise(i);
     }
     const double lo[3] = {0.01, 0.01, 0.0}, hi[3] = {10, 10, 5}, p0[3] = {5, 5, 4};
-    pf_fit_problem pb = {3, N, NULL, lo, hi, relax, NULL, NULL, NULL};
+    pf_fit_problem pb = {3, N, NULL, lo, hi, relax, NULL, NULL, NULL, NULL, 0};
     pf_fit_options o = {PF_FIT_NELDER_MEAD, 0, 1e-10, 6, 42};
     pf_fit_result r1, r2;
     char err[256];
@@ -129,6 +129,44 @@ static void test_reproducible_multistart_and_bounds(void **state)
     const double bad[3] = {1, 1, 0.5};
     assert_int_equal(pf_fit_run(&pb, bad, &o, &r1, err, sizeof err), -1);
     assert_non_null(strstr(err, "start C = 0.5 outside its bounds"));
+}
+
+/* relax on a context that counts its calls: which worker ran what. */
+static int relax_counted(void *ctx, const double *p, double *r)
+{
+    ++*(long *)ctx;
+    return relax(NULL, p, r);
+}
+
+/* The starts dealt to threads give the same bits as the starts in turn,
+ * for NM and LM, on 2 and 3 workers (6 starts). */
+static void test_multistart_threads_same_bits(void **state)
+{
+    (void)state;
+    for (int i = 0; i < N; i++) {
+        xs[i] = 0.1 * i;
+        ys[i] = 2.0 * exp(-xs[i] / 0.7) + 0.3 + 0.01 * noise(i);
+    }
+    const double lo[3] = {0.01, 0.01, 0.0}, hi[3] = {10, 10, 5}, p0[3] = {5, 5, 4};
+    for (int m = 0; m < 2; m++) {
+        long calls[3] = {0};
+        void *ctx[3] = {&calls[0], &calls[1], &calls[2]};
+        pf_fit_problem pb = {3, N, NULL, lo, hi, relax_counted, &calls[0], NULL, NULL, NULL, 0};
+        pf_fit_options o = {m ? PF_FIT_LEVENBERG_MARQUARDT : PF_FIT_NELDER_MEAD, 0, 1e-10, 6,
+                            42};
+        pf_fit_result serial, threaded;
+        char err[256];
+        assert_int_equal(pf_fit_run(&pb, p0, &o, &serial, err, sizeof err), 0);
+        long in_turn = calls[0];
+        for (int nw = 2; nw <= 3; nw++) {
+            memset(calls, 0, sizeof calls);
+            pb.worker_ctx = ctx, pb.nworkers = nw;
+            assert_int_equal(pf_fit_run(&pb, p0, &o, &threaded, err, sizeof err), 0);
+            assert_memory_equal(&serial, &threaded, sizeof serial);
+            /* the same evaluations, however the threads took the starts */
+            assert_int_equal(calls[0] + calls[1] + calls[2], in_turn);
+        }
+    }
 }
 
 static void test_measures(void **state)
@@ -153,6 +191,7 @@ int main(void)
         cmocka_unit_test(test_linear_standard_errors),
         cmocka_unit_test(test_recovers_relaxation),
         cmocka_unit_test(test_reproducible_multistart_and_bounds),
+        cmocka_unit_test(test_multistart_threads_same_bits),
         cmocka_unit_test(test_measures),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -153,7 +153,7 @@ static void test_twin_hold_identifies_sinh(void **state)
     joint j = {&fc, d, dh, y};
     const char *names[5] = {"E0", "n1", "E1", "A1", "m1"};
     pf_fit_problem pb = {5, N + NHOLD, names, fc.lo, fc.hi, joint_residuals, &j, NULL,
-                         fc.logscale};
+                         fc.logscale, NULL, 0};
     pf_fit_options opt = {PF_FIT_LEVENBERG_MARQUARDT, 0, 0, 1, 0};
     pf_fit_result r;
     PF_ASSERT_OK(pf_fit_run(&pb, start, &opt, &r, err, sizeof err), err);

@@ -100,7 +100,7 @@ static void smooth_amplitude(text_buf *b, double tr)
 #define TNE 4
 #define TL 100.0            /* mm */
 #define TW 10.0
-#define TEM 100.0           /* membrane stiffness E t, N/mm */
+#define TEM 100.0           /* membrane stiffness E t, N/mm (t = 1 mm) */
 #define TU 10.0             /* stretch, mm: lambda = 1.1 */
 #define TR 0.04             /* ramp, s (some 130 wave transits) */
 #define TT 0.045            /* ramp and hold */
@@ -158,7 +158,7 @@ static double tension(int overlaid, double dt, double *eh, double *mean_n)
     }
     *eh = e, *mean_n = 0.0;
     for (int k = 0; k < TNE; k++)
-        *mean_n += (overlaid ? j.mb.s[4 * k] * 1.0 /* t */ : j.sh.N[3 * k]) / TNE;
+        *mean_n += (overlaid ? j.mb.s[4 * k] /* x t = 1 */ : j.sh.N[3 * k]) / TNE;
     close_job(&j);
     return f;
 }
@@ -182,8 +182,8 @@ static void test_tension(void **state)
     print_message("extrapolated (first order) %.9f N (%+.2e)\n", rich, rich / ref - 1.0);
     print_message("overlaid M3D4R (PF_ISO) + membrane-free S4R, dt %g: end force %.9f N "
                   "(%+.2e); mean S11 t W %.9f (%+.2e); shells alone extrapolated %+.2e from "
-                  "it\n", dt, fo, fo / ref - 1.0, no * TW, no * TW / ref - 1.0, rich / fo - 1.0);
-    (void)eo;
+                  "it; e_h / ln(lambda) - 1 = %+.2e\n", dt, fo, fo / ref - 1.0, no * TW,
+                  no * TW / ref - 1.0, rich / fo - 1.0, eo / log(1.0 + TU / TL) - 1.0);
     /* The shell's membrane strain is its rate form, first order in dt (the
      * increment's B at its end: e_h = sum dlambda / lambda_n+1), the
      * membrane's the log of U: the two strips differ by that error.  Each
@@ -193,7 +193,7 @@ static void test_tension(void **state)
      * ramp (under 3e-6). */
     PF_ASSERT_REL(n1, TEM * e1, 1e-8);
     PF_ASSERT_REL(n2, TEM * e2, 1e-8);
-    PF_ASSERT_REL(no * 1.0 /* t */ * TW, ref, 1e-9);
+    PF_ASSERT_REL(no * TW, ref, 1e-9);
     PF_ASSERT_REL(f1, TEM * TW * e1, 3e-6);
     PF_ASSERT_REL(f2, TEM * TW * e2, 3e-6);
     PF_ASSERT_REL(rich, ref, 3e-6);

@@ -146,13 +146,10 @@ static void run_strip(const law *l, int ne, end_moment *h)
     pf_form_case fc;
     pf_form_membrane mb;
     pf_form_shell sh;
-    char err[1024], *txt = strip_case(l, ne);
+    char *txt = strip_case(l, ne);
     form_test_read("strip.inp", txt, &fc);
     free(txt);
-    fc.shell.secs[0].vugens = vugens_;
-    form_test_open(&fc, &mb, 64);
-    int rc = pf_form_shell_open(&sh, &fc.mesh, &fc.shell, 64, err, sizeof err);
-    PF_ASSERT_OK(rc, err);
+    form_test_open_shells(&fc, &mb, &sh, 64);
     memset(h, 0, sizeof *h);
     h->end = pf_form_mesh_find_set(&fc.mesh, PF_FORM_NSET, "END"), h->sh = &sh;
     assert_non_null(h->end);

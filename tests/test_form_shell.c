@@ -48,14 +48,9 @@ typedef struct {
 
 static void open_job(shell_job *j, const char *text)
 {
-    char err[1024];
     memset(j, 0, sizeof *j);
     form_test_read("shell.inp", text, &j->fc);
-    for (int s = 0; s < j->fc.shell.nsec; s++)
-        j->fc.shell.secs[s].vugens = vugens_;
-    form_test_open(&j->fc, &j->mb, 64);
-    int rc = pf_form_shell_open(&j->sh, &j->fc.mesh, &j->fc.shell, 64, err, sizeof err);
-    PF_ASSERT_OK(rc, err);
+    form_test_open_shells(&j->fc, &j->mb, &j->sh, 64);
 }
 
 static void run_job(shell_job *j)
@@ -578,23 +573,10 @@ static double strip_tip_w(int ne, double *xtip, double *amp, double *rms)
 
 static double rig_tip_w(int nseg, double *xtip)
 {
-    pf_entries e;
-    pf_entries_builtin(&e);
-    pf_section_case sec = {0};
-    snprintf(sec.elset, sizeof sec.elset, "PF_BEND_ELASTIC_NCF");
-    sec.thickness = 1.0, sec.nprops = 8, sec.nstatev = 3;
-    double p[8] = {1, 1, 0, 90, 1, 1, 0, EB};
-    sec.props = p;
+    static const double p[8] = {1, 1, 0, 90, 1, 1, 0, EB};
     pf_cantilever_setup s = {.length = LEN, .width = WID, .q = QW, .g = 9810.0, .time = 1.0,
                              .tol = 1e-12, .nseg = nseg, .steps = 10, .maxit = 30};
-    pf_cantilever_result r;
-    char err[512];
-    int rc = pf_cantilever_run(&sec, &e, &s, &r, err, sizeof err);
-    PF_ASSERT_OK(rc, err);
-    double w = r.w_tip;
-    *xtip = r.x_tip;
-    pf_cantilever_result_free(&r);
-    return w;
+    return form_test_rig_tip("PF_BEND_ELASTIC_NCF", 1.0, p, 8, 3, &s, xtip);
 }
 
 static void test_cantilever_strip(void **state)

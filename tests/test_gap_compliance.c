@@ -36,6 +36,7 @@
 
 #include "tests/support/check.h"
 #include "tests/support/cli.h"
+#include "calib/fit.h"
 #include "driver/rigs/rotation_bending.h"
 
 #define WIDTH 25.0
@@ -126,17 +127,6 @@ static void test_viscous_behind_a_compliant_drive(void **state)
 
 /* ---- the twins --------------------------------------------------------- */
 
-/* A standard normal deviate from the generator state *s (Box-Muller). */
-static double normal(unsigned long long *s)
-{
-    double u[2];
-    for (int i = 0; i < 2; i++) {
-        *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
-        u[i] = ((double)(*s >> 11) + 0.5) / 9007199254740992.0;
-    }
-    return sqrt(-2.0 * log(u[0])) * cos(2.0 * M_PI * u[1]);
-}
-
 static void write_twin(double c, unsigned seed)
 {
     pf_entries e;
@@ -148,7 +138,7 @@ static void write_twin(double c, unsigned seed)
     const double rpm[3] = {0.1, 1, 10};
     for (int i = 0; i < 3; i++)
         for (int r = 0; r < 3; r++) {
-            double t = 0.2 * (1 + 0.02 * normal(&st));
+            double t = 0.2 * (1 + 0.02 * pf_fit_normal(&st));
             double p[12] = {t, 1, 0, 90, 1, 1, 0, 100, 500, 0, 0, 1};
             pf_section_case sec = section("VK", p, 12, t);
             pf_rotbend_setup s = setup(rpm[i], c, 1000, PF_SENTRY_UGENS);
@@ -157,7 +147,7 @@ static void write_twin(double c, unsigned seed)
             assert_int_equal(pf_rotbend_run(&sec, &e, &s, &tb, err, sizeof err), 0);
             for (int n = 5; n < tb.nrows; n += 5)
                 fprintf(f, "c%g_%d,%g,%.17g,%.17g\n", rpm[i], r, rpm[i], tb.v[n * tb.ncols + 1],
-                        tb.v[n * tb.ncols + 3] * (1 + 0.005 * normal(&st)));
+                        tb.v[n * tb.ncols + 3] * (1 + 0.005 * pf_fit_normal(&st)));
             pf_rig_table_free(&tb);
         }
     fclose(f);

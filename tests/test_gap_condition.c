@@ -21,20 +21,10 @@
 
 #include "tests/support/check.h"
 #include "tests/support/cli.h"
+#include "calib/fit.h"
 #include "driver/rigs/rotation_bending.h"
 
 #define NTWINS 10
-
-/* A standard normal deviate from the generator state *s (Box-Muller). */
-static double normal(unsigned long long *s)
-{
-    double u[2];
-    for (int i = 0; i < 2; i++) {
-        *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
-        u[i] = ((double)(*s >> 11) + 0.5) / 9007199254740992.0;
-    }
-    return sqrt(-2.0 * log(u[0])) * cos(2.0 * M_PI * u[1]);
-}
 
 static void write_twin(double q, unsigned seed)
 {
@@ -47,7 +37,7 @@ static void write_twin(double q, unsigned seed)
     const double temp[3] = {245, 260, 275};
     for (int j = 0; j < 3; j++)
         for (int r = 0; r < 3; r++) {
-            double t = 0.2 * (1 + 0.02 * normal(&st));
+            double t = 0.2 * (1 + 0.02 * pf_fit_normal(&st));
             double p[15] = {t, 1, 0, 90, 1, 1, 0, 100, 500, 0, 0, 1, q, 260, 273.15};
             pf_section_case sec = {.thickness = t, .nprops = 15, .nstatev = 7, .props = p};
             snprintf(sec.elset, sizeof sec.elset, "PF_BEND_VK_TWIN");
@@ -60,7 +50,7 @@ static void write_twin(double q, unsigned seed)
             for (int n = 1; n < tb.nrows; n++)
                 fprintf(f, "c%g_%d,1,%g,%.17g,%.17g\n", temp[j], r, temp[j],
                         tb.v[n * tb.ncols + 1],
-                        tb.v[n * tb.ncols + 3] * (1 + 0.005 * normal(&st)));
+                        tb.v[n * tb.ncols + 3] * (1 + 0.005 * pf_fit_normal(&st)));
             pf_rig_table_free(&tb);
         }
     fclose(f);
@@ -127,7 +117,8 @@ static void test_held_out_by_temperature(void **state)
 }
 
 /* A condition the data lack: refused before any fit, naming the plan's line
- * and the columns the curves have. */
+ * and the columns the curves have; a condition with one value: refused
+ * before the folds are fitted. */
 static void test_by_a_missing_condition(void **state)
 {
     (void)state;
@@ -143,6 +134,13 @@ static void test_by_a_missing_condition(void **state)
         assert_non_null(strstr(err, "vk.inp have no such condition column (COND1=rate_rpm, "
                                     "COND2=temp_C)"));
     }
+    /* by speed the design has one condition: no fold could fit */
+    write_plan("COND1");
+    char err[8192];
+    assert_int_not_equal(cli_plyform("gap %s/plan.inp --quiet", err, sizeof err), 0);
+    print_message("%s", err);
+    assert_non_null(strstr(err, "HOLDOUT=CONDITION: the curves have 1 value of COND1 "
+                                "(rate_rpm), and a fit without it has no curve"));
 }
 
 int main(void)

@@ -19,8 +19,8 @@
 
 #include <plyform/abaqus.h>
 
-/* The documented bound (core/vatan2.h): measured at most 1.50 ulp. */
-#define BOUND_ULP 1.5
+/* The measured maximum (core/vatan2.h: 1.54 ulp), rounded up. */
+#define BOUND_ULP 1.6
 
 static unsigned long long rng = 88172645463325252ULL;
 static double uniform(void)
@@ -68,6 +68,13 @@ static void test_error_bound(void **state)
         double s = k % 4 < 2 ? 1.0 : -1.0, c = k % 8 < 4 ? 1.0 : -1.0;
         probe(&w, s * (t + d * t), c * 1.0);
         probe(&w, c * 1.0, s * (t + d * t));
+    }
+    /* results just below and above the powers of two (a quotient one
+     * binade above its arctangent: the worst cases) and pi/2, 3 pi/4 */
+    const double th0[] = {0.125, 0.25, 0.5, 1.0, 2.0, M_PI / 2, 0.75 * M_PI};
+    for (int k = 0; k < 210000; k++) {
+        double th = th0[k % 7] * (1.0 + 2e-6 * (uniform() - 0.5));
+        probe(&w, sin(th), cos(th));
     }
     /* both arguments anywhere in the doubles: subnormal, huge, ratios from
      * 2^-2097 to 2^2097 (the result underflows or is pi/2 to rounding) */

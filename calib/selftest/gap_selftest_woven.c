@@ -350,6 +350,21 @@ static int write_job(void *ctx, const char *dir, char *err, size_t errlen)
     return write_twin(j->e, j->o, dir, j->kind, j->h, j->rng, j->z, err, errlen) ? -1 : 0;
 }
 
+/* On the two-specimen design no interval is drawn (too few curves to bound
+ * a shrink, calib/gap_interval.c), so nothing is accepted: the effect the
+ * report names is the one of largest shrink above 1.2 whose interval is
+ * reported too few (-1: none).  Elsewhere the ladder's top. */
+static int named(const pf_gap_summary *s, wkind kind)
+{
+    if (!WT_FD(kind))
+        return pf_gap_top(s);
+    int best = -1;
+    for (int i = 0; i < s->neffects; i++)
+        if (isnan(s->lo[i]) && s->shrink[i] > 1.2 && (best < 0 || s->shrink[i] > s->shrink[best]))
+            best = i;
+    return best;
+}
+
 static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind kind,
                     const hidden *h,
                     unsigned long long *rng, wtally *t, char *err, size_t errlen)
@@ -361,7 +376,7 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind ki
     if (rc != 0)
         return rc;
     double size = sqrt(z.se_effect / z.se_noise), truth = NAN;
-    int top = pf_gap_top(&s);
+    int top = named(&s, kind);
     if (WT_NOTHING(kind))
         t->n[kind]++, t->hits[kind] += top >= 0;
     else if (kind == WT_OFFMENU)
@@ -374,7 +389,8 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind ki
             t->rival += strcmp(s.verdict[2], "accepted") == 0;
             t->confounded += strcmp(s.verdict[2], "confounded") == 0;
         }
-        t->covered[kind] += truth >= s.lo[0] && truth <= s.hi[0];
+        t->covered[kind] += kind == WT_SLIP ? isnan(s.lo[0])
+                                            : truth >= s.lo[0] && truth <= s.hi[0];
         t->size_lo = fmin(t->size_lo, size), t->size_hi = fmax(t->size_hi, size);
     }
     return rc;
@@ -416,12 +432,13 @@ enum { NFAM = 4 };
 static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL};
 static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature"};
 
-/* The pooled rates of a tally.  The pooled coverage is the angle designs'
- * (Fig. 39 and thermal): with two specimens the slip twins' intervals rest
- * on two clusters (coverage_slip apart). */
+/* The pooled rates of a tally.  The coverage is the angle designs' (Fig. 39
+ * and thermal): with two specimens the slip twins get no interval, and
+ * their "coverage" counts the twins reported too few to bound
+ * (slip_too_few_rate). */
 typedef struct {
     int nh, ns;
-    double rec, small, cov, cov_all, fp, fp_fd, fp_t, off;
+    double rec, small, cov, fp, fp_fd, fp_t, off;
 } wrates;
 
 static wrates pooled(const wtally *t)
@@ -434,7 +451,6 @@ static wrates pooled(const wtally *t)
         covered += fam[f] != WT_SLIP ? t->covered[fam[f]] : 0;
     r.rec = pf_gap_rate(hits, r.nh), r.small = pf_gap_rate(small_hits, r.ns);
     r.cov = pf_gap_rate(covered, r.nh - t->n[WT_SLIP]);
-    r.cov_all = pf_gap_rate(covered + t->covered[WT_SLIP], r.nh);
     int fp_hits = 0, fp_n = 0;
     for (int k = 0; k < WT_KINDS; k++)
         if (WT_NOTHING(k))
@@ -463,9 +479,10 @@ static void print_rates(const wtally *t, const wrates *r, const pf_gap_selftest_
     printf("  hidden effect recovered              %7s  (target >= 90; %d twins, sizes "
            "%.1f-%.1f x noise)\n", PF_GAP_PCT_OF(r->rec, 1), r->nh, t->size_lo, t->size_hi);
     for (int f = 0; f < NFAM; f++)
-        printf("    %-11s recovered %s, below three times the noise %s, coverage %7s\n",
+        printf("    %-11s recovered %s, below three times the noise %s, %s %7s\n",
                fname[f], rate_of((char[48]){0}, 48, t->hits[fam[f]], t->n[fam[f]]),
                rate_of((char[48]){0}, 48, t->small_hits[fam[f]], t->nsmall[fam[f]]),
+               fam[f] == WT_SLIP ? "too few to bound" : "coverage",
                PF_GAP_PCT(t->covered[fam[f]], t->n[fam[f]], 1));
     printf("  ... misalignment accepted beside friction %7s, confounded with it %7s\n",
            PF_GAP_PCT(t->rival, t->n[WT_HIDDEN], 1),
@@ -473,8 +490,8 @@ static void print_rates(const wtally *t, const wrates *r, const pf_gap_selftest_
     printf("  false positives, nothing hidden      %7s  (target <= 10; force-displacement "
            "design %7s, three temperatures %7s)\n", PF_GAP_PCT_OF(r->fp, 1),
            PF_GAP_PCT_OF(r->fp_fd, 1), PF_GAP_PCT_OF(r->fp_t, 1));
-    printf("  shrink intervals holding the truth   %7s  (target 90-98; the angle designs; "
-           "with the slip twins %7s)\n", PF_GAP_PCT_OF(r->cov, 1), PF_GAP_PCT_OF(r->cov_all, 1));
+    printf("  shrink intervals holding the truth   %7s  (target 90-98; the angle designs: "
+           "two specimens bound nothing)\n", PF_GAP_PCT_OF(r->cov, 1));
     printf("  off-menu friction (menu: locking) reported unexplained %7s\n",
            PF_GAP_PCT_OF(r->off, 1));
 }
@@ -497,7 +514,7 @@ static int write_rates(const wtally *t, const wrates *r, const pf_gap_selftest_o
     pf_json_number(&j, "false_positive_rate_force_displacement", r->fp_fd);
     pf_json_number(&j, "false_positive_rate_three_temperatures", r->fp_t);
     pf_json_number(&j, "coverage", r->cov);
-    pf_json_number(&j, "coverage_with_slip", r->cov_all);
+    pf_json_number(&j, "slip_too_few_rate", pf_gap_rate(t->covered[WT_SLIP], t->n[WT_SLIP]));
     pf_json_number(&j, "offmenu_detected", r->off);
     return pf_gap_selftest_json_end(&j, o, err, errlen);
 }

@@ -3,7 +3,9 @@
  * by driver/cases/section_case.h's pf_section_read, the section host's own
  * reader) and a *TRANSVERSE SHEAR STIFFNESS right after a section.  The
  * shells share the nodes of the membranes (the membrane mesh is read and
- * finished first); they are kept out of the membrane mesh's elements.
+ * finished first); they are kept out of the membrane mesh's elements, except
+ * in a case without membrane elements: shells alone, in the mesh as their
+ * own carriers (driver/cases/form_alone_case.h).
  * ORIENTATION= on a section names an *ORIENTATION (read as the membrane
  * sections' are): the section's local 1 axis, the frame in which vugens_
  * gets its curvatures (each ply's fibre frame). */

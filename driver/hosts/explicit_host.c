@@ -33,6 +33,7 @@ struct pf_xhost {
     double *state[2];        /* npoints x nstatev each, point-major */
     double *img[2];          /* npoints x per_point each, block by block */
     size_t per_point;
+    double *fixed;           /* npoints x 6: coordMp, charLength, density, temp, as img */
     int cur;
     xthread *th;
     int nth;
@@ -54,6 +55,12 @@ static int two_d(const pf_xhost_config *c)
     return c->plane_stress || c->plane_strain;
 }
 
+/* Points in the block whose first point is first. */
+static int block_n(const pf_xhost_config *c, int first)
+{
+    return c->npoints - first < c->nblock ? c->npoints - first : c->nblock;
+}
+
 /* A block's part of one set's img: vumat_'s stressNew, stateNew,
  * enerInternNew, enerInelasNew, stretchNew, defgradNew for its n points. */
 typedef struct {
@@ -64,10 +71,9 @@ typedef struct {
 static ximage image_of(const xhost *h, int set, int first)
 {
     const pf_xhost_config *c = h->cfg;
-    int nshr = two_d(c) ? 1 : 3, n = c->npoints - first;
-    size_t nc = 3 + (size_t)nshr;
+    size_t nc = two_d(c) ? 4 : 6;
     ximage m;
-    m.n = n < c->nblock ? n : c->nblock;
+    m.n = block_n(c, first);
     m.s = h->img[set] + (size_t)first * h->per_point;
     m.sv = m.s + nc * (size_t)m.n;
     m.eint = m.sv + (size_t)c->nstatev * (size_t)m.n;
@@ -103,6 +109,41 @@ static void unstage_new(xhost *h, const pf_xblock *w, int first)
     memcpy(m.einel, w->einel1, n * d);
     memcpy(m.U, w->stretch1, (3 + nshr) * n * d);
     memcpy(m.F, w->defgrad1, (3 + 2 * nshr) * n * d);
+}
+
+/* The inputs that never change, laid out once per block as vumat_ takes
+ * them: coordMp (the point's number, 3 columns), charLength, density,
+ * tempOld = tempNew. */
+static double *fixed_of(const xhost *h, int first, int *n)
+{
+    *n = block_n(h->cfg, first);
+    return h->fixed + 6 * (size_t)first;
+}
+
+static void init_fixed(xhost *h)
+{
+    const pf_xhost_config *c = h->cfg;
+    for (int first = 0; first < c->npoints; first += c->nblock) {
+        int n;
+        double *f = fixed_of(h, first, &n);
+        for (int i = 0; i < n; i++) {
+            for (int j = 0; j < 3; j++)
+                f[i + j * n] = (double)(first + i);
+            f[i + 3 * n] = c->char_length, f[i + 4 * n] = c->density;
+            f[i + 5 * n] = c->temperature;
+        }
+    }
+}
+
+static void stage_fixed(const xhost *h, pf_xblock *w, int first)
+{
+    int n;
+    const double *f = fixed_of(h, first, &n);
+    size_t d = sizeof(double) * (size_t)n;
+    memcpy(w->coord, f, 3 * d);
+    memcpy(w->charlen, f + 3 * n, d);
+    memcpy(w->density, f + 4 * n, d);
+    memcpy(w->temp, f + 5 * n, d);
 }
 
 /* Point k's stress, state and energies from its set's image. */
@@ -161,11 +202,6 @@ static int stage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1,
     double *e33 = &w->strain[i + 2 * nb];
     if (c->plane_stress && !packaging && *e33 == 0.0 && !signbit(*e33))
         *e33 = THICK_SENTINEL;
-    w->charlen[i] = c->char_length;
-    w->density[i] = c->density;
-    w->temp[i] = c->temperature;
-    for (int j = 0; j < 3; j++)
-        w->coord[i + j * nb] = (double)k;
     return 1;
 }
 
@@ -256,6 +292,7 @@ static int run_block(xhost *h, pf_xblock *w, int first, int n, double t1, double
     const pf_xhost_config *c = h->cfg;
     pf_xblock_shape(w, n);
     stage_old(h, w, first);
+    stage_fixed(h, w, first);
     for (int i = 0; i < n; i++)
         if (!stage_point(h, w, n, i, first + i, t1, packaging, err, errlen))
             return 0;
@@ -299,9 +336,7 @@ static void *thread_main(void *arg)
     int nblocks = (c->npoints + c->nblock - 1) / c->nblock;
     t->ok = 1;
     for (int b = t->tid; b < nblocks && t->ok; b += t->nthreads) {
-        int first = b * c->nblock, n = c->npoints - first;
-        if (n > c->nblock)
-            n = c->nblock;
+        int first = b * c->nblock, n = block_n(c, first);
         t->ok = run_block(t->h, &t->w, first, n, t->t1, t->dt, t->packaging, t->thick,
                           t->err, sizeof t->err);
     }
@@ -402,6 +437,7 @@ void pf_xhost_close(pf_xhost *h)
     free(h->th);
     for (int set = 0; set < 2; set++)
         free(h->pts[set]), free(h->state[set]), free(h->img[set]);
+    free(h->fixed);
     free(h);
 }
 
@@ -424,6 +460,8 @@ int pf_xhost_open(const pf_xhost_config *cfg, pf_xhost **out, char *err, size_t 
             h->img[set] = calloc((size_t)cfg->npoints * h->per_point, sizeof(double));
             ok = ok && h->pts[set] && h->state[set] && h->img[set];
         }
+        h->fixed = calloc(6 * (size_t)cfg->npoints, sizeof(double));
+        ok = ok && h->fixed;
         h->th = calloc((size_t)h->nth, sizeof *h->th);
         ok = ok && h->th;
     }
@@ -437,6 +475,7 @@ int pf_xhost_open(const pf_xhost_config *cfg, pf_xhost **out, char *err, size_t 
         return -1;
     }
     init_points(h);
+    init_fixed(h);
     if (!run_increment(h->th, h->nth, 0.0, 0.0, 1, err, errlen)) {
         pf_xhost_close(h);
         return -1;

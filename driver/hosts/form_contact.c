@@ -167,7 +167,7 @@ void pf_form_contact_share_mass(pf_form_contact *c, double tool_mass)
     c->tool_mass = tool_mass;
 }
 
-static void add_force(step *s, int k, const double n[3], double fn, const double ft[3])
+static inline void add_force(step *s, int k, const double n[3], double fn, const double ft[3])
 {
     for (int r = 0; r < 3; r++) {
         double fr = fn * n[r] + ft[r];

@@ -148,14 +148,16 @@ static int element_pass(pf_form_run *r, char *err, size_t errlen)
         snprintf(err, errlen, "increment %ld, t = %g: %s", r->en.inc, r->t, r->wk[who].err);
         return -1;
     }
-    const int *start = r->mb->mesh->node_elems_start;
+    const int *start = r->mb->mesh->node_elems_start, *slot = r->slot, nn = r->nn;
     const double *fe = r->mb->fe;
-    for (int k = 0; k < r->nn; k++) {
-        double f[3] = {0, 0, 0};
-        for (int j = start[k]; j < start[k + 1]; j++)
-            for (int i = 0; i < 3; i++)
-                f[i] += fe[r->slot[j] + i];
-        memcpy(r->fint + 3 * k, f, sizeof f);
+    double *fint = r->fint;
+    for (int k = 0; k < nn; k++) {
+        double f0 = 0.0, f1 = 0.0, f2 = 0.0;
+        for (int j = start[k]; j < start[k + 1]; j++) {
+            const double *g = fe + slot[j];
+            f0 += g[0], f1 += g[1], f2 += g[2];
+        }
+        fint[3 * k] = f0, fint[3 * k + 1] = f1, fint[3 * k + 2] = f2;
     }
     if (r->job->step.sh)
         pf_form_shell_gather(r->job->step.sh, r->fint);
@@ -345,26 +347,33 @@ static double move_rotations(pf_form_run *r, double dta, double t0, double t1)
     return wk;
 }
 
-/* v^{n+1/2}, reactions and the work of the external forces, x^{n+1}. */
+/* v^{n+1/2}, reactions and the work of the external forces, x^{n+1}.  The
+ * run's fields are read into locals once: a store through x, v or react
+ * could otherwise alias them, and they would be read again for every
+ * degree of freedom. */
 static void move_nodes(pf_form_run *r)
 {
-    double dta = r->en.inc == 0 ? 0.5 * r->dt : 0.5 * (r->dt_prev + r->dt), wk = 0.0;
-    double t0 = r->t, t1 = r->t + r->dt;
-    for (int k = 0; k < r->ntot; k++)
+    const int first = r->en.inc == 0, nn = r->nn, ntot = r->ntot, *presc = r->presc;
+    const double dt = r->dt, dtp = r->dt_prev;
+    const double *fext = r->fext, *fint = r->fint, *fload = r->fload, *m = r->m;
+    double *x = r->x, *v = r->v, *react = r->react;
+    double dta = first ? 0.5 * dt : 0.5 * (dtp + dt), wk = 0.0;
+    double t0 = r->t, t1 = r->t + dt;
+    for (int k = 0; k < ntot; k++)
         for (int i = 0; i < 3; i++) {
-            int q = 3 * k + i, b = r->presc[q];
-            double fnet = r->fext[q] - (k < r->nn ? r->fint[q] : 0.0), vold = r->v[q], vnew;
+            int q = 3 * k + i, b = presc[q];
+            double fnet = fext[q] - (k < nn ? fint[q] : 0.0), vold = v[q], vnew;
             if (b >= 0) {
                 vnew = dof_velocity(r, &r->job->bc[b], t0, t1);
-                r->react[q] = r->m[q / 3] * (vnew - vold) / dta - fnet;
+                react[q] = m[k] * (vnew - vold) / dta - fnet;
             } else {
-                vnew = vold + dta * fnet / r->m[k];
-                r->react[q] = 0.0;
+                vnew = vold + dta * fnet / m[k];
+                react[q] = 0.0;
             }
-            double dxc = 0.5 * ((r->en.inc == 0 ? 0.0 : r->dt_prev * vold) + r->dt * vnew);
-            wk += (r->fload[q] + r->react[q]) * dxc;   /* contact is inside the system */
-            r->v[q] = vnew;
-            r->x[q] += r->dt * vnew;
+            double dxc = 0.5 * ((first ? 0.0 : dtp * vold) + dt * vnew);
+            wk += (fload[q] + react[q]) * dxc;   /* contact is inside the system */
+            v[q] = vnew;
+            x[q] += dt * vnew;
         }
     if (r->job->step.sh)
         wk += move_rotations(r, dta, t0, t1);

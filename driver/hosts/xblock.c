@@ -168,8 +168,9 @@ static inline __attribute__((always_inline)) pf_status polar_plane(const double 
     return pf_status_ok();
 }
 
-pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], double R1[9],
-                                     double U1[9], double D[9], double S[3])
+static inline __attribute__((always_inline)) pf_status kinematics_plane(
+    const double U0[9], const double F1[9], double R1[9], double U1[9], double D[9],
+    double S[3])
 {
     pf_status st = polar_plane(F1, R1, U1);
     if (st.code != PF_OK)
@@ -177,6 +178,12 @@ pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], dou
     if (U0[2] == 0.0 && U0[5] == 0.0 && U0[6] == 0.0 && U0[7] == 0.0)
         return increments_plane(U0, U1, D, S);
     return increments(U0, U1, D, S);
+}
+
+pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], double R1[9],
+                                     double U1[9], double D[9], double S[3])
+{
+    return kinematics_plane(U0, F1, R1, U1, D, S);
 }
 
 static int in_plane(const double F[9])
@@ -213,7 +220,7 @@ pf_status pf_xblock_kinematics(const double U0[9], const double F1[9], double R1
                                double U1[9], double D[9], double S[3])
 {
     if (in_plane(F1)) {
-        pf_status st = pf_xblock_kinematics_plane(U0, F1, R1, U1, D, S);
+        pf_status st = kinematics_plane(U0, F1, R1, U1, D, S);
         if (st.code == PF_OK)
             return st;
     }

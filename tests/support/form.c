@@ -8,6 +8,8 @@
 
 #include <plyform/abaqus.h>
 
+#include <stdio.h>
+
 void form_test_read(const char *path, const char *text, pf_form_case *fc)
 {
     char err[1024];
@@ -52,4 +54,35 @@ void form_test_strip(text_buf *b, int ne, double len, double wid, const char *el
         for (int e = 1; e <= ne; e++)
             text_put(b, " %d, %d, %d, %d, %d\n", 1000 * m + e, e, e + 1, e + ne + 2, e + ne + 1);
     }
+}
+
+void form_test_open_shells(pf_form_case *fc, pf_form_membrane *mb, pf_form_shell *sh,
+                           int nblock)
+{
+    char err[1024];
+    for (int s = 0; s < fc->shell.nsec; s++)
+        fc->shell.secs[s].vugens = vugens_;
+    form_test_open(fc, mb, nblock);
+    int rc = pf_form_shell_open(sh, &fc->mesh, &fc->shell, nblock, err, sizeof err);
+    PF_ASSERT_OK(rc, err);
+}
+
+double form_test_rig_tip(const char *elset, double thickness, const double *props, int nprops,
+                         int nstatev, const pf_cantilever_setup *s, double *xtip)
+{
+    pf_entries e;
+    pf_entries_builtin(&e);
+    pf_section_case sec = {0};
+    snprintf(sec.elset, sizeof sec.elset, "%s", elset);
+    sec.thickness = thickness, sec.nprops = nprops, sec.nstatev = nstatev;
+    sec.props = (double *)props;
+    pf_cantilever_result r;
+    char err[512];
+    int rc = pf_cantilever_run(&sec, &e, s, &r, err, sizeof err);
+    PF_ASSERT_OK(rc, err);
+    double w = r.w_tip;
+    if (xtip)
+        *xtip = r.x_tip;
+    pf_cantilever_result_free(&r);
+    return w;
 }
