@@ -134,10 +134,16 @@ static int plan_model(fit_pool *fp, pf_gap_fitted *m, const pf_gap_model *pm, in
     return rc;
 }
 
+/* m's fit to every curve (its last, the longest) first, then its folds and
+ * refits: a rung of one model does not end on that fit alone on one thread
+ * while the other idles.  Each fit writes its own slot: the order changes
+ * no result. */
 static void add_tasks(fit_pool *fp, pf_gap_fitted *m, const pf_gap_model *pm)
 {
+    fp->task[fp->ntask++] = (fit_task){m, pm, m->nfit - 1};
     for (int k = 0; k < m->nfit + m->nrefit; k++)
-        fp->task[fp->ntask++] = (fit_task){m, pm, k};
+        if (k != m->nfit - 1)
+            fp->task[fp->ntask++] = (fit_task){m, pm, k};
 }
 
 static void run_pool(fit_pool *fp)
@@ -371,28 +377,65 @@ static int keep_paths(const pf_gap_state *g, int level, int beam[PF_GAP_PATHS])
     return kept;
 }
 
+/* The size from which the twins recover an effect that frees the rig
+ * parameter rig (docs/gap.md, "Detectable sizes": every twin above it
+ * recovered, 60 twins a scenario); an effect that frees none of them is set
+ * against PF_GAP_DETECTABLE, the size from which every family's are. */
+static const struct {
+    const char *rig, *what;
+    double size;
+} DETECTS[] = {
+    {"PHI0", "a rotation zero offset", PF_GAP_DETECT_ZERO},
+    {"MDRIFT", "a moment drift", PF_GAP_DETECT_DRIFT},
+    {"J", "the drive inertia", PF_GAP_DETECT_INERTIA},
+    {"MF", "a fixture friction", PF_GAP_DETECT_FRICTION},
+};
+
+/* The detectable size of effect i and what it is (NULL: the general one):
+ * the first rig parameter it frees that the model it was judged against
+ * does not. */
+static double detectable(const pf_gap_state *g, int i, const char **what)
+{
+    const pf_fit_case *fc = &g->eff[i].fc, *rc = &model(g, g->ge[i].ref)->fc;
+    *what = NULL;
+    for (int k = 0; k < fc->nfree; k++) {
+        int inref = 0;
+        for (int j = 0; j < rc->nfree; j++)
+            inref |= strcmp(rc->free_rig[j], fc->free_rig[k]) == 0;
+        for (size_t d = 0; !inref && fc->free_rig[k][0] && d < sizeof DETECTS / sizeof *DETECTS;
+             d++)
+            if (strcasecmp(fc->free_rig[k], DETECTS[d].rig) == 0)
+                return *what = DETECTS[d].what, DETECTS[d].size;
+    }
+    return PF_GAP_DETECTABLE;
+}
+
 /* Why an effect is not supported: too small for the design to tell, or
  * large enough and still not borne out; the size is set against the one
- * from which the twins recover hidden effects (PF_GAP_DETECTABLE). */
+ * from which the twins recover hidden effects (detectable). */
 static void detection(pf_gap_state *g, int i)
 {
     pf_gap_effect *e = &g->ge[i];
     if (e->rung == 0 || strcmp(e->verdict, "not supported") != 0)
         return;
+    const char *what;
+    e->detectable = detectable(g, i, &what);
+    char who[48];   /* "the twins detect[ a zero offset]" */
+    snprintf(who, sizeof who, "the twins detect%s%s", what ? " " : "", what ? what : "");
     if (isnan(e->size))
         snprintf(e->detect, sizeof e->detect, "no noise to size it against (no replicates "
                  "and no *NOISE, FLOOR=)");
     else if (g->eff[i].rmse > model(g, e->ref)->rmse)
         snprintf(e->detect, sizeof e->detect, "not a matter of detection: it does worse on the "
                  "held-out curves than what it was judged against");
-    else if (e->size < PF_GAP_DETECTABLE)
+    else if (e->size < e->detectable)
         snprintf(e->detect, sizeof e->detect, "below what the design detects: size %.2f (the "
-                 "held-out error it removes over the noise); the twins detect from %g",
-                 e->size, PF_GAP_DETECTABLE);
+                 "held-out error it removes over the noise); %s from %g", e->size, who,
+                 e->detectable);
     else
         snprintf(e->detect, sizeof e->detect, "not for want of detection: size %.2f, above "
-                 "the %g the twins detect from; the held-out curves do not bear it out",
-                 e->size, PF_GAP_DETECTABLE);
+                 "the %g %s from; the held-out curves do not bear it out", e->size,
+                 e->detectable, who);
 }
 
 /* Rung-1 effects that a rung-2 combination (ADDS=) sheds light on. */

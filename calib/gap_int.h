@@ -69,6 +69,7 @@ typedef struct {
     int rung;               /* 0: not reached */
     int ref;                /* judged against: -1 the base, else an effect */
     double size;            /* held-out error it removes over the noise (docs/gap.md) */
+    double detectable;      /* not supported: the size the twins detect it from */
     char note[200];
     char detect[200];       /* not accepted: below what the design detects, or not */
     pf_gap_interval regime[PF_GAP_MAX_COND * PF_GAP_MAX_PHASES];   /* as g->hreg */
@@ -274,6 +275,12 @@ int pf_gap_twin_text(const char *dir, const char *name, const char *text);
 /* The size (held-out error an effect removes over the noise) from which the
  * twins recover 89-100 % of hidden effects, below it 36-78 % (docs/gap.md). */
 #define PF_GAP_DETECTABLE 3.0
+/* The same for the effects of a rig parameter, measured by their own twins
+ * (every twin above it recovered; docs/gap.md, "Detectable sizes"). */
+#define PF_GAP_DETECT_ZERO 1.0
+#define PF_GAP_DETECT_DRIFT 1.4
+#define PF_GAP_DETECT_INERTIA 0.8
+#define PF_GAP_DETECT_FRICTION 3.0
 int pf_gap_conditions(const pf_curves *cs, double *v, int max);
 double pf_gap_noise(const pf_curves *cs, double cond, double lo, double hi);
 double pf_gap_pooled_noise2(const pf_curves *cs, const pf_gap_plan *p);

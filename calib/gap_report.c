@@ -428,6 +428,7 @@ static void json_effect(pf_json *j, const pf_gap_state *g, int i)
     pf_json_number(j, "shrink_hi", e->hi + judged);
     pf_json_number(j, "fraction_removed", e->fraction + judged);
     pf_json_number(j, "size_over_noise", e->size + judged);
+    pf_json_number(j, "detectable_size", e->detect[0] ? e->detectable : NAN);
     pf_json_string(j, "verdict", e->verdict);
     pf_json_string(j, "note", e->note);
     pf_json_string(j, "detection", e->detect);
