@@ -136,22 +136,35 @@ static double cross_factor(const pf_gap_fitted *ref, const pf_gap_fitted *eff, c
     return sqrt(g2 * nc / (nc - 1.0));
 }
 
-/* Kish's effective number of curves carrying a model's held-out error,
- * (sum c_k)^2 / sum c_k^2: n for equal curves, about one when one dominates. */
-static double effective_curves(const double *c, int nc)
+/* The effective number of curves behind the spread of a model's held-out
+ * error c (nc curves, idx into cs): a curve's squared error is about a
+ * chi-square term of scale a_k, variance 2 a_k^2, so the spread estimated
+ * from them has (sum a_k^2)^2 / sum a_k^4 degrees of freedom
+ * (Satterthwaite): nc for equal curves, about one when one dominates.
+ * a_k, the curve's expected error, is the mean of c over its replicates
+ * (the curves sharing every condition): c_k alone is one chi-square draw,
+ * whose scatter would make the count look smaller than the design's. */
+static double effective_curves(const pf_curves *cs, const int *idx, const double *c, int nc)
 {
-    double s = 0, q = 0;
-    for (int k = 0; k < nc; k++)
-        s += c[k], q += c[k] * c[k];
-    return q > 0 ? s * s / q : 0.0;
+    double s2 = 0, s4 = 0;
+    for (int k = 0; k < nc; k++) {
+        double a = 0;
+        int n = 0;
+        for (int j = 0; j < nc; j++)
+            if (pf_gap_replicates(cs, &cs->c[idx[k]], &cs->c[idx[j]]))
+                a += c[j], n++;
+        a /= n;
+        s2 += a * a, s4 += a * a * a * a;
+    }
+    return s4 > 0 ? s2 * s2 / s4 : 0.0;
 }
 
 /* The percentile interval reads the bootstrap's spread of log S* as if it
  * were known, i.e. with the normal's quantiles.  It is an estimate: each
  * curve's squared error is about one chi-square term (its specimen's own
  * deviation), and the spread comes from the m curves that carry the pooled
- * error, m = the smaller effective count of the two models (three at the
- * fastest speed of a rate design, four or five of nine in the readings
+ * error, m = the smaller effective count of the two models (about three at
+ * the fastest speed of a rate design, nine of nine in the readings
  * twins).  Studentizing by a spread estimated from m clusters gives
  * Student's t with m - 1 degrees of freedom (the few-cluster rule, Cameron
  * & Miller 2015; the effective count for unequal clusters, Carter,
@@ -193,7 +206,8 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         c[k] = sse_in(ref->pred[idx[k]], &ref->hc->c[idx[k]], wk, q->lo, q->hi, &n);
         c[nc + k] = sse_in(eff->pred[idx[k]], &eff->hc->c[idx[k]], wk, q->lo, q->hi, &n);
     }
-    out->neff = fmin(effective_curves(c, nc), effective_curves(c + nc, nc));
+    out->neff = fmin(effective_curves(ref->hc, idx, c, nc),
+                     effective_curves(ref->hc, idx, c + nc, nc));
     if (nc < (t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN))
         out->lo = out->hi = NAN;
     else if (t_interval)

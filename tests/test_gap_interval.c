@@ -105,10 +105,10 @@ static double linear_coverage(int corrected, int R)
     pf_curve c[N];
     for (int k = 0; k < N; k++) {
         x[k] = k % 3 - 1.0;
-        c[k] = (pf_curve){.n = 1, .x = &one, .y = &y[k]};
+        c[k] = (pf_curve){.n = 1, .x = &one, .y = &y[k], .cond = {x[k]}};
         rp[k] = &pr[k], ep[k] = &pe[k];
     }
-    pf_curves hc = {.ncurves = N, .c = c};
+    pf_curves hc = {.ncurves = N, .ncond = 1, .c = c};   /* replicates share x */
     pf_gap_fitted ref = {.hc = &hc, .pred = rp, .nlev = corrected ? N : 0};
     pf_gap_fitted eff = {.hc = &hc, .pred = ep, .nlev = ref.nlev};
     for (int k = 0; k < N; k++)
@@ -135,9 +135,9 @@ static double linear_coverage(int corrected, int R)
 /* The curve bootstrap's percentiles read a spread estimated from the few
  * curves that carry the error as if known, and miss the cross-fold
  * coupling (docs/gap.md, "Intervals"): Student's quantiles at the curves'
- * effective count less one (a median 3.9 of the nine one-point curves,
- * chi-square terms unequal by chance: a median factor 1.46 on the spread)
- * and the cross-fold factor (about 1.2) together bring the linear twin
+ * effective count less one (the base's error is larger at x = +-1 than at
+ * 0, so fewer than nine curves carry it) and the cross-fold factor (about
+ * 1.2) together bring the linear twin
  * into the 90-98 % band (before either: 78.7 %; the cross-fold factor
  * alone: 84.9 %).  2000 twins, the same for both: a binomial standard
  * error of about 0.6 points each. */
