@@ -4,8 +4,9 @@
  *
  * The rig against closed forms: a linear elastic section of stiffness k_s =
  * w E t^3 / (12 L) behind a drive of stiffness k_d = 1 / CDRIVE reads
- * M / phi = k_s k_d / (k_s + k_d) at every row (springs in series); a Voigt-Kelvin section (k_s, c_s = w eta t^3 / (12 L))
- * driven at constant speed w solves c_s c M' + beta M = k_s w t + c_s w,
+ * M / phi = k_s k_d / (k_s + k_d) at every row (springs in series); a
+ * Voigt-Kelvin section (k_s, c_s = w eta t^3 / (12 L)) driven at constant
+ * speed w solves c_s c M' + beta M = k_s w t + c_s w,
  * beta = 1 + c k_s, so M = a t + b (1 - exp(-t / tau)), a = k_s w / beta,
  * b = c_s w / beta^2, tau = c c_s / beta: the law's increments are backward
  * Euler on the dashpot, so the rig converges to it at first order in the
@@ -20,10 +21,10 @@
  * curves carry the pooled error alone, too few to bound it).  CDRIVE 0.1
  * (k_d 10 N mm/rad against the specimen's 0.083, w tau 0.044 rad at 10 rpm)
  * must be accepted on every twin, nothing on the twins without; CDRIVE 0.05
- * is about the size the design detects (reported, not asserted).  At a
- * constant speed a compliant drive in series with a linear law
- * is that law with other constants (the steady slope k_s / beta, offset
- * c_s w / beta^2): only the start-up's rounding over w tau tells it. */
+ * is about the size the design detects (reported, not asserted).  Past the
+ * start-up a linear law behind a compliant drive gives that law's curve
+ * with other constants (the slope k_s / beta, the offset c_s w / beta^2):
+ * only the start-up's rounding over w tau tells it. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -127,13 +128,13 @@ static void test_viscous_behind_a_compliant_drive(void **state)
 
 /* ---- the twins --------------------------------------------------------- */
 
-static void write_twin(double c, unsigned seed)
+static void write_twin(double c, int seed)
 {
     pf_entries e;
     pf_entries_builtin(&e);
-    unsigned long long st = 0xD1B54A32D192ED03ULL * (seed + 1);
+    unsigned long long st = 0xD1B54A32D192ED03ULL * (unsigned long long)(seed + 1);
     FILE *f = cli_open("twin.csv");
-    fprintf(f, "# twin: Voigt-Kelvin behind a drive of compliance %g rad/(N mm), seed %u\n"
+    fprintf(f, "# twin: Voigt-Kelvin behind a drive of compliance %g rad/(N mm), seed %d\n"
                "curve,rate_rpm,angle_rad,moment_Nmm\n", c, seed);
     const double rpm[3] = {0.1, 1, 10};
     for (int i = 0; i < 3; i++)
@@ -161,13 +162,14 @@ static void write_twin(double c, unsigned seed)
             " 9, 1., 100000.\n"
 
 /* One twin diagnosed: 1 when the compliance is accepted. */
-static int diagnose(double c, unsigned seed, double *size)
+static int diagnose(double c, int seed, double *size)
 {
     write_twin(c, seed);
     cli_write("vk.inp", VK FIT);
     cli_write("compliance.inp", VK ", COMPLIANCE, CDRIVE=0.01" FIT
               "*FREE, RIG\n CDRIVE, 0., 2.\n");
-    cli_write("plan.inp", "*GAP, NAME=compliance twin, HOLDOUT=SPECIMEN, POOL=NOISE\n*BASE, CASE=vk.inp\n"
+    cli_write("plan.inp", "*GAP, NAME=compliance twin, HOLDOUT=SPECIMEN, POOL=NOISE\n"
+                          "*BASE, CASE=vk.inp\n"
                           "*EFFECT, NAME=compliance, CASE=compliance.inp, RIG\n"
                           "*REGIMES\n 0.005, 0.05, 0.25, 0.5\n*BOOTSTRAP, B=200, SEED=5\n");
     static char buf[1 << 17];
@@ -179,13 +181,20 @@ static int diagnose(double c, unsigned seed, double *size)
     *size = atof(cli_json_member(buf, "compliance", "size_over_noise"));
     const char *q = strstr(strstr(buf, "\"name\": \"compliance\""), "\"name\": \"CDRIVE\"");
     double fit = q ? atof(strstr(q, "\"value\": ") + 9) : NAN;
-    print_message("CDRIVE %5g, seed %u: shrink %.3f [%.3f, %.3f], size %.2f, CDRIVE fitted "
+    print_message("CDRIVE %5g, seed %d: shrink %.3f [%.3f, %.3f], size %.2f, CDRIVE fitted "
                   "%.4g: %.*s\n", c, seed, s, lo, hi, *size, fit, (int)strcspn(v + 1, "\""),
                   v + 1);
     return strncmp(v, "\"accepted\"", 10) == 0;
 }
 
-#define NTWINS 4
+/* Twins a kind: 4, one in the sanitizer build (make test SAN=1 sets
+ * PF_TEST_SANITIZED=1: the code paths under ASan and UBSan; the rates are
+ * seeded, asserted at the full count in the normal build). */
+static int ntwins(void)
+{
+    const char *v = getenv("PF_TEST_SANITIZED");
+    return v && strcmp(v, "1") == 0 ? 1 : 4;
+}
 
 static void test_twins(void **state)
 {
@@ -193,14 +202,15 @@ static void test_twins(void **state)
     const double hidden[2] = {0.05, 0.1};
     int hits[2] = {0}, false_pos = 0;
     double size;
-    for (unsigned k = 0; k < NTWINS; k++) {
+    const int n = ntwins();
+    for (int k = 0; k < n; k++) {
         for (int h = 0; h < 2; h++)
             hits[h] += diagnose(hidden[h], 10 * h + k, &size);
         false_pos += diagnose(0, 100 + k, &size);
     }
     print_message("compliance accepted on %d of %d twins with CDRIVE 0.05, %d of %d with 0.1, "
-                  "%d of %d without\n", hits[0], NTWINS, hits[1], NTWINS, false_pos, NTWINS);
-    assert_int_equal(hits[1], NTWINS);
+                  "%d of %d without\n", hits[0], n, hits[1], n, false_pos, n);
+    assert_int_equal(hits[1], n);
     assert_int_equal(false_pos, 0);
 }
 

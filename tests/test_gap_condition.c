@@ -24,15 +24,22 @@
 #include "calib/fit.h"
 #include "driver/rigs/rotation_bending.h"
 
-#define NTWINS 10
+/* Twins a kind: 10, one in the sanitizer build (make test SAN=1 sets
+ * PF_TEST_SANITIZED=1: the code paths under ASan and UBSan; the rates are
+ * seeded, asserted at the full count in the normal build). */
+static int ntwins(void)
+{
+    const char *v = getenv("PF_TEST_SANITIZED");
+    return v && strcmp(v, "1") == 0 ? 1 : 10;
+}
 
-static void write_twin(double q, unsigned seed)
+static void write_twin(double q, int seed)
 {
     pf_entries e;
     pf_entries_builtin(&e);
-    unsigned long long st = 0x9E3779B97F4A7C15ULL * (seed + 1);
+    unsigned long long st = 0x9E3779B97F4A7C15ULL * (unsigned long long)(seed + 1);
     FILE *f = cli_open("temps.csv");
-    fprintf(f, "# twin: Voigt-Kelvin with a_T (Q %g K, TREF 260 C), seed %u\n"
+    fprintf(f, "# twin: Voigt-Kelvin with a_T (Q %g K, TREF 260 C), seed %d\n"
                "curve,rate_rpm,temp_C,angle_rad,moment_Nmm\n", q, seed);
     const double temp[3] = {245, 260, 275};
     for (int j = 0; j < 3; j++)
@@ -77,7 +84,7 @@ static void write_plan(const char *by)
 
 /* One twin diagnosed: 1 when the temperature is accepted (its shrink and
  * interval printed). */
-static int diagnose(double q, unsigned seed, const char *by)
+static int diagnose(double q, int seed, const char *by)
 {
     write_twin(q, seed);
     write_plan(by);
@@ -87,7 +94,7 @@ static int diagnose(double q, unsigned seed, const char *by)
     double s = atof(cli_json_member(buf, "temperature", "shrink"));
     double lo = atof(cli_json_member(buf, "temperature", "shrink_lo"));
     double hi = atof(cli_json_member(buf, "temperature", "shrink_hi"));
-    print_message("Q %5g K, seed %u: temperature shrink %.3f [%.3f, %.3f] %.*s\n", q, seed, s,
+    print_message("Q %5g K, seed %d: temperature shrink %.3f [%.3f, %.3f] %.*s\n", q, seed, s,
                   lo, hi, (int)strcspn(v + 1, "\""), v + 1);
     /* the regimes are the temperatures, the held-out axis is named */
     const char *where = strstr(buf, "\"where\": [");
@@ -103,13 +110,14 @@ static void test_held_out_by_temperature(void **state)
 {
     (void)state;
     int hits = 0, false_pos = 0;
-    for (unsigned k = 0; k < NTWINS; k++) {
+    const int n = ntwins();
+    for (int k = 0; k < n; k++) {
         hits += diagnose(9600, k, k % 2 ? "temp_C" : "COND2");   /* by name or by number */
         false_pos += diagnose(0, 100 + k, "COND2");
     }
     print_message("held out by temperature: accepted on %d of %d twins with Q 9600 K, on %d "
-                  "of %d with Q = 0\n", hits, NTWINS, false_pos, NTWINS);
-    assert_int_equal(hits, NTWINS);
+                  "of %d with Q = 0\n", hits, n, false_pos, n);
+    assert_int_equal(hits, n);
     assert_int_equal(false_pos, 0);
     char rep[1 << 14];
     cli_slurp("report.txt", rep, sizeof rep);

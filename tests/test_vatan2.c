@@ -35,7 +35,7 @@ static double ulps(double a, double y, double x)
     long double r = atan2l((long double)y, (long double)x);
     int e;
     frexp((double)r, &e);
-    double u = fmax(ldexp(1.0, e - 53), 0x1p-1074);
+    double u = (double)r == 0.0 ? 0x1p-1074 : fmax(ldexp(1.0, e - 53), 0x1p-1074);
     return (double)(fabsl((long double)a - r) / u);
 }
 
@@ -221,8 +221,9 @@ static void run_all(const double *props, int nprops, int nb, wpoint *p)
     assert_false(pf_abqerr_failed());
 }
 
-/* ... and the last point sheared to gamma_min deg at least (past the
- * angles' reduction seams) */
+/* nblock 7, 8, 13, 136 against nblock 1, every output to the bit; the
+ * last point sheared to gamma_min deg at least (past the angles'
+ * reduction seams), the points distinct. */
 static void check_nblock(const double *props, int nprops, double gamma_min)
 {
     static wpoint one[NP], other[NP];
