@@ -216,20 +216,6 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         percentile(c, nc, B, st, out->shrink,
                    cross_factor(ref, eff, c, idx, nc) * few_cluster_factor(out->neff),
                    c + 2 * nc, out);
-    const char *dump = getenv("PF_GAPCOV_DUMP");
-    FILE *fd = dump ? fopen(dump, "a") : NULL;
-    if (fd) {
-        fprintf(fd, "C %d %.17g %.17g %.17g", nc, out->shrink, out->lo, out->hi);
-        for (int k = 0; k < 2 * nc; k++)
-            fprintf(fd, " %.17g", c[k]);
-        for (int i = 0; i < 2; i++)
-            for (int k = 0; k < nc; k++) {
-                const pf_gap_fitted *m = i ? eff : ref;
-                fprintf(fd, " %.17g", idx[nc - 1] < m->nlev ? m->lev[idx[k]] : -1.0);
-            }
-        fprintf(fd, "\n");
-        fclose(fd);
-    }
     free(c);
 }
 

@@ -27,9 +27,7 @@
 
 #include "driver/cases/form_case.h"
 #include "driver/hosts/form_shell_alone.h"
-#include "driver/hosts/userlib.h"
 #include "driver/rigs/cantilever.h"
-#include <plyform/abaqus.h>
 
 #include "tests/support/check.h"
 #include "tests/support/form.h"
@@ -43,17 +41,14 @@ typedef struct {
     pf_form_shell sh;
 } alone_job;
 
+/* The carriers get their modulus from the opened shells (as cmd_form.c). */
 static void open_job(alone_job *j, const char *text, int nblock)
 {
     char err[1024];
     memset(j, 0, sizeof *j);
     form_test_read("alone.inp", text, &j->fc);
-    for (int s = 0; s < j->fc.shell.nsec; s++)
-        j->fc.shell.secs[s].vugens = vugens_;
-    form_test_open(&j->fc, &j->mb, nblock);
-    int rc = pf_form_shell_open(&j->sh, &j->fc.mesh, &j->fc.shell, nblock, err, sizeof err);
-    PF_ASSERT_OK(rc, err);
-    rc = pf_form_shell_carry(&j->mb, &j->sh, err, sizeof err);
+    form_test_open_shells(&j->fc, &j->mb, &j->sh, nblock);
+    int rc = pf_form_shell_carry(&j->mb, &j->sh, err, sizeof err);
     PF_ASSERT_OK(rc, err);
 }
 
@@ -85,6 +80,29 @@ static void alone_strip(text_buf *b, int ne, double len, double wid, const char 
         text_put(b, " %d, %d, %d, %d, %d\n", 1000 + e, e, e + 1, e + ne + 2, e + ne + 1);
 }
 
+/* A ply of ne x 1 elements: S4R alone (ELSET=elset), the section's
+ * membrane part em (N/mm) and DENSITY=rho; or overlaid, form_test_strip's
+ * M3D4R (PF_ISO, E t = em, nu = 0, density rho, t = 1 mm) under a
+ * membrane-free section.  Bending modulus eb, K11 = K22 = 100 N/mm. */
+static void strip_ply(text_buf *b, int overlaid, int ne, double len, double wid,
+                      const char *elset, double em, double rho, double eb)
+{
+    if (overlaid) {
+        form_test_strip(b, ne, len, wid, elset);
+        text_put(b, "*MEMBRANE SECTION, ELSET=PLY, MATERIAL=PF_ISO_PLY\n 1.\n"
+                    "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n %.17g\n"
+                    "*USER MATERIAL, CONSTANTS=2\n %.17g, 0.\n", rho, em);
+        text_put(b, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=8, VARIABLES=3\n",
+                 elset);
+    } else {
+        alone_strip(b, ne, len, wid, elset);
+        text_put(b, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=8, VARIABLES=3, "
+                    "DENSITY=%.17g\n", elset, rho);
+    }
+    text_put(b, " 1.\n 1., 1., 0., 90., 1., 1., %.17g, %.17g\n"
+                "*TRANSVERSE SHEAR STIFFNESS\n 100., 100.\n", overlaid ? 0.0 : em, eb);
+}
+
 /* A quintic smooth step from 0 at t = 0 to 1 at t = tr, tabulated. */
 static void smooth_amplitude(text_buf *b, double tr)
 {
@@ -109,21 +127,10 @@ static char *tension_case(int overlaid, double dt)
 {
     text_buf b;
     text_open(&b, 60000);
-    const char *elset = "PF_BEND_ELASTIC_T";
-    if (overlaid)
-        form_test_strip(&b, TNE, TL, TW, elset);
-    else
-        alone_strip(&b, TNE, TL, TW, elset);
+    strip_ply(&b, overlaid, TNE, TL, TW, "PF_BEND_ELASTIC_T", TEM, 1e-9, 1000.0);
     text_put(&b, "*NSET, NSET=LEFT\n 1, %d\n*NSET, NSET=RIGHT\n %d, %d\n"
                  "*NSET, NSET=ALL, GENERATE\n 1, %d, 1\n",
              TNE + 2, TNE + 1, 2 * TNE + 2, 2 * TNE + 2);
-    if (overlaid)
-        text_put(&b, "*MEMBRANE SECTION, ELSET=PLY, MATERIAL=PF_ISO_PLY\n 1.\n"
-                     "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1e-9\n"
-                     "*USER MATERIAL, CONSTANTS=2\n %.17g, 0.\n", TEM);
-    text_put(&b, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=8, VARIABLES=3%s\n 1.\n"
-                 " 1., 1., 0., 90., 1., 1., %.17g, 1000.\n",
-             elset, overlaid ? "" : ", DENSITY=1e-9", overlaid ? 0.0 : TEM);
     smooth_amplitude(&b, TR);
     text_put(&b, "*STEP\n*DYNAMIC, EXPLICIT, DIRECT USER CONTROL\n %.17g, %.17g\n"
                  "*BOUNDARY\n ALL, 3, 6\n LEFT, 1, 1\n 1, 2, 2\n"
@@ -217,22 +224,10 @@ static char *cantilever_case(int overlaid, int ne, double tend)
 {
     text_buf b;
     text_open(&b, 60000 + (size_t)ne * 200);
-    const char *elset = "PF_BEND_ELASTIC_NCF";
-    if (overlaid)
-        form_test_strip(&b, ne, LEN, WID, elset);
-    else
-        alone_strip(&b, ne, LEN, WID, elset);
+    strip_ply(&b, overlaid, ne, LEN, WID, "PF_BEND_ELASTIC_NCF", CEM, 1.6e-9, EB);
     text_put(&b, "*NSET, NSET=CLAMP\n 1, %d\n*NSET, NSET=TIP\n %d, %d\n"
                  "*NSET, NSET=MID, GENERATE\n 2, %d, 1\n*NSET, NSET=MID, GENERATE\n %d, %d, 1\n",
              ne + 2, ne + 1, 2 * ne + 2, ne, ne + 3, 2 * ne + 1);
-    if (overlaid)
-        text_put(&b, "*MEMBRANE SECTION, ELSET=PLY, MATERIAL=PF_ISO_PLY\n 1.\n"
-                     "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1.6e-9\n"
-                     "*USER MATERIAL, CONSTANTS=2\n %.17g, 0.\n", CEM);
-    text_put(&b, "*SHELL GENERAL SECTION, ELSET=%s, USER, PROPERTIES=8, VARIABLES=3%s\n 1.\n"
-                 " 1., 1., 0., 90., 1., 1., %.17g, %.17g\n"
-                 "*TRANSVERSE SHEAR STIFFNESS\n 100., 100.\n",
-             elset, overlaid ? "" : ", DENSITY=1.6e-9", overlaid ? 0.0 : CEM, EB);
     smooth_amplitude(&b, TRAMP);
     double f = -QW * (LEN / ne) * WID / 2.0;
     text_put(&b, "*STEP\n*DYNAMIC, EXPLICIT\n , %.17g\n*BOUNDARY\n CLAMP, ENCASTRE\n"
@@ -278,21 +273,10 @@ static double cantilever(int overlaid, int ne, double *amp)
 
 static double rig_tip(int nseg)
 {
-    pf_entries e;
-    pf_entries_builtin(&e);
-    pf_section_case sec = {0};
-    double p[8] = {1, 1, 0, 90, 1, 1, 0, EB};
-    snprintf(sec.elset, sizeof sec.elset, "PF_BEND_ELASTIC_NCF");
-    sec.thickness = 1.0, sec.nprops = 8, sec.nstatev = 3, sec.props = p;
+    const double p[8] = {1, 1, 0, 90, 1, 1, 0, EB};
     pf_cantilever_setup su = {.length = LEN, .width = WID, .q = QW, .g = 9810.0, .time = 1.0,
                               .tol = 1e-12, .nseg = nseg, .steps = 10, .maxit = 30};
-    pf_cantilever_result r;
-    char err[512];
-    int rc = pf_cantilever_run(&sec, &e, &su, &r, err, sizeof err);
-    PF_ASSERT_OK(rc, err);
-    double w = r.w_tip;
-    pf_cantilever_result_free(&r);
-    return w;
+    return form_test_rig_tip("PF_BEND_ELASTIC_NCF", 1.0, p, 8, 3, &su, NULL);
 }
 
 static void test_cantilever(void **state)
@@ -458,10 +442,7 @@ static void test_bad_input(void **state)
     memset(&j, 0, sizeof j);
     form_test_read("bad.inp", NODES "*ELEMENT, TYPE=S4R, ELSET=PF_BEND_ELASTIC_S\n"
                    " 2, 1, 2, 3, 4\n" SEC(", DENSITY=1e-9", "0.2", "0.") STEP, &j.fc);
-    j.fc.shell.secs[0].vugens = vugens_;
-    form_test_open(&j.fc, &j.mb, 64);
-    int rc = pf_form_shell_open(&j.sh, &j.fc.mesh, &j.fc.shell, 64, err, sizeof err);
-    PF_ASSERT_OK(rc, err);
+    form_test_open_shells(&j.fc, &j.mb, &j.sh, 64);
     assert_int_not_equal(pf_form_shell_carry(&j.mb, &j.sh, err, sizeof err), 0);
     PF_ASSERT_SAYS(err, "shell section PF_BEND_ELASTIC_S (bad.inp:8): shells alone (no "
                         "membrane elements on their nodes) need the section's membrane "

@@ -282,9 +282,9 @@ static void test_cantilever_vk(void **state)
     /* the mark of that cause: halved with the density / 4 (I ~ d_m ~
      * sqrt(density)), and the strip extrapolated to no rotary inertia, w0 =
      * 2 w(density / 4) - w (the deficit ~ sqrt(density)), agrees with the
-     * rig over the ramp as the Maxwell strip does (its translational
-     * inertia, ~ density, is what is left: 8 elements, measured +1.8e-3,
-     * +5.5e-4, +2.3e-4, +2.1e-4) */
+     * rig over the ramp to the level of the Maxwell strip's translational
+     * inertia (~ density, which this extrapolation turns to -1/2 of itself:
+     * 8 elements, measured +1.8e-3, +5.5e-4, +2.3e-4, +2.1e-4) */
     assert_true(d < 0.0 && dq / d > 0.4 && dq / d < 0.6);
     print_message("  8 shells extrapolated to no rotary inertia:");
     for (int i = 0; i < NT; i++) {

@@ -633,11 +633,6 @@ void pf_gap_tally_add(pf_gap_tally *t, int kind, pf_gap_role role, double size,
                       const pf_gap_summary *s, double truth)
 {
     int best = pf_gap_top(s);
-    if (role == PF_GAP_HIDDEN && getenv("PF_GAPCOV_DUMP")) {
-        FILE *fh = fopen(getenv("PF_GAPCOV_DUMP"), "a");
-        if (fh)
-            fprintf(fh, "H %d %.17g %d %.17g %.17g %.17g\n", kind, size, best == 0, s->shrink[0], s->lo[0], s->hi[0]), fclose(fh);
-    }
     if (role == PF_GAP_NOTHING_HIDDEN)
         t->n[kind]++, t->hits[kind] += best >= 0;
     else if (role == PF_GAP_OFF_MENU)
@@ -647,10 +642,6 @@ void pf_gap_tally_add(pf_gap_tally *t, int kind, pf_gap_role role, double size,
     else {
         t->n[kind]++, t->hits[kind] += best == 0;
         t->covered[kind] += truth >= s->lo[0] && truth <= s->hi[0];
-        const char *dump = getenv("PF_GAPCOV_DUMP");
-        FILE *fd = dump ? fopen(dump, "a") : NULL;
-        if (fd)
-            fprintf(fd, "T %d %.17g %.17g %.17g %.17g\n", kind, truth, s->shrink[0], s->lo[0], s->hi[0]), fclose(fd);
         t->size_lo = fmin(t->size_lo, size), t->size_hi = fmax(t->size_hi, size);
     }
 }

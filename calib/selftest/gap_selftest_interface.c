@@ -351,8 +351,6 @@ int pf_gap_selftest_interface(const pf_entries *e, const pf_gap_selftest_opts *o
     int rc = 0, ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < IT_KINDS; kind++) {
-            if (getenv("PF_GAPCOV_KIND") && atoi(getenv("PF_GAPCOV_KIND")) != kind)
-                continue;
             itwin tw = draw_twin(k, (ikind)kind);
             pf_gap_selftest_step(o, k * IT_KINDS + kind, ntwins * IT_KINDS);
             rc = one_twin(e, &tw, o, &t, err, errlen);

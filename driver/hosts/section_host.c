@@ -87,12 +87,15 @@ static double *ugens_args(int nsv, pf_guard g[G_N])
     return all;
 }
 
-/* One ugens_ call for point k over increment inc.  zero: the zero-increment
+/* One ugens_ call for point k over increment inc.  UG_ZERO: the zero-increment
  * call (DSTRAN = 0, F at the start), whose results are thrown away but for a
- * check of DDNDDE. */
+ * check of DDNDDE (and a revise); UG_TRIAL: the increment to in1, thrown
+ * away likewise (a revise's iteration); UG_COMMIT: the increment, kept. */
+enum { UG_COMMIT, UG_ZERO, UG_TRIAL };
 static int ugens_call(shost *h, int k, int inc, double t0, double dt,
-                      const pf_shost_input *in1, int zero, char *err, size_t errlen)
+                      const pf_shost_input *in1, int mode, char *err, size_t errlen)
 {
+    const int zero = mode == UG_ZERO;
     const pf_shost_config *c = h->cfg;
     pf_shost_point *p = &h->pts[k];
     const pf_shost_input *in0 = &p->in;
@@ -134,7 +137,7 @@ static int ugens_call(shost *h, int k, int inc, double t0, double dt,
         c->ugens(UGENS_ARGS);
 #undef UGENS_ARGS
     int ok = 0;
-    const char *what = zero ? "zero-increment call" : "call";
+    const char *what = zero ? "zero-increment call" : (mode == UG_TRIAL ? "trial call" : "call");
     char past[200];
     if (pf_guard_check(g, G_N, "ugens_", past, sizeof past))
         snprintf(err, errlen, "ugens_ %s, increment %d, point %d: %s", what, inc, k + 1, past);
@@ -150,7 +153,7 @@ static int ugens_call(shost *h, int k, int inc, double t0, double dt,
                  *pnewdt, inc, k + 1);
     else
         ok = 1;
-    if (ok && !zero) {
+    if (ok && mode == UG_COMMIT) {
         for (int j = 0; j < 3; j++)
             p->N[j] = force[j], p->M[j] = force[3 + j];
         memcpy(h->state + (size_t)k * nsv, statev, (size_t)nsv * sizeof *statev);
@@ -410,18 +413,31 @@ static int inputs_at(const pf_shost_config *c, double t, pf_shost_input *in, cha
 }
 
 /* cfg->revise on point k's end-of-increment input, from the zero-increment
- * call just made (its FORCE and DDNDDE still in the arguments); 0 with a
- * message on error. */
-static int revised(shost *h, int k, double t, pf_shost_input *in1, char *err, size_t errlen)
+ * call just made (its FORCE and DDNDDE still in the arguments), then from
+ * trial calls to the revised input while the revise asks; 0 with a message
+ * on error. */
+static int revised(shost *h, int k, int inc, double t0, double t1, pf_shost_input *in1,
+                   char *err, size_t errlen)
 {
     const pf_shost_config *c = h->cfg;
     if (!c->revise)
         return 1;
-    if (c->revise(c->input_ctx, k, t, &h->pts[k].in, h->g[G_FORCE].a, h->g[G_DDNDDE].a, in1)) {
-        snprintf(err, errlen, "no revised input for point %d at t = %g", k + 1, t);
-        return 0;
+    const pf_shost_input *x = &h->pts[k].in;
+    for (int it = 0; it < PF_SHOST_REVISE_MAX; it++) {
+        if (it > 0 && !ugens_call(h, k, inc, t0, t1 - t0, in1, UG_TRIAL, err, errlen))
+            return 0;
+        int rc = c->revise(c->input_ctx, k, t1, it, x, h->g[G_FORCE].a, h->g[G_DDNDDE].a, in1);
+        if (rc < 0) {
+            snprintf(err, errlen, "no revised input for point %d at t = %g", k + 1, t1);
+            return 0;
+        }
+        if (rc == 0)
+            return 1;
+        x = in1;
     }
-    return 1;
+    snprintf(err, errlen, "the revised input for point %d at t = %g did not settle in %d "
+             "calls of ugens_", k + 1, t1, PF_SHOST_REVISE_MAX);
+    return 0;
 }
 
 int pf_shost_bind(pf_shost_config *cfg, const pf_entries *e, char *err, size_t errlen)
@@ -486,9 +502,10 @@ int pf_shost_run(const pf_shost_config *cfg, pf_shost_output_fn out, void *ctx, 
         } else {
             for (int k = 0; k < np; k++) {
                 int zero = n == 1 || cfg->zero_increments || cfg->revise;
-                if ((zero && !ugens_call(&h, k, n, t0, t1 - t0, &in1[k], 1, err, errlen)) ||
-                    !revised(&h, k, t1, &in1[k], err, errlen) ||
-                    !ugens_call(&h, k, n, t0, t1 - t0, &in1[k], 0, err, errlen))
+                double dt = t1 - t0;
+                if ((zero && !ugens_call(&h, k, n, t0, dt, &in1[k], UG_ZERO, err, errlen)) ||
+                    !revised(&h, k, n, t0, t1, &in1[k], err, errlen) ||
+                    !ugens_call(&h, k, n, t0, dt, &in1[k], UG_COMMIT, err, errlen))
                     goto done;
             }
         }

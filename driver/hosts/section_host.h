@@ -43,13 +43,16 @@ typedef struct {
 
 /* Fills *in for point k (0-based) at time t; nonzero return stops the run. */
 typedef int (*pf_shost_input_fn)(void *ctx, int k, double t, pf_shost_input *in);
-/* UGENS only: revises point k's input at an increment's end t (*in1, as
- * the input gave it) from the section's answer to a zero increment from
- * the increment's start in0: its FORCE zf (N11, N22, N12, M11, M22, M12)
- * and DDNDDE zd (column-major 6 x 6), for a rig whose input depends on the
- * section's response (a compliant drive: one Newton step an increment);
- * nonzero return stops the run. */
-typedef int (*pf_shost_revise_fn)(void *ctx, int k, double t, const pf_shost_input *in0,
+/* UGENS only: revises point k's input at an increment's end t (*in1) from
+ * the section's answer at x: FORCE zf (N11, N22, N12, M11, M22, M12) and
+ * DDNDDE zd (column-major 6 x 6), for a rig whose input depends on the
+ * section's response (a compliant drive: a Newton iteration an increment).
+ * Call 0 has x = the increment's start and the answer to a zero increment;
+ * a positive return asks for call it + 1 with x = *in1 and the answer to a
+ * trial (uncommitted) increment to it, up to PF_SHOST_REVISE_MAX calls;
+ * 0 accepts *in1, negative stops the run. */
+#define PF_SHOST_REVISE_MAX 20
+typedef int (*pf_shost_revise_fn)(void *ctx, int k, double t, int it, const pf_shost_input *x,
                                   const double zf[6], const double zd[36], pf_shost_input *in1);
 
 typedef struct {

@@ -146,20 +146,33 @@ typedef struct {
 } rb_out;
 
 /* COMPLIANCE: the specimen's rotation at the increment's end solves
- * phi_s = phi - c M(phi_s), M linearised on the section's answer to a zero
- * increment from the increment's start (its moment, the jump a viscous law
- * makes when the rate drops, and its tangent dM/dphi_s): one Newton step,
- * exact for a law linear in the increment (elastic, Voigt-Kelvin). */
-static int revise(void *ctx, int k, double t, const pf_shost_input *in0, const double zf[6],
-                  const double zd[36], pf_shost_input *in1)
+ * r(phi_s) = phi_s + c M(phi_s) - phi = 0 (phi the motor's), by Newton's
+ * method on the section's answers: from the zero increment (call 0: its
+ * moment, the jump a viscous law makes when the rate drops, and its tangent
+ * dM/dphi_s), then from trial increments to each iterate until |r| is
+ * rounding (1e-12 of phi + c |M|).  A law linear in the increment (elastic,
+ * Voigt-Kelvin) is solved by the first step, the trial only confirms it.
+ * One step is not enough for a law whose moment depends on the increment's
+ * rate non-linearly: the cross-viscosity Voigt-Kelvin law's tangent at zero
+ * rate holds eta0, not the eta(gdot) of the running rate, and one step left
+ * the moment 25 % off at every increment count (tests/test_rig_compliance.c
+ * against CVODE).  The sinh-law Maxwell branches converged with one step
+ * (a constraint residual of third order, below the law's own second-order
+ * error) and converge the same way now. */
+static int revise(void *ctx, int k, double t, int it, const pf_shost_input *x,
+                  const double zf[6], const double zd[36], pf_shost_input *in1)
 {
-    (void)k, (void)t;
+    (void)k;
     const rotbend *r = ctx;
-    double c = r->s->cdrive, w = r->s->width, phi0 = in0->k[0] * r->L;
-    double M0 = zf[3] * w, K = zd[21] * w / r->L;   /* FORCE(4), DDNDDE(4,4) */
-    double den = 1.0 + c * K, phi_s = (in1->k[0] * r->L - c * (M0 - K * phi0)) / den;
-    in1->k[0] = phi_s / r->L;
-    return den > 0 && isfinite(phi_s) ? 0 : -1;
+    double c = r->s->cdrive, w = r->s->width, phi = at(r, r->phi, t), phi_x = x->k[0] * r->L;
+    double M = zf[3] * w, K = zd[21] * w / r->L;   /* FORCE(4), DDNDDE(4,4) */
+    double res = phi_x + c * M - phi, den = 1.0 + c * K;
+    if (!(den > 0) || !isfinite(res))
+        return -1;
+    if (it > 0 && fabs(res) <= 1e-12 * (fabs(phi) + c * fabs(M)))
+        return 0;
+    in1->k[0] = (phi_x - res / den) / r->L;
+    return 1;
 }
 
 static int output(void *ctx, int inc, double time, int np, const pf_shost_point *pts)

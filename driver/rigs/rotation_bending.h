@@ -23,10 +23,10 @@
  *   twists under the specimen's moment, so the specimen turns by
  *   phi_s = phi - cdrive M (cdrive = 1 / k_drive) while the rotation column
  *   reads the motor's phi (UGENS only).  Each increment's phi_s is the
- *   root of that equation linearised on the section's answer to a zero
- *   increment from the increment's start (its moment and DDNDDE(4,4); the
- *   section host's revise call): exact for laws linear in the increment
- *   (elastic, Voigt-Kelvin), one Newton step for the others.
+ *   root of that equation by Newton's method on the section's answers (the
+ *   section host's revise call: the zero increment from the increment's
+ *   start, then trial increments): one step for laws linear in the
+ *   increment (elastic, Voigt-Kelvin), iterated for the others.
  *
  * Measured drive (DRIVE=RECORD, a fit option): the rotation follows a lab
  * record (time, rotation) instead of the command, through cubic Hermite
