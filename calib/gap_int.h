@@ -278,8 +278,8 @@ int pf_gap_twin_text(const char *dir, const char *name, const char *text);
 /* The same for the effects of a rig parameter, measured by their own twins
  * (every twin above it recovered; docs/gap.md, "Detectable sizes"). */
 #define PF_GAP_DETECT_ZERO 1.0
-#define PF_GAP_DETECT_DRIFT 1.4
-#define PF_GAP_DETECT_INERTIA 0.8
+#define PF_GAP_DETECT_DRIFT 2.5
+#define PF_GAP_DETECT_INERTIA 2.5
 #define PF_GAP_DETECT_FRICTION 3.0
 int pf_gap_conditions(const pf_curves *cs, double *v, int max);
 double pf_gap_noise(const pf_curves *cs, double cond, double lo, double hi);

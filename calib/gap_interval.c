@@ -11,11 +11,10 @@
  * quantiles are Student's at their effective count less one, not the
  * normal's (few_cluster_factor).  Fewer than PF_GAP_PCT_MIN curves give no
  * interval (NaN: nothing is accepted on it, and the effect's note says
- * why); the bootstrap-t needs
- * PF_GAP_T_MIN curves (with fewer, a twentieth of the resamples or more
- * hold one or two distinct curves, whose jackknife error is near zero, so
- * the t* tails run off: [0.44, 32043] on four or five curves) and below
- * that bounds nothing: NaN, and the effect's note says so. */
+ * why); the bootstrap-t needs PF_GAP_T_MIN curves (with fewer, a twentieth
+ * of the resamples or more hold one or two distinct curves, whose
+ * jackknife error is near zero, so the t* tails run off: [0.44, 32043] on
+ * four or five curves) and below that bounds nothing either. */
 #include "calib/gap_int.h"
 
 #include <gsl/gsl_cdf.h>

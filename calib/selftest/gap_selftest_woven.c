@@ -506,7 +506,8 @@ static int write_rates(const wtally *t, const wrates *r, const pf_gap_selftest_o
     pf_json_number(&j, "hidden_below_3x", r->ns);
     pf_json_number(&j, "recovery_rate_below_3x", r->small);
     for (int f = 0; f < NFAM; f++)
-        pf_gap_json_family(&j, fname[f], t->hits[fam[f]], t->n[fam[f]], t->covered[fam[f]]);
+        pf_gap_json_family(&j, fname[f], t->hits[fam[f]], t->n[fam[f]],
+                           fam[f] == WT_SLIP ? 0 : t->covered[fam[f]]);   /* slip: no interval */
     pf_json_number(&j, "misalignment_accepted_rate", pf_gap_rate(t->rival, t->n[WT_HIDDEN]));
     pf_json_number(&j, "misalignment_confounded_rate",
                    pf_gap_rate(t->confounded, t->n[WT_HIDDEN]));
