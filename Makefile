@@ -172,8 +172,16 @@ $(BUILD)/plyform: $(CLI_OBJ) $(HOST_ARS)
 	$(call say,LD,$@)
 	$(Q)$(CC) $(SANFLAGS) -rdynamic -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LIBS)
 
+# The test support as an archive: a test links only the support files it
+# calls, so a test program holds no more of the library than it means to
+# (test_abi_fortran_single must not contain the double contact adapters
+# that the forming support's rig calls pull in).
+$(BUILD)/tests/libsupport.a: $(TEST_SUPPORT_OBJ)
+	@mkdir -p $(dir $@)
+	$(call say,AR,$@)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
 # Order-only plyform: many tests run the command, so a test built alone still runs.
-$(BUILD)/tests/%: $(BUILD)/obj/tests/%.o $(TEST_SUPPORT_OBJ) $(HOST_ARS) | $(BUILD)/plyform
+$(BUILD)/tests/%: $(BUILD)/obj/tests/%.o $(BUILD)/tests/libsupport.a $(HOST_ARS) | $(BUILD)/plyform
 	@mkdir -p $(dir $@)
 	$(call say,LD,$@)
 	$(Q)$(CC) $(SANFLAGS) -rdynamic -o $@ -Wl,--start-group $^ -Wl,--end-group -lcmocka $(HOST_LIBS)

@@ -389,6 +389,7 @@ static const struct {
     {"MDRIFT", "a moment drift", PF_GAP_DETECT_DRIFT},
     {"J", "the drive inertia", PF_GAP_DETECT_INERTIA},
     {"MF", "a fixture friction", PF_GAP_DETECT_FRICTION},
+    {"CDRIVE", "a drive compliance", PF_GAP_DETECT_COMPLIANCE},
 };
 
 /* The detectable size of effect i and what it is (NULL: the general one):

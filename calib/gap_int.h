@@ -281,6 +281,10 @@ int pf_gap_twin_text(const char *dir, const char *name, const char *text);
 #define PF_GAP_DETECT_DRIFT 2.5
 #define PF_GAP_DETECT_INERTIA 2.5
 #define PF_GAP_DETECT_FRICTION 3.0
+/* the drive compliance: twins at CDRIVE 0.02-0.07 rad/(N mm) on the
+ * Voigt-Kelvin design of tests/test_gap_compliance.c, every one of the 31
+ * above 4.5 recovered (of 140; the largest miss 4.46) */
+#define PF_GAP_DETECT_COMPLIANCE 4.5
 int pf_gap_conditions(const pf_curves *cs, double *v, int max);
 double pf_gap_noise(const pf_curves *cs, double cond, double lo, double hi);
 double pf_gap_pooled_noise2(const pf_curves *cs, const pf_gap_plan *p);

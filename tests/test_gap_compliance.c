@@ -21,7 +21,9 @@
  * curves carry the pooled error alone, too few to bound it).  CDRIVE 0.1
  * (k_d 10 N mm/rad against the specimen's 0.083, w tau 0.044 rad at 10 rpm)
  * must be accepted on every twin, nothing on the twins without; CDRIVE 0.05
- * is about the size the design detects (reported, not asserted).  Past the
+ * is reported, not asserted: accepted on 28 of 35 twins on other seeds
+ * (0.07 on 35 of 35; every twin above size 4.5 of 140 at CDRIVE 0.02-0.07,
+ * the compliance's detectable size in calib/gap.c).  Past the
  * start-up a linear law behind a compliant drive gives that law's curve
  * with other constants (the slope k_s / beta, the offset c_s w / beta^2):
  * only the start-up's rounding over w tau tells it. */

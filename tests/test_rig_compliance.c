@@ -258,11 +258,53 @@ static void test_cross_vk_vs_cvode(void **state)
                           1.05) < 2.6e-3);
 }
 
+/* ---- the iteration's cap ------------------------------------------------ */
+
+static int ramp(void *ctx, int k, double t, pf_shost_input *in)
+{
+    (void)ctx, (void)k;
+    *in = (pf_shost_input){.k = {0.01 * t}, .F = {1, 0, 0, 1}};
+    return 0;
+}
+
+/* a revise that never accepts: asks for one more trial every call */
+static int restless(void *ctx, int k, double t, int it, const pf_shost_input *x,
+                    const double zf[6], const double zd[36], pf_shost_input *in1)
+{
+    (void)k, (void)t, (void)x, (void)zf, (void)zd;
+    int *calls = ctx;
+    ++*calls;
+    in1->k[0] *= 1.0 + 1e-3 / (it + 1);
+    return 1;
+}
+
+/* The section host stops an iteration that does not settle after
+ * PF_SHOST_REVISE_MAX calls, naming the point and the time. */
+static void test_revise_cap(void **state)
+{
+    (void)state;
+    pf_entries e;
+    pf_entries_builtin(&e);
+    double p[8] = {T0, 1, 0, 90, 1, 1, 0, 100};
+    pf_section_case sec = {.thickness = T0, .nprops = 8, .nstatev = 3, .props = p};
+    snprintf(sec.elset, sizeof sec.elset, "PF_BEND_ELASTIC_T");
+    pf_shost_config c = pf_rig_section_config(&sec, PF_SENTRY_UGENS);
+    int calls = 0;
+    c.npoints = 1, c.step_time = 1, c.nincrements = 4, c.input = ramp, c.input_ctx = &calls;
+    c.revise = restless;
+    char err[512];
+    assert_int_not_equal(pf_rig_section_run(&c, &e, NULL, NULL, err, sizeof err), 0);
+    assert_string_equal(err, "the revised input for point 1 at t = 0.25 did not settle in 20 "
+                             "calls of ugens_");
+    assert_int_equal(calls, PF_SHOST_REVISE_MAX);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sinh_maxwell_vs_cvode),
         cmocka_unit_test(test_cross_vk_vs_cvode),
+        cmocka_unit_test(test_revise_cap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
