@@ -417,7 +417,8 @@ static double detectable(const pf_gap_state *g, int i, const char **what)
 static void detection(pf_gap_state *g, int i)
 {
     pf_gap_effect *e = &g->ge[i];
-    if (e->rung == 0 || strcmp(e->verdict, "not supported") != 0)
+    /* no interval (too few curves: the note says so): nothing was judged */
+    if (e->rung == 0 || strcmp(e->verdict, "not supported") != 0 || isnan(e->lo))
         return;
     const char *what;
     e->detectable = detectable(g, i, &what);

@@ -23,7 +23,23 @@
 
 #define NV 5
 
-static const double VEL[NV] = {1, 3, 10, 30, 100}, TEMP[NV] = {180, 190, 200, 210, 220};
+static const double VEL[NV] = {1, 3, 10, 30, 100};
+
+/* The temperature (deg C) of each velocity as the lab reads it, to 1 C:
+ * near the one at which PF_FRIC's Arrhenius factor exp(Q (1/T - 1/T_ref))
+ * on mu (Q = -5000 K, T_ref = 200 C at 10 mm/s; the case's own eta 1e-4
+ * fixed) gives the data's force mu p + eta v: 194 C at 1 mm/s to 238 C at
+ * 100.  So the design confounds the two effects almost completely, a
+ * velocity effect and a temperature effect being one trend read two ways,
+ * the reading's rounding leaving the temperature a little behind.  (A
+ * weaker proxy, temperatures linear in the test order, is refused by the
+ * held-out curves: shrink 1.33, interval [0.96, 1.41].) */
+static double temp_of(double v, double mu, double eta)
+{
+    const double p = 0.1, eta_case = 1e-4, vref = 10.0;
+    double r = (mu + (eta - eta_case) * v / p) / (mu + (eta - eta_case) * vref / p);
+    return round(1.0 / (1.0 / 473.15 - log(r) / 5000.0) - 273.15);
+}
 
 /* Forces F = (mu_r p + eta v) A of 3 replicates per velocity (mu_r = mu
  * (1 + 0.03 z), z in -1, 0, 1 shifted per velocity), 0.5 % noise. */
@@ -42,7 +58,8 @@ static void write_data(double mu, double eta)
             double mr = mu * (1 + 0.03 * z[(r + i) % 3]);
             for (int q = 2; q <= 20; q++, k++) {
                 double noise = 0.005 * fmod(sin(78.233 * (k + 1)) * 43758.5453, 1.0);
-                fprintf(f, "v%g_%d,%g,%g,%g,%.17g,%.17g\n", VEL[i], r, VEL[i], p, TEMP[i],
+                fprintf(f, "v%g_%d,%g,%g,%.17g,%.17g,%.17g\n", VEL[i], r, VEL[i], p,
+                        temp_of(VEL[i], mu, eta),
                         0.1 * q, (mr * p + eta * VEL[i]) * A * (1 + noise));
             }
         }

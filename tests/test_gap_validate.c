@@ -3,7 +3,9 @@
  * with, for the rig effect itself and for its composition onto the law the
  * ladder climbs.  Twin: rotation-bending curves from a Voigt-Kelvin section
  * with the rig's fixture friction on (MF 0.02 N mm beyond 0.2 rad), fitted
- * at 0.1 / 1 / 10 rpm and judged at 0.3 / 3 rpm.  The validation cases are
+ * at 0.1 / 1 / 10 rpm and judged at 0.3 / 3 / 5 rpm (two judging speeds,
+ * six curves, bound vk's shrink only to [0.79, 2.74] with the few-cluster
+ * interval: too few to climb it and compose on it).  The validation cases are
  * written once with MF=0 and once with MF=0.5: the held-out errors must not
  * change, and the composed rung must be judged with the friction on. */
 #include <stdarg.h>
@@ -90,9 +92,9 @@ static void run_with(double mf, char *buf, size_t n)
 static void test_validate_rig_effect(void **state)
 {
     (void)state;
-    const double train[3] = {0.1, 1, 10}, val[2] = {0.3, 3};
+    const double train[3] = {0.1, 1, 10}, val[3] = {0.3, 3, 5};
     write_curves("train", train, 3, 0);
-    write_curves("val", val, 2, 1000);
+    write_curves("val", val, 3, 1000);
     const char *fr = "*FREE\n 8, 1., 10000.\n*FREE, RIG\n MF, 0., 1.\n PHIF, 0.05, 0.5\n";
     write_case("elastic.inp", ELASTIC, "", "train", "*FREE\n 8, 1., 10000.\n");
     write_case("elastic_v.inp", ELASTIC, "", "val", "");
