@@ -1,5 +1,5 @@
 /* plyform form CASE.inp [-o DIR] [--lib PATH] [--threads N] [--nblock N]:
- * an explicit membrane forming job (docs/forming.md), its frames as a VTK
+ * an explicit forming job (docs/forming.md), its frames as a VTK
  * series, its history as a CSV, and (with gnuplot) two pictures: the last
  * frame's shear-angle map and the moving tools' force vs stroke.
  *
@@ -583,11 +583,12 @@ static int form_run(const pf_cli_args *a)
 }
 
 const pf_cli_cmd pf_cli_form = {
-    "form", "an explicit membrane forming job: M3D4R / M3D3 blank, rigid tools, central "
-            "differences, Abaqus/Explicit's way (docs/forming.md)",
-    (const pf_cli_arg[]){{"CASE.inp", "the job: *NODE / *BLANK, *ELEMENT, *MEMBRANE SECTION, "
-                                      "*MATERIAL, *STEP with *DYNAMIC, EXPLICIT "
-                                      "(docs/forming.md)", 0}, {0}},
+    "form", "an explicit forming job: M3D4R / M3D3 membranes, S4R shells, ply stacks, rigid "
+            "tools, central differences, Abaqus/Explicit's way (docs/forming.md)",
+    (const pf_cli_arg[]){{"CASE.inp", "the job: *NODE / *BLANK, *ELEMENT, *MEMBRANE SECTION "
+                                      "or *SHELL GENERAL SECTION, *MATERIAL, *STEP with "
+                                      "*DYNAMIC, EXPLICIT (plyform help keywords form)", 0},
+                         {0}},
     (const pf_cli_opt[]){
         {"--output", "-o", "DIR", "the directory of the outputs (made if absent; default .)"},
         PF_CLI_LIB("vumat_"),
