@@ -8,8 +8,11 @@
  * over the two-thread run's critical path, the larger of the main thread's
  * CPU time (CLOCK_THREAD_CPUTIME_ID: the serial part and its share of the
  * blocks) and the worker's (the process' CPU time less the main thread's).
- * A thread waiting at a barrier uses no CPU, so the ratio is what two idle
- * cores would give; the wall-clock ratio is printed beside it.
+ * A thread waiting at a barrier uses no CPU, so on two free cores the ratio
+ * is the wall-clock one (printed beside it).  On a loaded machine it
+ * overstates the speed-up: the threads claim the blocks as they come, and
+ * while one waits for a core the other claims more, so the main thread's
+ * share shrinks (1.85-2.0 loaded against 1.3-1.5 idle, docs/bench.md).
  *
  * bench_form [CASE.inp [STEP_TIME]]: the case's step shortened to STEP_TIME
  * (default: both hemispheres, 0.02 s: 4000 increments of the coarse one's
