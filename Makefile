@@ -60,6 +60,10 @@ OPT := -O2 -g -ffp-contract=off $(if $(filter 1,$(SAN) $(TSAN) $(FUZZ)),,-DNDEBU
 CFLAGS_LIB := -std=c11 $(OPT) -fPIC $(WARN) -I. -Iinclude $(SANFLAGS)
 CFLAGS_HOST := $(CFLAGS_LIB) -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
                -DPF_BUILD_DIR=\"$(BUILD)\"
+# The membrane chunk kernels take sqrt in vector lanes: gcc keeps a sqrt
+# that may set errno (which no kernel reads) a scalar call.  Not fast-math:
+# sqrt is correctly rounded either way, the same bits.
+$(BUILD)/obj/laws/membrane/%.o $(BUILD)/obj_sp/laws/membrane/%.o: CFLAGS_LIB += -fno-math-errno
 # gfortran's sanitizer runtimes are gcc's: with clang (TSAN=1, CC=clang
 # SAN=1) the Fortran fixtures (users' libraries, which need no
 # instrumentation) are built plain, so only clang's runtime is loaded.
@@ -323,7 +327,7 @@ study-hemisphere: all
 	@scripts/study_hemisphere.sh $(BUILD) $(BUILD)/study-hemisphere
 
 # The plate-buckling mesh study (docs/forming.md, Plate buckling): the test's
-# meshes and a 16 x 16 quarter, some 16 s of CPU.
+# meshes and a 16 x 16 quarter, overlaid and as shells alone, some 32 s of CPU.
 .PHONY: study-buckle
 study-buckle: $(BUILD)/tests/test_form_buckle
 	@PF_BUCKLE_STUDY=1 $(BUILD)/tests/test_form_buckle

@@ -213,22 +213,16 @@ static const pf_gap_fitted *model(const pf_gap_state *g, int ref)
     return ref < 0 ? &g->base : &g->eff[ref];
 }
 
-/* The regimes of the held-out curves: their conditions x the plan's phases. */
+/* The regimes of the held-out curves: their condition tuples x the plan's
+ * phases. */
 static void held_regimes(pf_gap_state *g)
 {
-    double v[PF_GAP_MAX_COND];
-    int nc = pf_gap_conditions(g->base.hc, v, PF_GAP_MAX_COND);
-    g->nhreg = 0;
-    for (int c = 0; c < nc; c++)
-        for (int e = 0; e + 1 < g->plan->nedges; e++) {
-            pf_gap_regime *q = &g->hreg[g->nhreg++];
-            memset(q, 0, sizeof *q);
-            q->cond = v[c], q->lo = g->plan->edges[e], q->hi = g->plan->edges[e + 1];
-            q->rmse = pf_gap_regime_rmse(&g->base, q->cond, q->lo, q->hi);
-            q->noise = g->plan->noise_floor > 0
-                           ? g->plan->noise_floor
-                           : pf_gap_noise(g->base.hc, q->cond, q->lo, q->hi);
-        }
+    g->nhreg = pf_gap_regimes(g->base.hc, g->plan, g->hreg);
+    for (int r = 0; r < g->nhreg; r++) {
+        pf_gap_regime *q = &g->hreg[r];
+        q->rmse = pf_gap_regime_rmse(&g->base, q);
+        q->noise = g->plan->noise_floor > 0 ? g->plan->noise_floor : pf_gap_noise(g->base.hc, q);
+    }
 }
 
 /* POOL=NOISE: each held-out point weighted by 1 / its regime's noise^2 (the
@@ -254,7 +248,7 @@ static int noise_weights(pf_gap_state *g, char *err, size_t errlen)
         for (int i = 0; i < c->n; i++) {
             double n2 = g->noise2;
             for (int r = 0; r < g->nhreg; r++)
-                if (c->cond[hc->hold] == g->hreg[r].cond && c->x[i] >= g->hreg[r].lo &&
+                if (pf_gap_in_regime(hc, c, &g->hreg[r]) && c->x[i] >= g->hreg[r].lo &&
                     c->x[i] < g->hreg[r].hi && g->hreg[r].noise > 0)
                     n2 = g->hreg[r].noise * g->hreg[r].noise;
             if (!(n2 > 0) || !isfinite(n2)) {
@@ -285,9 +279,9 @@ static void note_regimes(pf_gap_state *g, int i)
     size_t len = 0;
     for (int r = 0; r < g->nhreg && len < sizeof e->note; r++)
         if (strcmp(e->regime[r].verdict, "accepted") == 0)
-            len += (size_t)snprintf(e->note + len, sizeof e->note - len, "%s%g/%g-%g (%.2f)",
+            len += (size_t)snprintf(e->note + len, sizeof e->note - len, "%s%s/%g-%g (%.2f)",
                                     len ? ", " : "accepted regime by regime in ",
-                                    g->hreg[r].cond, g->hreg[r].lo, g->hreg[r].hi,
+                                    g->hreg[r].label, g->hreg[r].lo, g->hreg[r].hi,
                                     e->regime[r].shrink);
 }
 
@@ -378,23 +372,39 @@ static int keep_paths(const pf_gap_state *g, int level, int beam[PF_GAP_PATHS])
 }
 
 /* The size from which the twins recover an effect that frees the rig
- * parameter rig (docs/gap.md, "Detectable sizes": every twin above it
- * recovered, 60 twins a scenario); an effect that frees none of them is set
- * against PF_GAP_DETECTABLE, the size from which every family's are. */
+ * parameter or the law's prop `name` (a prop: of a law whose material name
+ * starts with `law`; docs/gap.md, "Detectable sizes": every twin above it
+ * accepted); an effect that frees none of them is set against
+ * PF_GAP_DETECTABLE, the size from which every family's are. */
 static const struct {
-    const char *rig, *what;
+    const char *law, *name, *what;
     double size;
 } DETECTS[] = {
-    {"PHI0", "a rotation zero offset", PF_GAP_DETECT_ZERO},
-    {"MDRIFT", "a moment drift", PF_GAP_DETECT_DRIFT},
-    {"J", "the drive inertia", PF_GAP_DETECT_INERTIA},
-    {"MF", "a fixture friction", PF_GAP_DETECT_FRICTION},
-    {"CDRIVE", "a drive compliance", PF_GAP_DETECT_COMPLIANCE},
+    {NULL, "PHI0", "a rotation zero offset", PF_GAP_DETECT_ZERO},
+    {NULL, "MDRIFT", "a moment drift", PF_GAP_DETECT_DRIFT},
+    {NULL, "J", "the drive inertia", PF_GAP_DETECT_INERTIA},
+    {NULL, "MF", "a fixture friction", PF_GAP_DETECT_FRICTION},
+    {NULL, "CDRIVE", "a drive compliance", PF_GAP_DETECT_COMPLIANCE},
+    {"PF_WOVEN", "tauf", "an inter-yarn friction", PF_GAP_DETECT_WOVEN_FRICTION},
+    {"PF_FRIC", "ETA", "an interface viscous term", PF_GAP_DETECT_FRIC_VISCOUS},
+    {"PF_FRIC", "DMU", "a Stribeck term", PF_GAP_DETECT_FRIC_STRIBECK},
+    {"PF_FRIC", "QMU", "an interface temperature", PF_GAP_DETECT_FRIC_TEMPERATURE},
 };
 
+/* Whether param k of fc is entry d of DETECTS. */
+static int detects(const pf_fit_case *fc, int k, size_t d)
+{
+    if (!DETECTS[d].law)
+        return fc->free_rig[k][0] && strcasecmp(fc->free_rig[k], DETECTS[d].name) == 0;
+    size_t n = strlen(DETECTS[d].law);
+    return !fc->free_rig[k][0] && strcmp(fc->names[k], DETECTS[d].name) == 0 &&
+           strncasecmp(fc->mat.name, DETECTS[d].law, n) == 0 &&
+           (fc->mat.name[n] == '\0' || fc->mat.name[n] == '_');
+}
+
 /* The detectable size of effect i and what it is (NULL: the general one):
- * the first rig parameter it frees that the model it was judged against
- * does not. */
+ * the first rig parameter or prop it frees that the model it was judged
+ * against does not. */
 static double detectable(const pf_gap_state *g, int i, const char **what)
 {
     const pf_fit_case *fc = &g->eff[i].fc, *rc = &model(g, g->ge[i].ref)->fc;
@@ -402,10 +412,10 @@ static double detectable(const pf_gap_state *g, int i, const char **what)
     for (int k = 0; k < fc->nfree; k++) {
         int inref = 0;
         for (int j = 0; j < rc->nfree; j++)
-            inref |= strcmp(rc->free_rig[j], fc->free_rig[k]) == 0;
-        for (size_t d = 0; !inref && fc->free_rig[k][0] && d < sizeof DETECTS / sizeof *DETECTS;
-             d++)
-            if (strcasecmp(fc->free_rig[k], DETECTS[d].rig) == 0)
+            inref |= strcmp(rc->free_rig[j], fc->free_rig[k]) == 0 &&
+                     strcmp(rc->names[j], fc->names[k]) == 0;
+        for (size_t d = 0; !inref && d < sizeof DETECTS / sizeof *DETECTS; d++)
+            if (detects(fc, k, d))
                 return *what = DETECTS[d].what, DETECTS[d].size;
     }
     return PF_GAP_DETECTABLE;
@@ -616,8 +626,7 @@ static int judge(pf_gap_state *g, const pf_entries *en, char *err, size_t errlen
     for (int i = 0; i < g->neff; i++)
         note_regimes(g, i), detection(g, i);
     for (int r = 0; r < g->nhreg; r++)
-        g->hleft[r] = pf_gap_regime_rmse(model(g, ref), g->hreg[r].cond, g->hreg[r].lo,
-                                         g->hreg[r].hi);
+        g->hleft[r] = pf_gap_regime_rmse(model(g, ref), &g->hreg[r]);
     double left = model(g, ref)->rmse;
     g->unexplained = !(left * left <= 4.0 * g->noise2);
     return 0;
@@ -630,6 +639,7 @@ static void summarise(const pf_gap_state *g, pf_gap_summary *sum)
     for (int i = 0; i < g->neff; i++) {
         snprintf(sum->verdict[i], sizeof sum->verdict[i], "%s", g->ge[i].verdict);
         sum->shrink[i] = g->ge[i].shrink, sum->lo[i] = g->ge[i].lo, sum->hi[i] = g->ge[i].hi;
+        sum->size[i] = g->ge[i].rung ? g->ge[i].size : NAN;
     }
     sum->base_rmse = g->base.rmse, sum->noise = sqrt(g->noise2);
     sum->unexplained = g->unexplained;

@@ -99,6 +99,7 @@ typedef struct {
     int neffects;
     char verdict[PF_GAP_MAX_EFFECTS][24];
     double shrink[PF_GAP_MAX_EFFECTS], lo[PF_GAP_MAX_EFFECTS], hi[PF_GAP_MAX_EFFECTS];
+    double size[PF_GAP_MAX_EFFECTS];   /* the report's size_over_noise (NAN: not reached) */
     double base_rmse, noise;
     int unexplained;
     /* The held-out predictions (condition, x, base, first effect, second
@@ -130,6 +131,11 @@ typedef struct {
     const char *fixtures;    /* woven: the folder of cases/gap_woven_*.inp */
     const char *json;        /* the summary's file, or NULL */
     pf_progress *progress;   /* the twins done, on stderr (NULL: none) */
+    /* interface, woven: one scenario alone (its name in the JSON keys), and
+     * a CSV of every hidden twin's size, the report's size and verdict,
+     * which the detectable sizes of docs/gap.md are read from (NULL: all
+     * scenarios, no CSV) */
+    const char *only, *sizes;
 } pf_gap_selftest_opts;
 
 /* The self-test on twins (docs/gap.md): JSON keys recovery_rate,

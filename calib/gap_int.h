@@ -50,8 +50,14 @@ typedef struct {
     int nrefit;
 } pf_gap_fitted;
 
+/* A regime: one tuple of the condition columns (a design's every
+ * combination: three temperatures at one speed are three) x a phase of the
+ * abscissa [lo, hi).  cond is the held-out condition's value in it (NAN: a
+ * regime of every curve), label its name in the report. */
 typedef struct {
     double cond, lo, hi;
+    double tuple[PF_CURVE_MAX_COND];
+    char label[48];
     int n;
     double bias, rmse, noise, autocorr;
 } pf_gap_regime;
@@ -210,6 +216,10 @@ typedef struct {
     int n[PF_GAP_TALLY_KINDS], hits[PF_GAP_TALLY_KINDS], covered[PF_GAP_TALLY_KINDS];
     int nsmall, small_hits;
     double size_lo, size_hi;
+    /* the hidden twins' sizes listed (pf_gap_sizes_add) under these kind
+     * names: NULL, not listed */
+    const pf_gap_selftest_opts *list;
+    const char *const *kind_names;
 } pf_gap_tally;
 typedef enum { PF_GAP_NOTHING_HIDDEN, PF_GAP_OFF_MENU, PF_GAP_HIDDEN } pf_gap_role;
 /* The true shrink sqrt(sb / se) from the squared errors summed over the
@@ -224,6 +234,17 @@ int pf_gap_twin_truth(const char *twin, int row, const pf_gap_summary *s, double
  * relative noise of standard deviation noise:
  * (p - I)^2 - 2 (p - I) L E s^3 + L^2 E s^6 + noise^2 E M^2. */
 double pf_gap_cubic_mse(double p, double L, double I, double sd, double noise);
+/* The CSV of o->sizes begun (its header; 0 when not asked), and a hidden
+ * twin of this kind added to it: its size (the truth's, the self-test's),
+ * the hidden effect's (the menu's first) size in the report, its verdict
+ * and whether it tops the ladder.  0, or -1 naming the file. */
+int pf_gap_sizes_begin(const pf_gap_selftest_opts *o, char *err, size_t errlen);
+int pf_gap_sizes_add(const pf_gap_selftest_opts *o, const char *kind, double size,
+                     const pf_gap_summary *s, int top, char *err, size_t errlen);
+/* 0 when o->only is NULL or names kind (one of n names), else 1; -1 with a
+ * message when it names none of them. */
+int pf_gap_only(const pf_gap_selftest_opts *o, const char *const *names, int n, int kind,
+                char *err, size_t errlen);
 /* 1 when a twin is scored against its true shrink: a hidden effect of at
  * least three times the noise (size). */
 int pf_gap_tally_scored(pf_gap_role role, double size);
@@ -285,10 +306,29 @@ int pf_gap_twin_text(const char *dir, const char *name, const char *text);
  * Voigt-Kelvin design of tests/test_gap_compliance.c, every one of the 31
  * above 4.5 recovered (of 140; the largest miss 4.46) */
 #define PF_GAP_DETECT_COMPLIANCE 4.5
+/* The interface twins' (calib/selftest/gap_selftest_interface.c, the
+ * friction sled, one velocity held out; `plyform gap --selftest --menu
+ * interface --only KIND --twins 20 --sizes`), in the report's size: the
+ * viscous term (PF_FRIC's ETA) accepted on every one of the 18 twins from
+ * 0.88 (the largest miss 0.46; 19 of 20 in all); the Stribeck term (DMU,
+ * VS) on every one of the 12 from 1.32 (the largest miss 0.83, 1 of the 8
+ * below accepted) */
+#define PF_GAP_DETECT_FRIC_VISCOUS 0.9
+#define PF_GAP_DETECT_FRIC_STRIBECK 1.3
+/* MEASURING: placeholders */
+#define PF_GAP_DETECT_WOVEN_FRICTION 3.0
+#define PF_GAP_DETECT_FRIC_TEMPERATURE 3.0
 int pf_gap_conditions(const pf_curves *cs, double *v, int max);
-double pf_gap_noise(const pf_curves *cs, double cond, double lo, double hi);
+/* Whether curve c of cs is in regime q's conditions (every column equal). */
+int pf_gap_in_regime(const pf_curves *cs, const pf_curve *c, const pf_gap_regime *q);
+/* The regimes of cs's curves into q (room for PF_GAP_MAX_COND tuples x
+ * PF_GAP_MAX_PHASES): each tuple of condition values (grouped by the
+ * held-out condition's values, in curve order) x the plan's phases, their
+ * statistics zero; their count. */
+int pf_gap_regimes(const pf_curves *cs, const pf_gap_plan *p, pf_gap_regime *q);
+double pf_gap_noise(const pf_curves *cs, const pf_gap_regime *q);
 double pf_gap_pooled_noise2(const pf_curves *cs, const pf_gap_plan *p);
-double pf_gap_regime_rmse(const pf_gap_fitted *m, double cond, double lo, double hi);
+double pf_gap_regime_rmse(const pf_gap_fitted *m, const pf_gap_regime *q);
 /* The noise of every regime of the base's curves (g->reg) and the pooled
  * noise: before any fit, since RSSN fits floor |data| at it. */
 void pf_gap_noise_regimes(pf_gap_state *g);

@@ -176,14 +176,41 @@ static double few_cluster_factor(double m)
     return gsl_cdf_tdist_Pinv(0.95, fmax(m - 1.0, 1.0)) / gsl_cdf_ugaussian_Pinv(0.95);
 }
 
-/* The percentile interval: B resamples of the curves, each resampled
- * shrink's deviation from S in log widened by f. */
-static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
-                       double *s, pf_gap_interval *out)
+/* A chi-square variate of nu degrees of freedom, nu >= 1: a gamma of shape
+ * nu / 2 (Marsaglia & Tsang's squeeze; below shape 1 a draw of shape + 1
+ * times U^(1/shape)), scale 2. */
+static double chisq(double nu, unsigned long long *st)
 {
+    double a = 0.5 * nu, boost = 1.0;
+    if (a < 1.0)
+        boost = pow(pf_fit_uniform(st), 1.0 / a), a += 1.0;
+    double d = a - 1.0 / 3, c = 1.0 / sqrt(9 * d);
+    for (;;) {
+        double z = pf_fit_normal(st), v = 1 + c * z, u = pf_fit_uniform(st);
+        if (v <= 0)
+            continue;
+        v = v * v * v;
+        if (log(u) < 0.5 * z * z + d - d * v + d * log(v))
+            return 2 * d * v * boost;
+    }
+}
+
+/* The percentile interval: B resamples of the curves, each resampled
+ * shrink's deviation from S in log widened by f; with nu > 0 the effect's
+ * part drawn from the chi-square pivot instead (see pivot). */
+static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
+                       double fr, double nu, double *s, pf_gap_interval *out)
+{
+    double tr = 0;
+    for (int k = 0; k < nc; k++)
+        tr += c[k];
     for (int b = 0; b < B; b++) {
         double br, be;
         draw(c, nc, &st, NULL, NULL, &br, &be);
+        if (nu > 0) {
+            s[b] = br > 0 ? S * pow(br / tr, 0.5 * fr) * sqrt(chisq(nu, &st) / nu) : 0.0;
+            continue;
+        }
         s[b] = be > 0 ? sqrt(br / be) : HUGE_VAL;
         if (f != 1.0 && s[b] > 0 && isfinite(s[b]))
             s[b] = S * pow(s[b] / S, f);
@@ -211,10 +238,31 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         out->lo = out->hi = NAN;
     else if (t_interval)
         boot_t(c, nc, B, st, c + 2 * nc, out);
-    else
-        percentile(c, nc, B, st, out->shrink,
-                   cross_factor(ref, eff, c, idx, nc) * few_cluster_factor(out->neff),
-                   c + 2 * nc, out);
+    else {
+        const char *mv = getenv("PF_GO_METHOD");
+        int m = mv ? atoi(mv) : 0;
+        double cf = cross_factor(ref, eff, c, idx, nc);
+        double nr = effective_curves(ref->hc, idx, c, nc), ne = effective_curves(ref->hc, idx, c + nc, nc);
+        double fr = m == 1 ? cf : m == 2 ? cf * few_cluster_factor(nr) : 1.0;
+        percentile(c, nc, B, st, out->shrink, cf * few_cluster_factor(out->neff), fr,
+                   m ? ne : 0.0, c + 2 * nc, out);
+    }
+    if (getenv("PF_GO_DEBUG") && isnan(q->cond) && q->lo < -1e300) {
+        fprintf(stderr, "GODBG S %.6g lo %.6g hi %.6g neff %.4g cf %.4g tf %.4g np %d",
+                out->shrink, out->lo, out->hi, out->neff, cross_factor(ref, eff, c, idx, nc),
+                few_cluster_factor(out->neff), eff->nparams);
+        for (int i = 0; i < eff->nparams; i++)
+            fprintf(stderr, " p%d %.6g se %.4g", i, eff->all.p[i], eff->all.stderr_[i]);
+        fprintf(stderr, "\nGODBG cr");
+        for (int k = 0; k < nc; k++) fprintf(stderr, " %.6g", c[k]);
+        fprintf(stderr, "\nGODBG ce");
+        for (int k = 0; k < nc; k++) fprintf(stderr, " %.6g", c[nc + k]);
+        fprintf(stderr, "\nGODBG lev");
+        for (int k = 0; k < nc; k++) fprintf(stderr, " %.4g %.4g", ref->nlev ? ref->lev[idx[k]] : -1, eff->nlev ? eff->lev[idx[k]] : -1);
+        fprintf(stderr, "\nGODBG folds");
+        for (int f = 0; f < eff->nfolds; f++) for (int i = 0; i < eff->nparams; i++) fprintf(stderr, " %.6g", eff->folds[f][i]);
+        fprintf(stderr, "\n");
+    }
     free(c);
 }
 
@@ -230,7 +278,7 @@ void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
         long n = 0;
         const double *wk = w ? w[k] : NULL;
         double r = sse_in(ref->pred[k], c, wk, q->lo, q->hi, &n);
-        if ((isnan(q->cond) || c->cond[ref->hc->hold] == q->cond) && n > 0)
+        if (pf_gap_in_regime(ref->hc, c, q) && n > 0)
             idx[nc++] = k, sr += r, se += sse_in(eff->pred[k], c, wk, q->lo, q->hi, &n);
     }
     out->shrink = nc && se > 0 ? sqrt(sr / se) : NAN;

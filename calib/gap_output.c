@@ -119,8 +119,7 @@ static int write_regimes(const pf_gap_state *g, pf_outset *s, const char *dir, c
             const char *text[10] = {name, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL,
                                     verdict};
             double x[10] = {0, q->cond, q->lo, q->hi,
-                            pf_gap_regime_rmse(ref, q->cond, q->lo, q->hi),
-                            pf_gap_regime_rmse(&g->eff[i], q->cond, q->lo, q->hi), v->shrink,
+                            pf_gap_regime_rmse(ref, q), pf_gap_regime_rmse(&g->eff[i], q), v->shrink,
                             v->lo, v->hi, 0};
             for (int k = 1; k < 9; k++)
                 x[k] = isfinite(x[k]) ? x[k] : 0.0;
@@ -185,6 +184,13 @@ static void ladder_text(const pf_gap_state *g, char *t, size_t n)
                                 g->plan->effects[g->ladder[k]].name);
 }
 
+/* Whether the plot names each regime's conditions: several values of the
+ * held-out condition, or several tuples of the held-out curves. */
+static int several_conditions(const pf_gap_state *g)
+{
+    return g->ncond > 1 || g->nhreg > g->plan->nedges - 1;
+}
+
 /* summary.png: per regime of the held-out data, the base's RMSE and the top
  * of the ladder's, over the noise there; the band below 2 is what the
  * report calls within the noise. */
@@ -197,14 +203,14 @@ static void summary_plot(FILE *p, const pf_gap_state *g, const char *png)
     fprintf(p, "\n$R << EOD\n");
     for (int r = 0; r < g->nhreg; r++) {
         const pf_gap_regime *q = &g->hreg[r];
-        if (g->ncond > 1)
-            snprintf(label, sizeof label, "%g/%g-%g", q->cond, q->lo, q->hi);
+        if (several_conditions(g))
+            snprintf(label, sizeof label, "%s/%g-%g", q->label, q->lo, q->hi);
         else
             snprintf(label, sizeof label, "%g-%g", q->lo, q->hi);
         /* numbers only, no blank: a data line's word, needing no quotes */
         fprintf(p, "%d %s %.10g %.10g\n", r, label, q->rmse / q->noise, g->hleft[r] / q->noise);
     }
-    snprintf(label, sizeof label, "regime: %s%s", g->ncond > 1 ? "condition / " : "",
+    snprintf(label, sizeof label, "regime: %s%s", several_conditions(g) ? "condition / " : "",
              g->base.fc.model->x);
     fprintf(p, "EOD\nset title 'HOW FAR: the held-out gap per regime, before and after the "
                "accepted effects'\nset grid ytics\nset key outside top center horizontal\n"

@@ -45,7 +45,7 @@ static void print_regimes(const pf_gap_regime *reg, int n)
     for (int i = 0; i < n; i++) {
         const pf_gap_regime *q = &reg[i];
         double ratio = q->rmse / q->noise;
-        printf("  %-10g %5g-%-7g %5d %11.4g %11.4g %11.4g %8.2f %8.2f  %s\n", q->cond, q->lo,
+        printf("  %-10s %5g-%-7g %5d %11.4g %11.4g %11.4g %8.2f %8.2f  %s\n", q->label, q->lo,
                q->hi, q->n, q->bias, q->rmse, q->noise, ratio, q->autocorr,
                ratio > 2 ? "GAP" : "within noise");
     }
@@ -63,7 +63,7 @@ static void print_regime_shrinks(const pf_gap_state *g)
     printf("\n");
     for (int r = 0; r < g->nhreg; r++) {
         const pf_gap_regime *q = &g->hreg[r];
-        printf("  %-10g %5g-%-7g %11.4g", q->cond, q->lo, q->hi, q->rmse);
+        printf("  %-10s %5g-%-7g %11.4g", q->label, q->lo, q->hi, q->rmse);
         for (int i = 0; i < g->neff; i++) {
             const pf_gap_interval *v = &g->ge[i].regime[r];
             if (g->ge[i].rung == 0)
@@ -333,19 +333,18 @@ void pf_gap_report(const pf_gap_state *g)
                           : "what remains is within twice the noise");
     for (int r = 0; r < g->nhreg; r++)
         if (g->hleft[r] > 2 * g->hreg[r].noise)
-            printf("  left above twice the noise in %g/%g-%g: %.4g, %.2f x its noise\n",
-                   g->hreg[r].cond, g->hreg[r].lo, g->hreg[r].hi, g->hleft[r],
+            printf("  left above twice the noise in %s/%g-%g: %.4g, %.2f x its noise\n",
+                   g->hreg[r].label, g->hreg[r].lo, g->hreg[r].hi, g->hleft[r],
                    g->hleft[r] / g->hreg[r].noise);
 }
 
 /* Opens a regime's object with its condition and phase. */
 static void json_begin_regime(pf_json *j, const pf_gap_regime *q)
 {
-    char cond[32], phase[64];
-    snprintf(cond, sizeof cond, "%g", q->cond);
+    char phase[64];
     snprintf(phase, sizeof phase, "%g-%g", q->lo, q->hi);
     pf_json_begin_object(j, NULL);
-    pf_json_string(j, "condition", cond);
+    pf_json_string(j, "condition", q->label);
     pf_json_string(j, "phase", phase);
 }
 
@@ -374,7 +373,7 @@ static void json_effect_regimes(pf_json *j, const pf_gap_state *g, int i)
         const pf_gap_regime *q = &g->hreg[r];
         const pf_gap_interval *v = &g->ge[i].regime[r];
         json_begin_regime(j, q);
-        double re = pf_gap_regime_rmse(&g->eff[i], q->cond, q->lo, q->hi);
+        double re = pf_gap_regime_rmse(&g->eff[i], q);
         pf_json_number(j, "rmse_heldout", re);
         pf_json_number(j, "shrink_vs_base", q->rmse / re);
         if (g->ge[i].rung > 0) {

@@ -34,7 +34,7 @@ static int selftest_opts(const pf_cli_args *a, pf_gap_selftest_opts *so, int ben
     int r = -1;
     *so = (pf_gap_selftest_opts){10, pf_cli_value(a, "--pool-noise") != NULL, 0, -1, 20,
                                  fixtures ? fixtures : "fixtures", pf_cli_value(a, "--json"),
-                                 NULL};
+                                 NULL, pf_cli_value(a, "--only"), pf_cli_value(a, "--sizes")};
     if (v) {
         so->interval = strcasecmp(v, "T") == 0 ? 1 : strcasecmp(v, "PERCENTILE") == 0 ? 0 : -2;
         if (so->interval == -2) {
@@ -72,6 +72,7 @@ static int gap_run(const pf_cli_args *a)
     int bending = strcmp(menu, "bending") == 0, woven = strcmp(menu, "woven") == 0;
     pf_gap_selftest_opts so;
     if (selftest_opts(a, &so, bending) || pf_cli_check_output("--json", json, 0) ||
+        pf_cli_check_output("--sizes", so.sizes, 0) ||
         pf_cli_check_output("--out", dir, 1))   /* said before the run, not after its minutes */
         return 2;
     if (!plan_path && !selftest)
@@ -140,6 +141,11 @@ const pf_cli_cmd pf_cli_gap = {
                                              "percentile or bootstrap-t (default: the menu's)"},
         {"--fixtures", NULL, "DIR", "with --selftest: the folder of cases/gap_woven_*.inp "
                                     "(default fixtures)"},
+        {"--only", NULL, "SCENARIO", "with --selftest (interface, woven): that scenario's "
+                                     "twins alone (viscous, stribeck, friction, ...)"},
+        {"--sizes", NULL, "OUT.csv", "with --selftest (interface, woven): every hidden twin's "
+                                     "size, its size in the report, verdict and whether it "
+                                     "tops the ladder (the detectable sizes, docs/gap.md)"},
         {0}},
     (const char *const[]){
         "with --out DIR: DIR/where.csv (the base per condition and phase), DIR/effects.csv "

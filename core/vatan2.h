@@ -106,17 +106,25 @@ static inline double pf_vatan2(double y, double x)
 
 /* a[i] = pf_vatan2(y[i], x[i]), i < n, to the bit; n a constant where it is
  * inlined, so that the loops of fixed count over the main path and the
- * sign vectorise (-fopt-info-vec, docs/bench.md); the special values, rare,
- * are a branch per lane. */
-static inline void pf_vatan2_lanes(int n, const double *restrict y, const double *restrict x,
-                                   double *restrict a)
+ * sign vectorise (-fopt-info-vec, docs/bench.md).  The special values, rare,
+ * are a branch per lane, taken only when the main results' sum (four
+ * running sums, which vectorise; each result is in [0, pi] or NaN) is NaN. */
+PF_VATAN2_INLINE void pf_vatan2_lanes(int n, const double *restrict y, const double *restrict x,
+                                      double *restrict a)
 {
     for (int i = 0; i < n; i++)
         a[i] = pf_vatan2_main(y[i], x[i]);
-    for (int i = 0; i < n; i++)
-        if (isnan(a[i]))
-            a[i] = pf_vatan2_special(y[i], x[i]);
-    for (int i = 0; i < n; i++)
+    double z0 = 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
+    int i = 0;
+    for (; i + 4 <= n; i += 4)
+        z0 += a[i], z1 += a[i + 1], z2 += a[i + 2], z3 += a[i + 3];
+    for (; i < n; i++)
+        z0 += a[i];
+    if (isnan((z0 + z1) + (z2 + z3)))
+        for (i = 0; i < n; i++)
+            if (isnan(a[i]))
+                a[i] = pf_vatan2_special(y[i], x[i]);
+    for (i = 0; i < n; i++)
         a[i] = copysign(a[i], y[i]);
 }
 

@@ -1,7 +1,7 @@
 #!/bin/sh
 # make study-ud-hemisphere: the UD-tape hemisphere study of docs/forming.md
 # (UD stacks), after Doerr et al. 2017: the bending laws' props from
-# `plyform fit` on the bundled rotation-bending fixtures, then the layups
+# `plyform fit` on the bundled rotation-bending fixtures (its JSON), then the layups
 # [0/90]s and [45/0/-45] with each law (scripts/ud_hemisphere.py writes the
 # cases), JOBS runs at a time on one thread each, nice -n NICE, and the report
 # (scripts/ud_hemisphere_report.py: the table and the gnuplot figures).
@@ -15,40 +15,40 @@ N=${N:-16}
 STROKE=${STROKE:-38}
 DT=${DT:-4e-5}
 JOBS=${JOBS:-2}
-LAWS=${LAWS:-"GM VK EB EI"}
+LAWS=${LAWS:-"GM EB EI VK"}
 NICE=${NICE:-5}
-PF=$BUILD/plyform
+PF=${PF:-$BUILD/plyform}     # PF: another binary (the study of a fixed commit)
 mkdir -p "$OUT/fit"
 
-# The props: one fit per law (its log has "  NAME = value +- sd" lines).
-fit() {
-    nice -n 5 "$PF" fit "fixtures/cases/fit_$1_rotation_bending.inp" -o "$OUT/fit/$1" \
-        > "$OUT/fit/$1.log" 2>&1
+# The props: each law's `plyform fit` run, rerun every time (seconds of CPU),
+# its JSON read by ud_hemisphere.py, so the cases carry what the fits give now.
+case_of() {
+    case $1 in GM) echo maxwell_sinh ;; VK) echo vk ;; EB) echo elastic ;;
+        EI) echo elastic_initial ;; *) echo "unknown law $1" >&2; exit 2 ;; esac
 }
-val() { awk -v k="$2" '$1 == k && $2 == "=" { print $3; exit }' "$OUT/fit/$1.log"; }
-if [ ! -s "$OUT/props.txt" ]; then     # fitted once per OUT
-    for f in elastic elastic_initial vk maxwell_sinh; do fit $f; done
-    echo "--eb $(val elastic E) --ei $(val elastic_initial E) --evk $(val vk E) \
---eta $(val vk eta0) --e0 $(val maxwell_sinh E0) --e1 $(val maxwell_sinh E_1) \
---a1 $(val maxwell_sinh A_1) --m1 $(val maxwell_sinh m_1) --n1 $(val maxwell_sinh n_1)" \
-        > "$OUT/props.txt"
-fi
-PROPS=$(cat "$OUT/props.txt")
-
-for lay in 0,90,90,0:090s 45,0,-45:45045; do
-    for law in $LAWS; do
-        # shellcheck disable=SC2086
+for law in $LAWS; do
+    f=$(case_of "$law")
+    nice -n 5 "$PF" fit "fixtures/cases/fit_${f}_rotation_bending.inp" -q \
+        --json "$OUT/fit/$f.json" > "$OUT/fit/$f.log" 2>&1
+    for lay in 0,90,90,0:090s 45,0,-45:45045; do
         python3 scripts/ud_hemisphere.py --n "$N" --layup "${lay%%:*}" --law "$law" \
-            --stroke "$STROKE" --dt "$DT" --frames 16 --rows 380 --holder-mass 1 $PROPS \
-            > "$OUT/ud_${lay##*:}_$law.inp"
+            --stroke "$STROKE" --dt "$DT" --frames 16 --rows 380 --holder-mass 1 \
+            --fit "$OUT/fit/$f.json" > "$OUT/ud_${lay##*:}_$law.inp"
+        echo "$OUT/ud_${lay##*:}_$law.inp"
     done
-done
+done > "$OUT/runs.txt"
 
-# Each run: its CPU time (user + sys), wall time and the load at its start.
-ls "$OUT"/ud_*.inp | xargs -P "$JOBS" -I{} sh -c '
+# Each run, in the order of LAWS: its CPU time (user + sys), wall time and the
+# load at its start (.time), the tree it ran on (.tree: the binary and its
+# checksum, the commit, the sources changed against it and their diff's
+# checksum, the start; the host may change under a study).
+xargs -P "$JOBS" -I{} sh -c '
     c={}; n=$(basename "$c" .inp); d=$(dirname "$c")
     load=$(cut -d" " -f1 /proc/loadavg)
+    { echo '"$PF"' $(sha1sum '"$PF"' | cut -c1-12); git rev-parse --short HEAD;
+      git status --porcelain -- core laws vugens driver | tr "\n" " "; echo;
+      git diff HEAD -- core laws vugens driver | sha1sum | cut -c1-12; date -u +%H:%M; } > "$d/$n.tree" 2>/dev/null
     /usr/bin/time -f "%U %S %e" -o "$d/$n.time" nice -n '"$NICE"' '"$PF"' form "$c" -o "$d/$n" -q \
         > "$d/$n.log" 2>&1 || true
-    echo "$load" >> "$d/$n.time"'
+    echo "$load" >> "$d/$n.time"' < "$OUT/runs.txt"
 python3 scripts/ud_hemisphere_report.py "$OUT" "$STROKE"

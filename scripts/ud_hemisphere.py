@@ -12,31 +12,54 @@ to the tools, punch at 50 mm/s.
 Geometry and process values the paper's copy here does not give are ASSUMED
 and marked so in the case's header.  Usage:
 
-  ud_hemisphere.py --n 24 --layup 0,90,90,0 --law GM --stroke 45 > case.inp
+  ud_hemisphere.py --n 24 --layup 0,90,90,0 --law GM --fit maxwell_sinh.json \
+      --stroke 45 > case.inp
 
-laws (props from `plyform fit` on fixtures/cases/fit_*_rotation_bending.inp,
-docs/rotation-bending.md): GM (generalized Maxwell, one sinh-law branch), VK
-(Voigt-Kelvin, one E and eta), EB (elastic, best fit), EI (elastic, initial
-stiffness).
+laws: GM (generalized Maxwell, one sinh-law branch), VK (Voigt-Kelvin, one E
+and eta), EB (elastic, best fit), EI (elastic, initial stiffness); the law's
+props are read from the JSON of its `plyform fit` run (--fit, written by
+`plyform fit CASE --json`, docs/fit.md): the props after the 7 common ones of
+fixtures/cases/fit_<case>_rotation_bending.inp (docs/rotation-bending.md), so
+the cases carry exactly what the fit identified.
 """
 import argparse
+import json
+import os
+import sys
 
 # t0, frame (1: orthogonal, UD), theta1, theta2 (from the local axis 1, which
 # the ply's ORIENTATION turns to the fibre), kT, kS (ASSUMED), Em = 0 (bending only)
 HEAD = "{t}, 1., 0., 90., {kt}, {ks}, 0."
+# law: (material, props, state variables, the fit case of fixtures/cases/)
 LAWS = {
-    # fit_maxwell_sinh_rotation_bending.inp: E0, branches, E1, A1, m1, n1
-    "GM": ("PF_BEND_MAXWELL", 13, 7, "{e0}\n 1., {e1}, {a1}, {m1}, {n1}"),
-    # fit_vk_rotation_bending.inp: E, eta0, eta_inf = 0, mc = 0 (constant), nc = 1
-    "VK": ("PF_BEND_VK", 12, 7, "{evk}\n {eta}, 0., 0., 1."),
-    # fit_elastic_rotation_bending.inp: E
-    "EB": ("PF_BEND_ELASTIC", 8, 3, "{eb}"),
-    # fit_elastic_initial_rotation_bending.inp: E (0.1 to 0.15 rad)
-    "EI": ("PF_BEND_ELASTIC", 8, 3, "{ei}"),
+    # E0, branches = 1, E1, A1, m1, n1
+    "GM": ("PF_BEND_MAXWELL", 13, 7, "maxwell_sinh"),
+    # E, eta0, eta_inf = 0, mc = 0 (constant), nc = 1
+    "VK": ("PF_BEND_VK", 12, 7, "vk"),
+    # E (best fit over the window)
+    "EB": ("PF_BEND_ELASTIC", 8, 3, "elastic"),
+    # E (0.1 to 0.15 rad)
+    "EI": ("PF_BEND_ELASTIC", 8, 3, "elastic_initial"),
 }
-# The fitted props (docs/rotation-bending.md; re-run by make study-ud-hemisphere).
-FIT = dict(e0=104.3625, e1=1602.7757, a1=19290.863, m1=20.709212, n1=-0.23090537,
-           evk=317.43398, eta=134.62027, eb=377.97489, ei=760.6512)
+NCOMMON = 7     # t0, frame, theta1, theta2, kT, kS, Em (PF_BEND_NCOMMON)
+
+
+def fitted(path, law):
+    """The law's own props from a `plyform fit --json` file, and a line naming the fit."""
+    name, nprops, _, case = LAWS[law]
+    with open(path) as f:
+        fit = json.load(f)
+    want = "fit_%s_rotation_bending.inp" % case
+    if (os.path.basename(fit["case"]) != want or not fit["material"].startswith(name)
+            or len(fit["props"]) != nprops):
+        raise SystemExit("%s: the fit of %s (%s, %d props), not %s's %s (%s, %d props)" % (
+            path, fit["case"], fit["material"], len(fit["props"]), law, want, name, nprops))
+    if not fit.get("converged"):
+        sys.stderr.write("%s: warning: the fit did not converge\n" % path)
+    how = "%s, %s, objective %.8g%s" % (os.path.basename(fit["case"]), fit["optimizer"],
+                                        fit["objective"],
+                                        "" if fit.get("converged") else " (NOT converged)")
+    return fit["props"][NCOMMON:], how
 
 
 def main():
@@ -53,18 +76,17 @@ def main():
     ap.add_argument("--noshell", action="store_true", help="membranes only (diagnosis)")
     ap.add_argument("--holder-mass", type=float, default=1e-3,
                     help="t (a free tool: its mass is in the contact penalty, form_tool.h)")
-    for k, v in FIT.items():
-        ap.add_argument("--" + k, type=float, default=v, help="fitted prop (%g)" % v)
+    ap.add_argument("--fit", required=True, metavar="FIT.json",
+                    help="plyform fit --json of the law's case (fit_<case>_rotation_bending.inp)")
     a = ap.parse_args()
     angles = [float(x) for x in a.layup.split(",")]
-    fit = {k: getattr(a, k) for k in FIT}
-    print(case(a, angles, fit))
+    print(case(a, angles, *fitted(a.fit, a.law)))
 
 
-def case(a, angles, fit):
+def case(a, angles, tail, how):
     L, t, R, gap = 200.0, 0.2, 50.0, 0.001
     h = L / a.n
-    law, nprops, nsv, tail = LAWS[a.law]
+    law, nprops, nsv, _ = LAWS[a.law]
     out = []
     w = out.append
     w("** UD-tape hemisphere, layup [%s] (bottom up), bending law %s, %d x %d M3D4R +"
@@ -76,7 +98,7 @@ def case(a, angles, fit):
     w("** (a penalty), G = 0.5 MPa, cross viscosity eta0 = 0.01, etainf = 0.001 MPa s, m = 2,")
     w("** n = 0.4; bending knock-downs kT = kS = 10; PF_FRIC KN = 10 MPa/mm, KT = 1 MPa/mm,")
     w("** mu = 0.2, eta = 0.01 MPa s/mm, tau0 = 0.005 MPa; Coulomb 0.3 to the tools.")
-    w("** Bending props from plyform fit on the rotation-bending fixtures (%s)." % a.law)
+    w("** Bending props (%s) from plyform fit: %s." % (a.law, how))
     w("*HEADING")
     w(" plyform form: UD hemisphere [%s] %s" % ("/".join("%g" % x for x in angles), a.law))
     w("*SECTION CONTROLS, NAME=HG, HOURGLASS=ENHANCED")
@@ -84,7 +106,10 @@ def case(a, angles, fit):
         p = k + 1
         w("*BLANK, LENGTH=%g, WIDTH=%g, SIZE=%.10g, NAME=PLY%d, Z=%g, FIRST NODE=%d, "
           "FIRST ELEMENT=%d" % (L, L, h, p, k * t, 100000 * p + 1, 100000 * p + 1))
-    props = HEAD.format(t=t, kt=10., ks=10.) + ", " + tail.format(**fit)
+    # the law's first prop ends the 8-value line of the common ones, the rest the next
+    props = HEAD.format(t=t, kt=10., ks=10.) + ", %.17g" % tail[0]
+    if len(tail) > 1:
+        props += "\n " + ", ".join("%.17g" % v for v in tail[1:])
     for k, ang in enumerate(angles):
         p = k + 1
         sec = "%s_PLY%d" % (law, p)

@@ -22,8 +22,19 @@ Definitions (so the numbers can be checked):
                fractions below, inside and above the rig's characterized range
                0.0005 .. 0.05 1/(mm s)
   remaining    the frame 9.5 mm before the punch's last position
-  same pattern the correlation of the elements' CURVATURE_OSCILLATION
-               between two laws at that frame
+  same pattern between two laws at that frame (the same mesh, so element
+               by element and node by node): the correlation of the elements'
+               CURVATURE_OSCILLATION, of their CURVATURE, and of the nodes'
+               out-of-plane deviation dz (a node's z less the mean z of its
+               ply's nodes within the same 2.5 mm ring of deformed radius: the
+               shape's non-axisymmetric part, where the wrinkles are)
+  flange dz    the rms over the sectors of the profile below (mm)
+  positions    the top ply's dz in the flange (deformed radius >= 57.5 mm,
+               the die opening and fillet) averaged in 10 deg sectors: the
+               profile's correlation between two laws, and its extrema (crests
+               and troughs above half the largest |dz|) of one law with an
+               extremum of the same sign of the other within 15 deg, as a
+               fraction of both laws' extrema
 """
 import csv
 import glob
@@ -36,6 +47,7 @@ import sys
 LO, HI = 0.0005, 0.05
 LAYUPS = [("090s", "[0/90]s"), ("45045", "[45/0/-45]")]
 LAWS = ["GM", "VK", "EB", "EI"]
+PAIRS = [("GM", "VK"), ("GM", "EI"), ("GM", "EB"), ("EI", "VK"), ("EI", "EB"), ("VK", "EB")]
 
 
 def history(path):
@@ -135,6 +147,72 @@ def correlation(x, y):
     return sxy / math.sqrt(sxx * syy) if sxx > 0 and syy > 0 else float("nan")
 
 
+RING, SECTOR, FLANGE, MATCH = 2.5, 10.0, 57.5, 15.0
+
+
+def deviation(arr):
+    """Per node: its ply, its out-of-plane deviation dz and its polar angle (deg)."""
+    P, conn = arr["Points"], [int(c[0]) for c in arr["connectivity"]]
+    ply = [0] * len(P)
+    for e, c in enumerate(arr["PLY"]):
+        for k in range(4):
+            ply[conn[4 * e + k]] = int(c[0])
+    r = [math.hypot(p[0], p[1]) for p in P]
+    ring = [(q, int(x / RING)) for q, x in zip(ply, r)]
+    tot = {}
+    for key, p in zip(ring, P):
+        t = tot.setdefault(key, [0.0, 0])
+        t[0] += p[2]
+        t[1] += 1
+    dz = [p[2] - tot[key][0] / tot[key][1] for key, p in zip(ring, P)]
+    ang = [math.degrees(math.atan2(p[1], p[0])) % 360.0 for p in P]
+    return ply, dz, r, ang
+
+
+def profile(dev):
+    """The top ply's mean dz in the flange by 10 deg sector (None: a sector without nodes)."""
+    ply, dz, r, ang = dev
+    top, n = max(ply), int(round(360.0 / SECTOR))
+    acc = [[0.0, 0] for _ in range(n)]
+    for q, d, x, a in zip(ply, dz, r, ang):
+        if q == top and x >= FLANGE:
+            acc[int(a / SECTOR) % n][0] += d
+            acc[int(a / SECTOR) % n][1] += 1
+    return [a / c if c else None for a, c in acc]
+
+
+def extrema(prof):
+    """(angle, sign) of the profile's crests and troughs above half its largest |dz|."""
+    v = [x if x is not None else 0.0 for x in prof]
+    big, n = max(abs(x) for x in v) if v else 0.0, len(v)
+    out = []
+    for i, x in enumerate(v):
+        a, b = v[i - 1], v[(i + 1) % n]
+        if abs(x) > 0.5 * big and ((x > 0 and x >= a and x >= b) or (x < 0 and x <= a and x <= b)):
+            out.append(((i + 0.5) * SECTOR, 1 if x > 0 else -1))
+    return out
+
+
+def matched(ea, eb):
+    """The fraction of both lists' extrema with one of the same sign in the other within 15 deg."""
+    def hits(x, y):
+        return sum(1 for a, s in x if any(t == s and abs((a - b + 180.0) % 360.0 - 180.0)
+                                          <= MATCH for b, t in y))
+    n = len(ea) + len(eb)
+    return (hits(ea, eb) + hits(eb, ea)) / n if n else float("nan")
+
+
+def same_pattern(fa, fb):
+    """The correlations and the positions' agreement of two laws' fields at one frame."""
+    pa, pb = profile(fa["dev"]), profile(fb["dev"])
+    both = [(a, b) for a, b in zip(pa, pb) if a is not None and b is not None]
+    ea, eb = extrema(pa), extrema(pb)
+    return (correlation(fa["osc"], fb["osc"]), correlation(fa["curv"], fb["curv"]),
+            correlation(fa["dev"][1], fb["dev"][1]),
+            correlation([a for a, _ in both], [b for _, b in both]), matched(ea, eb),
+            len(ea), len(eb))
+
+
 def at_stroke(h, s):
     return min(h, key=lambda d: abs(d["stroke"] - s))
 
@@ -229,8 +307,9 @@ def main():
     w("\n## The laws at a remaining stroke of 9.5 mm (stroke %.2f mm), or at the largest "
       "stroke all four are balanced to\n" % s95)
     w("| layup | stroke (mm) | law | wrinkle (1/mm) | mean curvature (1/mm) | rates inside the "
-      "range | correlation of the oscillation with GM | with EI |")
-    w("|---|---|---|---|---|---|---|---|")
+      "range | flange dz rms (mm) | correlation of the oscillation with GM | with EI |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    pairs = []
     for lay, label in LAYUPS:
         fields = {}
         bals = [runs[(lay, law)]["bal"] for law in LAWS if (lay, law) in runs]
@@ -250,13 +329,25 @@ def main():
             d = at_time(r["h"], t)
             if abs(d["stroke"] - s_use) > 0.5 or d["stroke"] > r["bal"] + 0.5:
                 continue
-            fields[law] = ([c[0] for c in arr["CURVATURE_OSCILLATION"]], d,
-                           rate_split(rates, area))
-        for law, (osc, d, split) in fields.items():
-            cg = correlation(osc, fields["GM"][0]) if "GM" in fields else float("nan")
-            ce = correlation(osc, fields["EI"][0]) if "EI" in fields else float("nan")
-            w("| %s | %.1f | %s | %.3e | %.4f | %.2f | %.2f | %.2f |" % (
-                label, d["stroke"], law, d["wrinkle"], d["curv"], split[1], cg, ce))
+            fields[law] = dict(osc=[c[0] for c in arr["CURVATURE_OSCILLATION"]],
+                               curv=[c[0] for c in arr["CURVATURE"]], dev=deviation(arr),
+                               d=d, split=rate_split(rates, area))
+        for law, f in fields.items():
+            cg = correlation(f["osc"], fields["GM"]["osc"]) if "GM" in fields else float("nan")
+            ce = correlation(f["osc"], fields["EI"]["osc"]) if "EI" in fields else float("nan")
+            prof = [x for x in profile(f["dev"]) if x is not None]
+            w("| %s | %.1f | %s | %.3e | %.4f | %.2f | %.2e | %.2f | %.2f |" % (
+                label, f["d"]["stroke"], law, f["d"]["wrinkle"], f["d"]["curv"], f["split"][1],
+                math.sqrt(sum(x * x for x in prof) / max(1, len(prof))), cg, ce))
+        pairs += [(label, a, b, fields[a]["d"]["stroke"], same_pattern(fields[a], fields[b]))
+                  for a, b in PAIRS if a in fields and b in fields]
+    w("\n## The same pattern? Two laws at that frame (definitions in the header)\n")
+    w("| layup | stroke (mm) | laws | corr. oscillation | corr. curvature | corr. dz | "
+      "corr. flange profile | extrema matched (counts) |")
+    w("|---|---|---|---|---|---|---|---|")
+    for label, a, b, st, (co, cc, cd, cp, m, na, nb) in pairs:
+        w("| %s | %.1f | %s-%s | %.2f | %.2f | %.2f | %.2f | %.2f (%d, %d) |" % (
+            label, st, a, b, co, cc, cd, cp, m, na, nb))
     open(os.path.join(out, "report.md"), "w").write("\n".join(rep) + "\n")
     plot(out, runs)
     print("\n".join(rep))

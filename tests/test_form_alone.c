@@ -240,11 +240,13 @@ static char *cantilever_case(int overlaid, int ne, double tend)
 typedef struct {
     int ne, n;
     double sum, lo, hi;     /* the tip's deflection over the hold */
+    long inc;               /* increments to the end */
 } tip_log;
 
 static int tip_row(void *ctx, const pf_form_run *r)
 {
     tip_log *s = ctx;
+    s->inc = pf_form_run_energy(r)->inc;
     if (pf_form_run_energy(r)->time < TRAMP)
         return 0;
     const double *x = pf_form_run_x(r);
@@ -256,8 +258,8 @@ static int tip_row(void *ctx, const pf_form_run *r)
 
 /* The tip's mean deflection over the hold (its undamped oscillation, of
  * half-range *amp, about four periods long: the mean is off the static
- * deflection by at most amp / (4 pi)). */
-static double cantilever(int overlaid, int ne, double *amp)
+ * deflection by at most amp / (4 pi)); the mean increment in *dt. */
+static double cantilever(int overlaid, int ne, double *amp, double *dt)
 {
     char *text = cantilever_case(overlaid, ne, TRAMP + THOLD);
     alone_job j;
@@ -268,6 +270,7 @@ static double cantilever(int overlaid, int ne, double *amp)
     close_job(&j);
     assert_true(s.n > 1000);
     *amp = 0.5 * (s.hi - s.lo);
+    *dt = (TRAMP + THOLD) / (double)s.inc;
     return s.sum / s.n;
 }
 
@@ -282,8 +285,9 @@ static double rig_tip(int nseg)
 static void test_cantilever(void **state)
 {
     (void)state;
-    double wr = rig_tip(400), a4, a8, ao;
-    double w4 = cantilever(0, 4, &a4), w8 = cantilever(0, 8, &a8), wo = cantilever(1, 8, &ao);
+    double wr = rig_tip(400), a4, a8, ao, d4, d8, dto;
+    double w4 = cantilever(0, 4, &a4, &d4), w8 = cantilever(0, 8, &a8, &d8);
+    double wo = cantilever(1, 8, &ao, &dto);
     print_message("rig (400 segments): w_tip %.9f mm\n", wr);
     print_message("shells alone, 4 elements: mean w_tip %.9f mm (%+.2e), oscillating +-%.2e\n",
                   w4, w4 / wr - 1.0, a4);
@@ -291,12 +295,19 @@ static void test_cantilever(void **state)
                   w8, w8 / wr - 1.0, a8);
     print_message("overlaid, 8 elements: mean w_tip %.9f mm (%+.2e), oscillating +-%.2e; "
                   "alone %+.2e from it\n", wo, wo / wr - 1.0, ao, w8 / wo - 1.0);
+    print_message("mean increment: alone %.4g s (4 elements), %.4g s (8), overlaid %.4g s (8): "
+                  "alone / overlaid - 1 = %+.2e\n", d4, d8, dto, d8 / dto - 1.0);
     /* As the overlaid strip (tests/test_form_shell.c: +1.2e-3, +3.5e-4 on 4,
      * 8 elements), from above towards the elastica; alone and overlaid share
      * the stiffness and the masses, the mean's bias is amp / (4 pi). */
     assert_true(w4 > w8 && w8 > wr);
     assert_true(w8 / wr - 1.0 < 4e-4);
     PF_ASSERT_NEAR(w8, wo, 2.0 * (a8 + ao) / (4.0 * M_PI));
+    /* the increment: each stiffness once (the in-plane one in the carrier's
+     * wave speed, not again in the shells' bound), the overlaid strip's but
+     * for the shells' membrane hourglass stiffness, which alone they carry
+     * (before: the in-plane stiffness twice, 15 % below the overlaid) */
+    assert_true(d8 <= dto && d8 > 0.98 * dto);
 }
 
 /* ---- masses and the contact's thickness from the shell section ---- */

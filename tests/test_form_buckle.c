@@ -58,8 +58,10 @@
  * 1.3e-3 on every mesh (element_limit below).  test_section_membrane runs
  * the plate with the membrane in the shell section instead.
  *
+ * test_plate_buckling_alone: the plate as S4R alone, nu = 0.
+ *
  * fixtures/forming/plate_buckle.inp is this generator's n = 4 case (checked
- * here, and run from the file).  PF_BUCKLE_STUDY=1 runs the mesh study
+ * here, and run from the file), plate_buckle_alone.inp the shells alone'.  PF_BUCKLE_STUDY=1 runs the mesh study
  * instead (n = 2, 4, 8, 16; make study-buckle; docs/forming.md). */
 #include <stdarg.h>
 #include <stddef.h>
@@ -74,6 +76,7 @@
 #include <gsl/gsl_multifit.h>
 
 #include "driver/cases/form_case.h"
+#include "driver/hosts/form_shell_alone.h"
 #include "tests/support/check.h"
 #include "tests/support/form.h"
 #include "tests/support/text.h"
@@ -98,9 +101,12 @@
  * carries, the membranes (PF_ISO) the rest. */
 typedef struct {
     double nu, share;
+    int alone;          /* S4R alone (share 1, nu 0: no M3D4R, the section's DENSITY=) */
+    const char *fixture;    /* its n = 4 case, or NULL */
 } plate;
 
-static const plate PLATE = {0.3, 0.0};     /* the fixture's */
+static const plate PLATE = {0.3, 0.0, 0, FIXTURE};
+static const plate ALONE = {0.0, 1.0, 1, "fixtures/forming/plate_buckle_alone.inp"};
 
 typedef struct {
     double D, kirchhoff, mindlin;   /* N mm; N/mm */
@@ -127,8 +133,9 @@ static int node_id(int n, int i, int j)
     return 1 + i + j * (n + 1);
 }
 
-/* Nodes on the imperfect surface, the M3D4R and S4R on them, the edge sets. */
-static void plate_mesh(text_buf *t, int n)
+/* Nodes on the imperfect surface, the M3D4R (unless alone) and S4R on
+ * them, the edge sets. */
+static void plate_mesh(text_buf *t, int n, int alone)
 {
     double h = 0.5 * SIDE / n;
     text_put(t, "*NODE\n");
@@ -137,7 +144,7 @@ static void plate_mesh(text_buf *t, int n)
             text_put(t, " %d, %.15g, %.15g, %.15g\n", node_id(n, i, j), i * h, j * h,
                 W0 * sin(M_PI * i * h / SIDE) * sin(M_PI * j * h / SIDE));
     static const char *const blocks[2][2] = {{"M3D4R", "PLY"}, {"S4R", "PF_BEND_ELASTIC_PLATE"}};
-    for (int k = 0; k < 2; k++) {
+    for (int k = alone; k < 2; k++) {
         text_put(t, "*ELEMENT, TYPE=%s, ELSET=%s\n", blocks[k][0], blocks[k][1]);
         for (int j = 0; j < n; j++)
             for (int i = 0; i < n; i++) {
@@ -187,19 +194,26 @@ static char *plate_case(int n, plate pl)
     text_buf t;
     text_open(&t, 60000 + (size_t)(n + 1) * (n + 1) * 200);
     assert_true(pl.share == 0.0 || pl.nu == 0.0);   /* the section's membrane has nu = 0 */
+    assert_true(!pl.alone || pl.share == 1.0);
     text_put(&t, "** plyform form: a simply supported square plate under uniaxial compression,\n"
             "** the quarter by symmetry (tests/test_form_buckle.c writes this case for n = %d\n"
             "** and checks it against this file).  a = b = %g mm, t = %g mm, E = %g MPa,\n"
             "** nu = %g: N_cr = 4 pi^2 D / b^2 = %.6g N/mm (D = %.6g N mm).\n",
         n, SIDE, THK, YOUNG, pl.nu, r.kirchhoff, r.D);
+    if (pl.alone)
+        text_put(&t, "** S4R alone: the membrane from the section's Em = E t (nu = 0).\n");
     text_put(&t, "*HEADING\n plyform form: plate buckling, %d x %d quarter\n", n, n);
-    plate_mesh(&t, n);
-    text_put(&t, "*MEMBRANE SECTION, ELSET=PLY, MATERIAL=PF_ISO_PLATE\n %g\n"
-            "*MATERIAL, NAME=PF_ISO_PLATE\n*DENSITY\n %g\n*USER MATERIAL, CONSTANTS=2\n %g, %g\n"
-            "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_PLATE, USER, PROPERTIES=8, "
-            "VARIABLES=3\n %g\n %g, 1., 0., 90., 1., 2., %.15g, %.15g\n",
-        THK, RHO, (1.0 - pl.share) * YOUNG, pl.nu, THK, THK, pl.share * YOUNG * THK,
-        YOUNG / (1.0 - pl.nu * pl.nu));
+    plate_mesh(&t, n, pl.alone);
+    if (!pl.alone)
+        text_put(&t, "*MEMBRANE SECTION, ELSET=PLY, MATERIAL=PF_ISO_PLATE\n %g\n"
+                "*MATERIAL, NAME=PF_ISO_PLATE\n*DENSITY\n %g\n*USER MATERIAL, CONSTANTS=2\n"
+                " %g, %g\n", THK, RHO, (1.0 - pl.share) * YOUNG, pl.nu);
+    text_put(&t, "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_PLATE, USER, PROPERTIES=8, "
+            "VARIABLES=3");
+    if (pl.alone)
+        text_put(&t, ", DENSITY=%g", RHO);
+    text_put(&t, "\n %g\n %g, 1., 0., 90., 1., 2., %.15g, %.15g\n", THK, THK,
+        pl.share * YOUNG * THK, YOUNG / (1.0 - pl.nu * pl.nu));
     text_put(&t, "*AMPLITUDE, NAME=LOAD\n");
     double tend = schedule_tau(PEND, r.om1) + 0.5 * ramp_time(r.om1);
     for (int k = 0; k <= NAMP; k++) {
@@ -255,6 +269,8 @@ static void plate_run(const char *path, const char *txt, int n, curve *c)
         fc.shell.secs[s].vugens = vugens_;
     form_test_open(&fc, &mb, 64);
     int rc = pf_form_shell_open(&sh, &fc.mesh, &fc.shell, 64, err, sizeof err);
+    PF_ASSERT_OK(rc, err);
+    rc = pf_form_shell_carry(&mb, &sh, err, sizeof err);     /* shells alone: the carriers */
     PF_ASSERT_OK(rc, err);
     memset(c, 0, sizeof *c);
     c->cap = 250000;            /* rows: some 83600 increments on the 16 x 16 quarter */
@@ -352,23 +368,23 @@ typedef struct {
     int nrow;
 } mesh_result;
 
-/* n x n quarter of pl: the fixture's case for PLATE and n = 4 (checked
- * against the generator), else the generator's. */
+/* n x n quarter of pl: its fixture's case for n = 4 (checked against the
+ * generator), else the generator's. */
 static mesh_result run_mesh(int n, plate pl)
 {
     plate_ref r = closed_form(pl);
     char *txt = plate_case(n, pl);
-    int fixture = n == 4 && pl.nu == PLATE.nu && pl.share == PLATE.share;
+    int fixture = n == 4 && pl.fixture;
     if (fixture) {
-        char *file = read_all(FIXTURE);
+        char *file = read_all(pl.fixture);
         if (strcmp(file, txt) != 0)
             print_error("%s is not plate_case(4)'s text: write it again from the generator\n",
-                        FIXTURE);
+                        pl.fixture);
         assert_string_equal(file, txt);
         free(file);
     }
     curve c;
-    plate_run(fixture ? FIXTURE : "plate.inp", fixture ? NULL : txt, n, &c);
+    plate_run(fixture ? pl.fixture : "plate.inp", fixture ? NULL : txt, n, &c);
     free(txt);
     mesh_result m = {.n = n, .nrow = c.nrow};
     m.f = fit_pcr(&c, r.om1, FIT_LO, FIT_HI);
@@ -383,10 +399,10 @@ static mesh_result run_mesh(int n, plate pl)
         }
     m.slope = (np * sup - su * sp) / (np * suu - su * su) / (2.0 * YOUNG * THK) - 1.0;
     curve_free(&c);
-    print_message("%2d x %-2d quarter (nu %g, section membrane %g): %6d increments, N_cr %.7g "
+    print_message("%2d x %-2d quarter (nu %g, section membrane %g%s): %6d increments, N_cr %.7g "
                   "N/mm (%+.3e against the closed form; [2, 5] w0: %+.1e), C %.3f, mu %.3f, "
                   "fit rms %.1e of P_cr, %d rows; pre-buckling stiffness %+.1e of 2 E t\n",
-                  n, n, pl.nu, pl.share, c.nrow - 1, m.ncr, m.err, m.f5.pcr / m.f.pcr - 1.0,
+                  n, n, pl.nu, pl.share, pl.alone ? ", S4R alone" : "", c.nrow - 1, m.ncr, m.err, m.f5.pcr / m.f.pcr - 1.0,
                   m.f.C / m.f.pcr, m.f.mu, m.f.rms / m.f.pcr, m.f.npts, m.slope);
     return m;
 }
@@ -410,10 +426,16 @@ static double element_limit(const plate_ref *r)
  * last three meshes (from their differences, which need no limit), the
  * detection's window moving the load by under a tenth of the last
  * refinement's change, the finest mesh within tol_fine of the closed form,
- * Richardson's limit within tol_lim of element_limit. */
-static void converges(const mesh_result *m, int k, double tol_fine, double tol_lim)
+ * Richardson's limit within tol_lim of element_limit; shells alone: every
+ * mesh above the closed form, and the limit from element_limit - tol_lim
+ * to its value with the section's thickness at the bifurcation + tol_lim
+ * (PF_BEND_*'s t = t0 f33, f33 = 1 / det F in the plane, laws/bending/bend.c:
+ * compressed to e_cr with e22 = 0 the plate is 1 / (1 - e_cr) thicker, D
+ * ~ t^3 up by 3 e_cr = 9.9e-4 at N_cr, less on the fit's rows at 0.5 to
+ * 0.9 of it). */
+static void converges(const mesh_result *m, int k, plate pl, double tol_fine, double tol_lim)
 {
-    plate_ref r = closed_form(PLATE);
+    plate_ref r = closed_form(pl);
     const mesh_result *a = &m[k - 3], *b = &m[k - 2], *c = &m[k - 1];
     double p = log2((b->ncr - a->ncr) / (c->ncr - b->ncr));
     double lim = c->ncr + (c->ncr - b->ncr) / (pow(2.0, p) - 1.0), el = element_limit(&r);
@@ -431,20 +453,35 @@ static void converges(const mesh_result *m, int k, double tol_fine, double tol_l
     }
     assert_true(p > 1.8 && p < 2.2);
     assert_true(fabs(c->err) < tol_fine);
-    assert_true(fabs(lim / el - 1.0) < tol_lim);
+    if (!pl.alone) {
+        assert_true(fabs(lim / el - 1.0) < tol_lim);
+        return;
+    }
+    for (int i = 0; i < k; i++)
+        assert_true(m[i].err > 0.0);
+    double thick = 3.0 * el / (YOUNG * THK);
+    print_message("S4R alone: the limit %+.2e from the hourglass term's, the thickness stretch "
+                  "at the bifurcation %+.2e\n", lim / el - 1.0, thick);
+    assert_true(lim / el - 1.0 > -tol_lim && lim / el - 1.0 < thick + tol_lim);
+}
+
+/* The meshes 2, 4, .. 2^k of pl, converging (k = 3: the test, 4: the study). */
+static void mesh_study(plate pl, int k, double tol_fine, double tol_lim)
+{
+    static const int ns[4] = {2, 4, 8, 16};
+    mesh_result m[4];
+    for (int i = 0; i < k; i++)
+        m[i] = run_mesh(ns[i], pl);
+    converges(m, k, pl, tol_fine, tol_lim);
 }
 
 static void test_plate_buckling(void **state)
 {
     (void)state;
-    static const int ns[3] = {2, 4, 8};
-    mesh_result m[3];
-    for (int k = 0; k < 3; k++)
-        m[k] = run_mesh(ns[k], PLATE);
     /* measured: order 1.96, -1.7e-3 on 8 x 8, the limit +3.6e-4 off
      * element_limit: the section's thickness stretch t = t0 f33 under the
      * pre-buckling strain (D ~ t^3; 3.4e-4 on 8 x 8, measured with it off) */
-    converges(m, 3, 2.5e-3, 5e-4);
+    mesh_study(PLATE, 3, 2.5e-3, 5e-4);
 }
 
 /* The shell section's own membrane part through vugens_ (the nearest this
@@ -463,7 +500,7 @@ static void test_plate_buckling(void **state)
 static void test_section_membrane(void **state)
 {
     (void)state;
-    const plate bare = {0.0, 0.0}, sect = {0.0, 0.9};
+    const plate bare = {0.0, 0.0, 0, NULL}, sect = {0.0, 0.9, 0, NULL};
     double d[2];
     for (int k = 0; k < 2; k++) {
         mesh_result a = run_mesh(2 << k, bare), b = run_mesh(2 << k, sect);
@@ -479,15 +516,38 @@ static void test_section_membrane(void **state)
     assert_true(p > 1.8 && p < 2.4);
 }
 
+/* S4R alone (driver/hosts/form_shell_alone.h): no membrane elements, the
+ * plate's E t from the section's membrane part (PF_BEND_ELASTIC's Em = E t,
+ * N = Em [e11, e22, e12]: isotropic with nu = 0), the mass from its
+ * DENSITY=.  The closed form with nu = 0: D = E t^3 / 12 = 833.3 N mm, k = 4
+ * (a / b = 1, simply supported on four edges, one half-wave each way: k =
+ * (m b / a + a / (m b))^2 is least, 4, at m = 1), N_cr = 4 pi^2 D / b^2 =
+ * 3.290 N/mm, and the same Mindlin and hourglass terms as above (they come
+ * from the shell, not from the membrane).  The meshes come from above (the
+ * overlaid plate's from below): with no membranes there is no warp term
+ * (test_section_membrane), the one-point shell's in-plane forces see the
+ * slope at the element's centre only, so the destabilising N w,x^2 / 2
+ * misses the slope's variation within each element; second order, to the
+ * same limit plus the section's thickness stretch (converges). */
+static void test_plate_buckling_alone(void **state)
+{
+    (void)state;
+    /* measured: +11.5 %, +2.8 %, +0.82 %, order 2.13, the limit +1.03e-3
+     * (the study's 4, 8, 16: order 2.04, +5.3e-4) */
+    mesh_study(ALONE, 3, 1e-2, 2e-4);
+}
+
 /* The study of docs/forming.md (PF_BUCKLE_STUDY=1, make study-buckle). */
 static void test_plate_buckling_study(void **state)
 {
     (void)state;
-    static const int ns[4] = {2, 4, 8, 16};
-    mesh_result m[4];
-    for (int k = 0; k < 4; k++)
-        m[k] = run_mesh(ns[k], PLATE);
-    converges(m, 4, 1e-3, 5e-4);
+    mesh_study(PLATE, 4, 1e-3, 5e-4);
+}
+
+static void test_plate_buckling_alone_study(void **state)
+{
+    (void)state;
+    mesh_study(ALONE, 4, 4e-3, 2e-4);
 }
 
 int main(void)
@@ -495,9 +555,11 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_plate_buckling),
         cmocka_unit_test(test_section_membrane),
+        cmocka_unit_test(test_plate_buckling_alone),
     };
     const struct CMUnitTest study[] = {
         cmocka_unit_test(test_plate_buckling_study),
+        cmocka_unit_test(test_plate_buckling_alone_study),
     };
     if (getenv("PF_BUCKLE_STUDY"))
         return cmocka_run_group_tests(study, NULL, NULL);

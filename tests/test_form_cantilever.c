@@ -31,22 +31,16 @@
  *     inextensible) as on the elastic strip; at t = 2, where the tip moves
  *     fastest, the inertia leads: 1.6e-3 short on any mesh, 2.5e-4 with a
  *     quarter of the density.
- *   VK: the same at t = 8; early in the ramp the shells fall short, by
- *     the shells' rotary inertia (form_shell.h, "Rotary inertia").  A
- *     dashpot on the rotations needs I >= c dt / 2 to be stable in central
- *     differences; the host takes I = k_e d_m^2 + c d_m (c the section's
- *     viscous part eta, probed apart from its tangent), some 1e6 times the
- *     physical m t^2 / 12 here, and the strip's bending mode then carries
- *     far more rotary than translational inertia: 5.0 % short at t = 2 on
- *     8 elements (28 % with the host's rule before, which took k from the
- *     whole tangent, eta / dt in it), 1.1 % at 4, 0.25 % at 6; the per-node
- *     floor does not fall with the mesh, so finer meshes fall further
- *     short (3.9 / 5.0 / 7.1 % on 4 / 8 / 16 elements at t = 2).  I goes
- *     with the square root of the density (c d_m), and the deficit with it:
- *     halved at a quarter of the density, and extrapolated to no rotary
- *     inertia the strip agrees with the rig to 2e-3 at every time, the mark
- *     of that cause; a limit of the explicit host (an implicit treatment of
- *     the rotations' dashpot would remove it), not of the law. */
+ *   VK: the same at t = 8 (order 2.17, extrapolated +1.0e-4); early in
+ *     the ramp the strip's translational inertia as the Maxwell strip's,
+ *     more of it: 2.7e-3 short at t = 2 on every mesh, 7.4e-4 with a
+ *     quarter of the density (0.28 of it: the deficit goes with the
+ *     density), extrapolated to no inertia within 2.1e-4 of the rig at
+ *     every time.  The section's dashpot on the
+ *     rotations is implicit (form_shell.h, "The rotations' dashpot"); when
+ *     the rotary inertia carried it (I >= c dt / 2 a node), the strip fell
+ *     3.9 / 5.0 / 7.1 % short at t = 2 on 4 / 8 / 16 elements, the per-node
+ *     floor growing against the bending mode's damping with the mesh. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -257,42 +251,48 @@ static void test_cantilever_vk(void **state)
     (void)state;
     double ref[NT], w[3][NT], wq[NT];
     run_law(&VK, ref, w, wq);
-    double d = w[1][0] / ref[0] - 1.0, dq = wq[0] / ref[0] - 1.0;
+    const int e = NT - 1;
+    double p = log2((w[0][e] - w[1][e]) / (w[1][e] - w[2][e]));
+    double winf = w[2][e] + (w[2][e] - w[1][e]) / (pow(2.0, p) - 1.0);
+    double d = w[1][0] / ref[0] - 1.0, dq = wq[0] / ref[0] - 1.0, spread = 0.0;
+    for (int i = 0; i < NT - 1; i++)
+        for (int k = 0; k < 2; k++)
+            spread = fmax(spread, fabs(w[k][i] / w[2][i] - 1.0));
+    print_message("  order of the tip at t = %g: %.3f; extrapolated %.9g mm (rig %+.2e); "
+                  "t = 2 .. 6: 4 and 8 shells within %.2e of 16\n", TRAMP, p, winf,
+                  winf / ref[e] - 1.0, spread);
     print_message("  deficit at t = %g: %.3e, with a quarter of the density %.3e (ratio %.3f; "
-                  "the rotary inertia's square root of the density: 0.5)\n", t_at(0), d, dq,
-                  dq / d);
-    /* at the end of the ramp the lag has relaxed (exp(-T / tau) = 0.018) */
-    assert_true(fabs(wq[NT - 1] / ref[NT - 1] - 1.0) < 3e-4);
-    /* over the ramp: short of the rig by the rotary inertia's residual (the
-     * head comment), largest at t = 2 where the tip's rate changes fastest
-     * and shrinking with time, larger on the finer meshes (measured at t = 2,
-     * 4, 6: -3.9e-2, -8.8e-3, -1.8e-3 on 4 elements; -5.0e-2, -1.1e-2,
-     * -2.5e-3 on 8; -7.1e-2, -1.6e-2, -3.7e-3 on 16); at t = 8 the mesh
-     * (from above, as the Maxwell strip's) and that residual: +4.1e-4,
-     * +3.8e-5, -9.4e-5 */
-    static const double tol[NT] = {8e-2, 2e-2, 4.5e-3, 5e-4};
-    for (int k = 0; k < 3; k++)
-        for (int i = 0; i < NT; i++) {
-            assert_true(fabs(w[k][i] / ref[i] - 1.0) < tol[i]);
-            if (i > 0)
-                assert_true(w[k][i] / ref[i] - 1.0 > w[k][i - 1] / ref[i - 1] - 1.0);
-            if (k > 0 && i < NT - 1)
-                assert_true(w[k][i] < w[k - 1][i]);
-        }
-    /* the mark of that cause: halved with the density / 4 (I ~ d_m ~
-     * sqrt(density)), and the strip extrapolated to no rotary inertia, w0 =
-     * 2 w(density / 4) - w (the deficit ~ sqrt(density)), agrees with the
-     * rig over the ramp to the level of the Maxwell strip's translational
-     * inertia (~ density, which this extrapolation turns to -1/2 of itself:
-     * 8 elements, measured +1.8e-3, +5.5e-4, +2.3e-4, +2.1e-4) */
-    assert_true(d < 0.0 && dq / d > 0.4 && dq / d < 0.6);
-    print_message("  8 shells extrapolated to no rotary inertia:");
+                  "translational inertia, as the density: 0.25)\n", t_at(0), d, dq, dq / d);
+    print_message("  8 shells extrapolated to no inertia:");
+    double w0[NT];
     for (int i = 0; i < NT; i++) {
-        double w0 = 2.0 * wq[i] - w[1][i];
-        print_message(" %10.6f (%+.2e)", w0, w0 / ref[i] - 1.0);
-        assert_true(fabs(w0 / ref[i] - 1.0) < 2.5e-3);
+        w0[i] = (4.0 * wq[i] - w[1][i]) / 3.0;   /* the deficit ~ density */
+        print_message(" %10.6f (%+.2e)", w0[i], w0[i] / ref[i] - 1.0);
     }
     print_message("\n");
+    /* Measured (4 / 8 / 16 elements at t = 2, 4, 6, 8): -2.71e-3, -4.67e-4,
+     * +1.51e-4, +5.45e-4; -2.65e-3, -4.93e-4, +3.5e-6, +1.99e-4; -2.51e-3,
+     * -4.69e-4, -2.24e-5, +1.22e-4.  At t = 8 the mesh, from above at second
+     * order (2.17, extrapolated +1.0e-4) as the Maxwell strip's; before t = 8
+     * the meshes agree to 2e-4 (1.96e-4)
+     * (the implicit dashpot: with the rotary inertia that carried it, 3.9 /
+     * 5.0 / 7.1 % short at t = 2, growing with the mesh), and what is left
+     * of the rig is the strip's translational inertia (the rig has none) */
+    static const double tol[NT] = {2.75e-3, 5e-4, 1.55e-4, 5.5e-4};
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < NT; i++)
+            assert_true(fabs(w[k][i] / ref[i] - 1.0) < tol[i]);
+    assert_true(w[0][e] > w[1][e] && w[1][e] > w[2][e] && w[2][e] > ref[e]);
+    assert_true(p > 2.1 && p < 2.25);
+    assert_true(fabs(winf / ref[e] - 1.0) < 1.05e-4);
+    assert_true(spread < 2e-4);
+    /* the mark of that cause: a quarter of the density, about a quarter of
+     * the deficit (0.280), and the 8 elements extrapolated to no inertia
+     * agree with the rig to what the Maxwell strip's mesh and membrane
+     * stretch leave (measured -1.07e-4, +8.6e-5, +1.43e-4, +2.10e-4) */
+    assert_true(d < 0.0 && dq / d > 0.27 && dq / d < 0.29);
+    for (int i = 0; i < NT; i++)
+        assert_true(fabs(w0[i] / ref[i] - 1.0) < 2.2e-4);
 }
 
 int main(void)

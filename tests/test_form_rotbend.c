@@ -2,7 +2,7 @@
  * forming host, against the rotation-bending rig (driver/rigs/
  * rotation_bending.h) on the same section through the same vugens_, for the
  * elastic, Voigt-Kelvin and generalized Maxwell laws (PF_BEND_ELASTIC,
- * PF_BEND_VK, PF_BEND_MAXWELL), on 4 and 8 elements.
+ * PF_BEND_VK, PF_BEND_MAXWELL), on 4 and 8 elements (VK on 16 too).
  *
  * The strip: L x W = 20 x 25 mm, t = 0.2 mm, ne x 1 elements, x = 0 clamped,
  * the end x = L turned about y and free to move (the rig's bending length
@@ -47,26 +47,28 @@ typedef struct {
     const char *elset;
     int nprops, nstatev;
     double props[17];
-    double worst[2], end[2];    /* relative differences allowed on 4 and 8 elements: the
-                                 * worst from TS on, at the end */
+    int meshes;                 /* 4, 8 (and 16) elements */
+    double worst[3], end[3];    /* relative differences allowed on them: the worst from
+                                 * TS on, at the end */
 } law;
 
 /* Doerr et al. 2017 Table 1 at 10 rpm (VK), its E alone (elastic), the
  * rig-fit fixture's two-branch Maxwell (fixtures/cases/
  * fit_maxwell_rotation_bending.inp).  Measured (worst from TS on; at the
  * end) on 4 / 8 elements: elastic 1.8e-3 / 9.1e-4; -1.6e-4 / -2.2e-5 (the
- * ringing the start leaves, the mesh); VK 4.0e-5 / 5.9e-5; -3.6e-5 /
- * -3.4e-5 (1.2e-4 / 5.4e-4 worst with the rotary inertia before the host
- * split the tangent's viscous part off, form_shell.h); Maxwell 1.4e-4 /
- * 8.3e-5; -1.5e-5 / -9.6e-6. */
+ * ringing the start leaves, the mesh); Maxwell 1.4e-4 / 8.3e-5; -1.5e-5 /
+ * -9.6e-6; VK, on 16 elements too, 3.62e-5 / 3.44e-5 / 3.58e-5; -3.62e-5 /
+ * -3.38e-5 / -3.26e-5 (the mesh converging at first order to about
+ * -3.1e-5; the section's dashpot implicit, form_shell.h: with the rotary
+ * inertia that carried it, 4.0e-5 / 5.9e-5 worst on 4 / 8). */
 static const law LAWS[3] = {
-    {"PF_BEND_ELASTIC_STRIP", 8, 3, {THK, 1, 0, 90, 1, 1, 0, 125}, {2.5e-3, 1.2e-3},
+    {"PF_BEND_ELASTIC_STRIP", 8, 3, {THK, 1, 0, 90, 1, 1, 0, 125}, 2, {2.5e-3, 1.2e-3},
      {2.5e-4, 4e-5}},
-    {"PF_BEND_VK_T1", 12, 7, {THK, 1, 0, 90, 1, 1, 0, 125, 250, 0, 0, 1}, {8e-5, 1.2e-4},
-     {6e-5, 6e-5}},
+    {"PF_BEND_VK_T1", 12, 7, {THK, 1, 0, 90, 1, 1, 0, 125, 250, 0, 0, 1}, 3,
+     {3.7e-5, 3.5e-5, 3.65e-5}, {3.7e-5, 3.45e-5, 3.3e-5}},
     {"PF_BEND_MAXWELL_TAPE", 17, 11,
-     {THK, 1, 0, 90, 1, 1, 0, 50, 2, 500, 1000, 0, 0, 500, 100, 0, 0}, {2.5e-4, 1.5e-4},
-     {3e-5, 2e-5}},
+     {THK, 1, 0, 90, 1, 1, 0, 50, 2, 500, 1000, 0, 0, 500, 100, 0, 0}, 2,
+     {2.5e-4, 1.5e-4}, {3e-5, 2e-5}},
 };
 
 /* ---- the end's rotation ---- */
@@ -203,7 +205,7 @@ static void test_rotation_bending_laws(void **state)
         const law *l = &LAWS[k];
         pf_rig_table tab;
         run_rig(l, &tab);
-        for (int q = 0; q < 2; q++) {
+        for (int q = 0; q < l->meshes; q++) {
             int ne = 4 << q;
             end_moment s;
             run_strip(l, ne, &s);

@@ -698,14 +698,13 @@ static void test_rotation_bending_vk(void **state)
                       "%.9g, %+.2e); worst relative difference from t = %.3g s on: %.2e\n",
                       ne[k], sf.m[RB_ROWS], RB_PHI, mend, dend, sf.t[2], worst);
         /* the start-up transient of the step in speed (the rig has no inertia)
-         * and the mesh: within 1.5 % / 0.5 % from 0.1 s on (measured 6.7e-3 /
-         * 3.0e-3).  The end row samples that ringing: +1.9e-4 / +1.6e-4, the
-         * rows from 0.38 s on within 2.6e-3 / 4.7e-4 (before the host split
-         * the section's viscous part off the rotary inertia, form_shell.h, the
-         * heavier rotations rang less: +1.0e-3 / +4.0e-5 at the end);
-         * tests/test_form_rotbend.c starts smoothly and holds the end to 4e-5 */
-        assert_true(worst < (k == 0 ? 0.015 : 0.005));
-        assert_true(fabs(dend) < (k == 0 ? 1.2e-3 : 5e-4));
+         * and the mesh: measured 2.85e-3 / 2.04e-3 from 0.1 s on; the end row
+         * +9.6e-6 / +1.1e-5 (with the rotary inertia that carried the
+         * section's dashpot before it was made implicit, form_shell.h, the
+         * heavy rotations rang: 6.7e-3 / 3.0e-3 and +1.9e-4 / +1.6e-4);
+         * tests/test_form_rotbend.c starts smoothly */
+        assert_true(worst < (k == 0 ? 3e-3 : 2.2e-3));
+        assert_true(fabs(dend) < 1e-4);
     }
     pf_rig_table_free(&tab);
 }

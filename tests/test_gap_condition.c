@@ -70,11 +70,16 @@ static void write_twin(double q, int seed)
             "COND2=temp_C, XMAX=0.5, SKIP=0.05, OPTIMIZER=LEVENBERG MARQUARDT\n*FREE\n" \
             " 8, 1., 10000.\n 9, 1., 100000.\n"
 
-static void write_plan(const char *by)
+static void write_cases(void)
 {
     cli_write("vk.inp", SEC(12) "300.\n 1000., 0., 0., 1.\n" FIT);
     cli_write("temperature.inp", SEC(15) "300.\n 1000., 0., 0., 1., 1000., 260., 273.15\n" FIT
               " 13, -30000., 30000.\n");
+}
+
+static void write_plan(const char *by)
+{
+    write_cases();
     char plan[512];
     snprintf(plan, sizeof plan, "*GAP, NAME=by temperature, HOLDOUT=CONDITION, BY=%s\n"
              "*BASE, CASE=vk.inp\n*EFFECT, NAME=temperature, CASE=temperature.inp, MODIFIER\n"
@@ -151,10 +156,51 @@ static void test_by_a_missing_condition(void **state)
                                 "(rate_rpm), and a fit without it has no curve"));
 }
 
+/* The regimes are the condition tuples: held out one specimen at a time and
+ * grouped by COND1 (one speed), the three temperatures are three regimes
+ * (they were one, "1", while regimes were keyed by COND1 alone), named
+ * by the speed and the temperature, each with its own replicate noise,
+ * and the temperature dependence shows where it acts: the held-out base
+ * is worst at the ends of the range. */
+static void test_regimes_by_the_condition_tuple(void **state)
+{
+    (void)state;
+    write_twin(9600, 3);
+    write_cases();
+    cli_write("plan.inp", "*GAP, NAME=by specimen, HOLDOUT=SPECIMEN\n*BASE, CASE=vk.inp\n"
+                          "*EFFECT, NAME=temperature, CASE=temperature.inp, MODIFIER\n"
+                          "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=200, SEED=3\n");
+    static char buf[1 << 17];
+    cli_gap_json("plan.inp", buf, sizeof buf);
+    const char *where = strstr(buf, "\"where\": [");
+    assert_non_null(where);
+    const char *end = strchr(where, ']');
+    const char *tuple[3] = {"1;245", "1;260", "1;275"};
+    double rmse[3];
+    for (int t = 0; t < 3; t++) {
+        char key[64];
+        snprintf(key, sizeof key, "\"condition\": \"%s\"", tuple[t]);
+        const char *r = strstr(where, key);
+        assert_non_null(r);
+        assert_true(r < end);
+        const char *n = strstr(r, "\"noise\": ");
+        assert_non_null(n);
+        assert_true(atof(n + 9) > 0);   /* three replicates: a noise of its own */
+        rmse[t] = atof(strstr(r, "\"rmse\": ") + 8);
+        print_message("WHERE %s, 0.05-0.25: rmse %.4g, noise %.4g\n", tuple[t], rmse[t],
+                      atof(n + 9));
+    }
+    assert_null(strstr(where, "\"condition\": \"1\""));
+    assert_true(rmse[0] > rmse[1] && rmse[2] > rmse[1]);
+    const char *v = cli_json_member(buf, "temperature", "verdict");
+    print_message("temperature by specimen: %.*s\n", (int)strcspn(v + 1, "\""), v + 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_held_out_by_temperature),
+        cmocka_unit_test(test_regimes_by_the_condition_tuple),
         cmocka_unit_test(test_by_a_missing_condition),
     };
     return cmocka_run_group_tests(tests, cli_setup, cli_teardown);

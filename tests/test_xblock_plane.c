@@ -122,11 +122,61 @@ static void test_inverted_f_is_refused(void **state)
                      PF_ERR_SINGULAR);
 }
 
+/* The whole-block form (pf_xblock_kinematics_lanes, the point host's) is
+ * the point form and pf_xblock_stage_new to the bit, for blocks of whole
+ * chunks, a chunk and a rest, and less than a chunk; one inverted F
+ * anywhere in the block fails it. */
+static void test_block_form_is_the_point_form(void **state)
+{
+    (void)state;
+    static const int sizes[5] = {1, 7, 8, 13, 24};
+    for (int z = 0; z < 5; z++) {
+        int n = sizes[z];
+        pf_xblock w, v;
+        assert_true(pf_xblock_alloc(&w, n, 0) && pf_xblock_alloc(&v, n, 0));
+        double Fp[24][9], Up[24][9], Fc[5 * 24], Uc[4 * 24], U1c[4 * 24];
+        for (int i = 0; i < n; i++) {
+            pf_mat3_identity(Fp[i]), pf_mat3_identity(Up[i]);
+            for (int j = 0; j < 4; j++)
+                Uc[i + j * n] = j < 3 ? 1.0 : 0.0;
+        }
+        for (int k = 0; k < 60; k++) {
+            for (int i = 0; i < n; i++) {
+                double Fn[9], R1[9], U1[9], D[9], S[3];
+                next_f(Fp[i], 1000 * z + 100 * i + k, Fn);
+                const double col[5] = {Fn[0], Fn[4], Fn[8], Fn[1], Fn[3]};
+                for (int j = 0; j < 5; j++)
+                    Fc[i + j * n] = col[j];
+                assert_int_equal(pf_xblock_kinematics_plane(Up[i], Fn, R1, U1, D, S).code,
+                                 PF_OK);
+                pf_xblock_stage_new(&v, n, i, 1, D, S, U1, Fn);
+                memcpy(Fp[i], Fn, sizeof Fn), memcpy(Up[i], U1, sizeof U1);
+            }
+            assert_int_equal(pf_xblock_kinematics_lanes(&w, n, Fc, Uc, U1c), 0);
+            for (int j = 0; j < 4 * n; j++) {
+                assert_true(same_bits(w.strain[j], v.strain[j]));
+                assert_true(same_bits(w.stretch1[j], v.stretch1[j]));
+                assert_true(same_bits(U1c[j], v.stretch1[j]));
+            }
+            for (int j = 0; j < n; j++)
+                assert_true(same_bits(w.spin[j], v.spin[j]));
+            for (int j = 0; j < 5 * n; j++)
+                assert_true(same_bits(w.defgrad1[j], v.defgrad1[j]));
+            memcpy(Uc, U1c, 4 * (size_t)n * sizeof(double));
+        }
+        Fc[n - 1] = -Fc[n - 1];   /* the last point's first row: det F < 0 */
+        Fc[n - 1 + 3 * n] = -Fc[n - 1 + 3 * n];
+        assert_int_equal(pf_xblock_kinematics_lanes(&w, n, Fc, Uc, U1c), -1);
+        pf_xblock_free(&w), pf_xblock_free(&v);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fast_path_is_the_general_formula),
         cmocka_unit_test(test_inverted_f_is_refused),
+        cmocka_unit_test(test_block_form_is_the_point_form),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

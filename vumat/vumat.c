@@ -12,10 +12,12 @@
 #include "core/report.h"
 #include "core/tensor.h"
 #include "vumat/layout.h"
+#include "laws/membrane/xchunk.h"
 #include "laws/membrane/xlaw.h"
 
+#include <assert.h>
+#include <float.h>
 #include <math.h>
-#include <string.h>
 
 #define PF_VUMAT_MAX_PROPS 256
 
@@ -90,24 +92,46 @@ static inline void unpack_kinematics(const pf_real *U0, const pf_real *U1, const
 }
 
 /* 1 when every entry of the block's variables (column-major: the n nb
- * entries of each at a[0 .. n nb)) is finite: x * 0 is 0 for a finite x and
- * NaN otherwise, in four running sums (scalars, so the compiler pairs them
- * in vectors).  Only when this fails are the points searched one by one for
+ * entries of each at a[0 .. n nb)) is finite, by their sum: a NaN or an
+ * infinity makes it NaN or infinite, and so, rarely, may finite entries
+ * (an overflow), which only sends the block to the search below.  Sixteen
+ * running sums (scalars, which gcc packs in vectors), one addition an
+ * entry.  Only when this fails are the points searched one by one for
  * the culprit. */
-static int block_finite(const pf_finite_var *v, int nvars, int nb)
+PF_XCHUNK_CLONES static int block_finite(const pf_finite_var *v, int nvars, int nb)
 {
-    double z0 = 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
+    double z0 = 0, z1 = 0, z2 = 0, z3 = 0, z4 = 0, z5 = 0, z6 = 0, z7 = 0;
+    double z8 = 0, z9 = 0, z10 = 0, z11 = 0, z12 = 0, z13 = 0, z14 = 0, z15 = 0;
+    double y0 = 0, y1 = 0, y2 = 0, y3 = 0, y4 = 0, y5 = 0, y6 = 0;
     for (int m = 0; m < nvars; m++) {
         size_t len = v[m].n > 0 ? (size_t)v[m].n * (size_t)nb : 0, i = 0;
         const pf_real *a = v[m].a;
-        for (; i + 4 <= len; i += 4) {
-            z0 += (double)a[i] * 0.0, z1 += (double)a[i + 1] * 0.0;
-            z2 += (double)a[i + 2] * 0.0, z3 += (double)a[i + 3] * 0.0;
+        for (; i + 16 <= len; i += 16) {
+            z0 += (double)a[i], z1 += (double)a[i + 1], z2 += (double)a[i + 2];
+            z3 += (double)a[i + 3], z4 += (double)a[i + 4], z5 += (double)a[i + 5];
+            z6 += (double)a[i + 6], z7 += (double)a[i + 7], z8 += (double)a[i + 8];
+            z9 += (double)a[i + 9], z10 += (double)a[i + 10], z11 += (double)a[i + 11];
+            z12 += (double)a[i + 12], z13 += (double)a[i + 13], z14 += (double)a[i + 14];
+            z15 += (double)a[i + 15];
         }
-        for (; i < len; i++)
-            z0 += (double)a[i] * 0.0;
+        /* the rest on sums of their own: one running sum would chain every
+         * addition of a short block (nblock 1) */
+        if (i + 8 <= len) {
+            z0 += (double)a[i], z1 += (double)a[i + 1], z2 += (double)a[i + 2];
+            z3 += (double)a[i + 3], z4 += (double)a[i + 4], z5 += (double)a[i + 5];
+            z6 += (double)a[i + 6], z7 += (double)a[i + 7], i += 8;
+        }
+        if (i + 4 <= len)
+            y0 += (double)a[i], y1 += (double)a[i + 1], y2 += (double)a[i + 2],
+                y3 += (double)a[i + 3], i += 4;
+        if (i + 2 <= len)
+            y4 += (double)a[i], y5 += (double)a[i + 1], i += 2;
+        if (i < len)
+            y6 += (double)a[i];
     }
-    return z0 + z1 + z2 + z3 == 0.0;
+    double t = ((z0 + z1) + (z2 + z3)) + ((z4 + z5) + (z6 + z7)) + ((z8 + z9) + (z10 + z11)) +
+               ((z12 + z13) + (z14 + z15)) + ((y0 + y1) + (y2 + y3)) + ((y4 + y5) + y6);
+    return t - t == 0.0;
 }
 
 /* The first point below k whose results are not finite (they are checked
@@ -144,58 +168,74 @@ typedef struct {
     pf_real *strain, *stress1, *state1, *eint1, *einel1;
 } xarrays;
 
-/* Columns 0 .. n-1 of points k0 .. k0+PF_XCHUNK-1 into a chunk's rows. */
-static void load_cols(double (*dst)[PF_XCHUNK], const pf_real *src, int n, int nb, int k0)
+/* A column's eight values at src into a chunk row and back, written out:
+ * gcc makes a loop of copies a call to memcpy, eight statements a vector
+ * load and store or two. */
+static_assert(PF_XCHUNK == 8, "row_in and row_out copy eight lanes");
+PF_XCHUNK_INLINE void row_in(double *restrict d, const pf_real *restrict s)
 {
-    for (int j = 0; j < n; j++) {
-        const pf_real *col = src + (size_t)j * (size_t)nb + (size_t)k0;
-        for (int i = 0; i < PF_XCHUNK; i++)
-            dst[j][i] = (double)col[i];
-    }
+    d[0] = (double)s[0], d[1] = (double)s[1], d[2] = (double)s[2], d[3] = (double)s[3];
+    d[4] = (double)s[4], d[5] = (double)s[5], d[6] = (double)s[6], d[7] = (double)s[7];
 }
 
-static void store_cols(pf_real *dst, const double (*src)[PF_XCHUNK], int n, int nb, int k0)
+PF_XCHUNK_INLINE void row_out(pf_real *restrict d, const double *restrict s)
 {
-    for (int j = 0; j < n; j++) {
-        pf_real *col = dst + (size_t)j * (size_t)nb + (size_t)k0;
-        for (int i = 0; i < PF_XCHUNK; i++)
-            col[i] = (pf_real)src[j][i];
-    }
+    d[0] = (pf_real)s[0], d[1] = (pf_real)s[1], d[2] = (pf_real)s[2], d[3] = (pf_real)s[3];
+    d[4] = (pf_real)s[4], d[5] = (pf_real)s[5], d[6] = (pf_real)s[6], d[7] = (pf_real)s[7];
+}
+
+/* Columns 0 .. n-1 of points k0 .. k0+PF_XCHUNK-1 into a chunk's rows. */
+PF_XCHUNK_INLINE void load_cols(double (*restrict dst)[PF_XCHUNK], const pf_real *restrict src,
+                                int n, int nb, int k0)
+{
+    for (int j = 0; j < n; j++)
+        row_in(dst[j], src + (size_t)j * (size_t)nb + (size_t)k0);
+}
+
+PF_XCHUNK_INLINE void store_cols(pf_real *restrict dst, const double (*restrict src)[PF_XCHUNK],
+                                 int n, int nb, int k0)
+{
+    for (int j = 0; j < n; j++)
+        row_out(dst + (size_t)j * (size_t)nb + (size_t)k0, src[j]);
 }
 
 /* Points k0 .. k0+PF_XCHUNK-1 into a chunk; a density outside [0, inf)
  * flags its point (check_density reports it). */
-static void chunk_load(const xarrays *a, int k0, pf_xchunk *c)
+PF_XCHUNK_INLINE void chunk_load(const xarrays *a, int k0, pf_xchunk *c)
 {
     load_cols(c->de, a->strain, 4, a->nb, k0);
     load_cols(c->U0, a->stretch0, 4, a->nb, k0);
     load_cols(c->U1, a->stretch1, 4, a->nb, k0);
     load_cols(c->s_old, a->stress0, 4, a->nb, k0);
     load_cols(c->sv_old, a->state0, a->nsv, a->nb, k0);
-    memcpy(c->sv_new, c->sv_old, (size_t)a->nsv * sizeof c->sv_old[0]);
+    load_cols(c->sv_new, a->state0, a->nsv, a->nb, k0);
+    double rho[PF_XCHUNK];   /* a local row: the block's arrays may alias c */
+    row_in(rho, a->density + k0);
     for (int i = 0; i < PF_XCHUNK; i++) {
-        double rho = (double)a->density[k0 + i];
-        c->bad[i] = isfinite(rho) && rho >= 0.0 ? 0.0 : 1.0;
+        double b = rho[i] >= 0.0 ? 0.0 : 1.0;
+        c->bad[i] = rho[i] <= DBL_MAX ? b : 1.0;   /* selects: a && would be a branch */
     }
 }
 
 /* The chunk's answers, with the energies formed as the point path forms
  * them (the zero 23, 31 terms included). */
-static void chunk_store(const xarrays *a, int k0, const pf_xchunk *c)
+PF_XCHUNK_INLINE void chunk_store(const xarrays *a, int k0, const pf_xchunk *c)
 {
     store_cols(a->stress1, c->s_new, 4, a->nb, k0);
     store_cols(a->strain + 2 * (size_t)a->nb, c->de + 2, 1, a->nb, k0);
     store_cols(a->state1, c->sv_new, a->nsv, a->nb, k0);
+    double rho[PF_XCHUNK], ei[PF_XCHUNK], en[PF_XCHUNK];   /* local rows, as in chunk_load */
+    row_in(rho, a->density + k0), row_in(ei, a->eint0 + k0), row_in(en, a->einel0 + k0);
     for (int i = 0; i < PF_XCHUNK; i++) {
-        size_t k = (size_t)k0 + (size_t)i;
         double w = 0.0 + 0.5 * (c->s_old[0][i] + c->s_new[0][i]) * c->de[0][i] +
                    0.5 * (c->s_old[1][i] + c->s_new[1][i]) * c->de[1][i] +
                    0.5 * (c->s_old[2][i] + c->s_new[2][i]) * c->de[2][i] +
                    1.0 * (c->s_old[3][i] + c->s_new[3][i]) * c->de[3][i] + 0.0 + 0.0;
-        double rho = (double)a->density[k] > 0.0 ? (double)a->density[k] : 1.0;
-        a->eint1[k] = (pf_real)(a->eint0[k] + w / rho);
-        a->einel1[k] = (pf_real)(a->einel0[k] + c->e_inelas[i] / rho);
+        /* rho, or 1 for rho = 0: a select of 1.0 itself would be a branch around w / 1 */
+        double r = rho[i] + (rho[i] > 0.0 ? 0.0 : 1.0);
+        ei[i] = ei[i] + w / r, en[i] = en[i] + c->e_inelas[i] / r;
     }
+    row_out(a->eint1 + k0, ei), row_out(a->einel1 + k0, en);
 }
 
 /* The whole chunks of a plane-stress block through the law's chunk kernel:
@@ -203,7 +243,8 @@ static void chunk_store(const xarrays *a, int k0, const pf_xchunk *c)
  * needs the point path, which then runs the block from its start and
  * reports it in point order (it reads nothing the chunks wrote: the
  * thickness slot of strainInc is an output in plane stress). */
-static int run_chunks(const pf_xlaw *law, const pf_xprep *prep, double dt, const xarrays *a)
+PF_XCHUNK_CLONES static int run_chunks(const pf_xlaw *law, const pf_xprep *prep, double dt,
+                                       const xarrays *a)
 {
     pf_xchunk c;
     int k0 = 0;

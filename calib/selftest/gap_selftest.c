@@ -658,7 +658,52 @@ int pf_gap_twin_score(const pf_entries *e, pf_gap_twin_writer write, pf_gap_twin
     if (pf_gap_tally_scored(role, *size) && (rc = truth(ctx, &s, &shrink, err, errlen)) != 0)
         return rc;
     pf_gap_tally_add(t, kind, role, *size, &s, shrink);
+    return t->list && role == PF_GAP_HIDDEN
+               ? pf_gap_sizes_add(t->list, t->kind_names[kind], *size, &s, pf_gap_top(&s), err,
+                                  errlen)
+               : 0;
+}
+
+int pf_gap_sizes_begin(const pf_gap_selftest_opts *o, char *err, size_t errlen)
+{
+    FILE *f = o->sizes ? fopen(o->sizes, "w") : NULL;
+    if (o->sizes && (!f || ((fputs("kind,size,size_over_noise,verdict,top\n", f) < 0) |
+                               (fclose(f) != 0)))) {
+        pf_errbuf(err, errlen, "cannot write %s", o->sizes);
+        return -1;
+    }
     return 0;
+}
+
+int pf_gap_sizes_add(const pf_gap_selftest_opts *o, const char *kind, double size,
+                     const pf_gap_summary *s, int top, char *err, size_t errlen)
+{
+    FILE *f = o->sizes ? fopen(o->sizes, "a") : NULL;
+    if (o->sizes && (!f || ((fprintf(f, "%s,%.6g,%.6g,%s,%d\n", kind, size, s->size[0],
+                                    s->verdict[0], top == 0) < 0) | (fclose(f) != 0)))) {
+        pf_errbuf(err, errlen, "cannot write %s", o->sizes);
+        return -1;
+    }
+    return 0;
+}
+
+int pf_gap_only(const pf_gap_selftest_opts *o, const char *const *names, int n, int kind,
+                char *err, size_t errlen)
+{
+    if (!o->only)
+        return 0;
+    int known = 0;
+    for (int k = 0; k < n; k++)
+        known |= strcmp(o->only, names[k]) == 0;
+    if (!known) {
+        char list[256] = "";
+        for (int k = 0; k < n; k++)
+            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", k ? ", " : "",
+                     names[k]);
+        pf_errbuf(err, errlen, "--only %s: not a scenario of this menu (%s)", o->only, list);
+        return -1;
+    }
+    return strcmp(o->only, names[kind]) != 0;
 }
 
 void pf_gap_cubic_rows(const pf_gap_summary *s, double cond, int nrep, const pf_rig_table *all,

@@ -75,6 +75,10 @@ static const ikind HIDDEN[IT_HIDDEN] = {IT_VISCOUS, IT_ADHESION, IT_STRIBECK, IT
 static const char *const HIDDEN_NAME[IT_HIDDEN] = {"viscous", "adhesion", "stribeck",
                                                    "temperature"};
 
+/* Every kind's name (--only, the sizes' CSV). */
+static const char *const KIND_NAME[IT_KINDS] = {"viscous",     "adhesion",   "stribeck", "none",
+                                                "offmenu",     "temperature", "none_t"};
+
 static int thermal_design(ikind k)
 {
     return k == IT_TEMPERATURE || k == IT_NONE_T;
@@ -347,10 +351,14 @@ static itwin draw_twin(int k, ikind kind)
 int pf_gap_selftest_interface(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
                               size_t errlen)
 {
-    pf_gap_tally t = {.size_lo = INFINITY};
-    int rc = 0, ntwins = o->ntwins;
+    pf_gap_tally t = {.size_lo = INFINITY, .list = o->sizes ? o : NULL, .kind_names = KIND_NAME};
+    int rc = pf_gap_sizes_begin(o, err, errlen), ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < IT_KINDS; kind++) {
+            if ((rc = pf_gap_only(o, KIND_NAME, IT_KINDS, kind, err, errlen)) != 0) {
+                rc = rc < 0 ? rc : 0;
+                continue;
+            }
             itwin tw = draw_twin(k, (ikind)kind);
             pf_gap_selftest_step(o, k * IT_KINDS + kind, ntwins * IT_KINDS);
             rc = one_twin(e, &tw, o, &t, err, errlen);

@@ -38,7 +38,11 @@
  * viscosity); base the isothermal viscous law (ETA, NV free), menu
  * {temperature (QV free too), friction (TAUF free too: an isothermal
  * rival)}.  Recovered: temperature the ladder's top; a false positive: any
- * accepted with QV = 0.  Its size: the truth with and without QV. */
+ * accepted with QV = 0.  Its size: the truth with and without QV.  On the
+ * same design, the shear stiffness' temperature: G12 times exp(QG x) (the
+ * model layer's QG, calib/model_membrane.c) log-uniform in QG_LO..QG_HI
+ * hidden beside an isothermal viscosity, menu {stiffness temperature (QG
+ * free under *FREE, RIG), temperature of the viscosity, friction}. */
 #include "calib/gap_int.h"
 
 #include "driver/io/errbuf.h"
@@ -70,14 +74,21 @@
 #define DFSLIP_HI 0.05
 #define QV_LO 1500.0    /* K: the hidden activation temperature of the viscosity, */
 #define QV_HI 25000.0   /* log-uniform (a_T(180 C) 1.15 to 10.3 about TREF 200 C) */
+#define QG_LO 100.0     /* K: the hidden activation temperature of G12, log-uniform */
+#define QG_HI 4000.0    /* (G12(180 C) / G12(200 C) 1.01 to 1.47) */
 
 /* Hidden friction, nothing, friction off the menu, hidden matrix viscosity;
  * on the force-displacement design: hidden intra-ply slip, nothing; on the
  * thermal design: a hidden temperature dependence of the viscosity,
- * nothing (an isothermal one). */
+ * nothing (an isothermal one), one of the shear stiffness. */
 typedef enum {
-    WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_SLIP, WT_NONE_FD, WT_THERMAL, WT_NONE_T, WT_KINDS
+    WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_SLIP, WT_NONE_FD, WT_THERMAL, WT_NONE_T,
+    WT_STIFF, WT_KINDS
 } wkind;
+
+/* Every kind's name (--only, the sizes' CSV). */
+static const char *const KIND_NAME[WT_KINDS] = {
+    "friction", "none", "offmenu", "rate", "slip", "none_fd", "temperature", "none_t", "stiffness"};
 
 #define WT_FD(kind) ((kind) == WT_SLIP || (kind) == WT_NONE_FD)
 #define WT_T(kind) ((kind) >= WT_THERMAL)
@@ -126,12 +137,12 @@ static int write_curves(const pf_entries *e, const char *case_path, const hidden
     FILE *f = fopen(out, "w");
     int rc = f ? 0 : -1;
     if (f) {
-        if (h->nrig)
-            fprintf(f, "# plyform gap woven twin of %s, %s = %g, %s = %g, %s = %g\n",
-                    case_path, h->rig[0], h->rv[0], h->rig[1], h->rv[1], h->rig[2], h->rv[2]);
-        else
-            fprintf(f, "# plyform gap woven twin of %s, prop %d = %g\n", case_path,
-                    h->idx[0] + 1, h->v[0]);
+        fprintf(f, "# plyform gap woven twin of %s", case_path);
+        for (int i = 0; i < h->nrig; i++)
+            fprintf(f, ", %s = %g", h->rig[i], h->rv[i]);
+        if (!h->nrig)
+            fprintf(f, ", prop %d = %g", h->idx[0] + 1, h->v[0]);
+        fprintf(f, "\n");
         fprintf(f, "series,x,y");
         for (int j = 0; j < fc.curves.ncond; j++)
             fprintf(f, ",c%d", j + 1);
@@ -221,6 +232,8 @@ static int write_case(const char *fixture, const char *data, const char *out)
               "VALIDATE=thermal_temperature_be.inp\n"
 #define EFF_TF "*EFFECT, NAME=friction, CASE=thermal_friction_pf.inp, " \
                "VALIDATE=thermal_friction_be.inp\n"
+#define EFF_G "*EFFECT, NAME=stiffness temperature, CASE=thermal_stiffness_pf.inp, " \
+              "VALIDATE=thermal_stiffness_be.inp\n"
 
 #define EFF_S "*EFFECT, NAME=slip, CASE=fd_slip.inp, RIG\n"
 #define EFF_SF "*EFFECT, NAME=friction, CASE=fd_friction.inp\n"
@@ -232,7 +245,7 @@ static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
                                             EFF_F EFF_L EFF_M EFF_FM EFF_R, EFF_L,
                                             EFF_R EFF_F EFF_L EFF_M EFF_FM,
                                             EFF_S EFF_SF EFF_FS, EFF_S EFF_SF EFF_FS,
-                                            EFF_T EFF_TF, EFF_T EFF_TF};
+                                            EFF_T EFF_TF, EFF_T EFF_TF, EFF_G EFF_T EFF_TF};
 
 /* One test's twin: dir/NAME.csv generated through the fixture case
  * gap_woven_PRE GEN SUF.inp, and the fixture cases gap_woven_PRE KIND
@@ -276,7 +289,7 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
 {
     static const char *const kinds[6] = {"seed", "friction", "locking", "misalignment",
                                          "friction_misalignment", "rate"};
-    static const char *const thermal[3] = {"rate", "temperature", "friction"};
+    static const char *const thermal[4] = {"rate", "temperature", "friction", "stiffness"};
     static const char *const fd[4] = {"seed", "slip", "friction", "friction_slip"};
     static const char *const tests[2] = {"pf", "be"};
     const char *fx = o->fixtures, *iv = pf_gap_selftest_interval(o, 1);
@@ -293,7 +306,7 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
     }
     design d = {"", kind == WT_RATE ? "rate" : "friction", 6, kinds};
     if (WT_T(kind))
-        d = (design){"thermal_", "temperature", 3, thermal};
+        d = (design){"thermal_", "temperature", 4, thermal};
     sums zpf = {0};
     for (int t = 0; t < 2; t++) {
         snprintf(suf, sizeof suf, "_%s", tests[t]);
@@ -377,6 +390,9 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, wkind ki
         return rc;
     double size = sqrt(z.se_effect / z.se_noise), truth = NAN;
     int top = named(&s, kind);
+    if (!WT_NOTHING(kind) && kind != WT_OFFMENU &&
+        (rc = pf_gap_sizes_add(o, KIND_NAME[kind], size, &s, top, err, errlen)) != 0)
+        return rc;
     if (WT_NOTHING(kind))
         t->n[kind]++, t->hits[kind] += top >= 0;
     else if (kind == WT_OFFMENU)
@@ -413,8 +429,12 @@ static hidden draw_hidden(wkind kind, unsigned long long *rng)
         h.v[0] = QV_LO * pow(QV_HI / QV_LO, pf_fit_uniform(rng));
         h.v[1] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(rng));
         h.v[2] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(rng);
-        if (kind == WT_NONE_T)
+        if (kind == WT_NONE_T || kind == WT_STIFF)
             h.v[0] = 0;   /* the same viscosity, isothermal */
+        if (kind == WT_STIFF) {   /* QG sizes it (QV = 0 either way) */
+            h.nrig = 1, h.rig[0] = "QG";
+            h.rv[0] = QG_LO * pow(QG_HI / QG_LO, pf_fit_uniform(rng));
+        }
     } else if (WT_FD(kind)) {
         hidden fd = {.nrig = 3, .rig = {"ESLIP", "FSLIP", "DFSLIP"}};
         h = fd;
@@ -428,9 +448,9 @@ static hidden draw_hidden(wkind kind, unsigned long long *rng)
     return h;
 }
 
-enum { NFAM = 4 };
-static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL};
-static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature"};
+enum { NFAM = 5 };
+static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL, WT_STIFF};
+static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature", "stiffness"};
 
 /* The pooled rates of a tally.  The coverage is the angle designs' (Fig. 39
  * and thermal): with two specimens the slip twins get no interval, and
@@ -524,9 +544,13 @@ int pf_gap_selftest_woven(const pf_entries *e, const pf_gap_selftest_opts *o, ch
                           size_t errlen)
 {
     wtally t = {.size_lo = INFINITY};
-    int rc = 0, ntwins = o->ntwins;
+    int rc = pf_gap_sizes_begin(o, err, errlen), ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < WT_KINDS; kind++) {
+            if ((rc = pf_gap_only(o, KIND_NAME, WT_KINDS, kind, err, errlen)) != 0) {
+                rc = rc < 0 ? rc : 0;
+                continue;
+            }
             /* the first two kinds keep the seeds of the two-scenario version */
             unsigned long long rng = 0x9E3779B97F4A7C15ULL *
                 (unsigned long long)(kind < 2 ? 2 * k + kind + 1 : kind * ntwins + k + 1);

@@ -23,10 +23,17 @@ typedef struct xthread xthread;
 
 /* Two sets of points: the state after the last accepted increment (cur) and
  * the answer of the latest try (1 - cur); accepting swaps them.  Of each
- * set, F, R and U are kept per point (the kinematics read them); the
- * stress, state, energies, stretch and defgrad as vumat_'s arrays of each
+ * set, the stress, state and energies are kept as vumat_'s arrays of each
  * block (img), copied into and out of the block buffers whole, and into
- * the points (s_gn, state, energies) only for the increments read. */
+ * the points (s_gn, state, energies) only for the increments read; the
+ * stretch and defgrad there too, as the host staged them (the record the
+ * next increment's Old arrays are, whatever the VUMAT did to its copy).
+ * The kinematic state of a block is in one of two forms (planar): the
+ * record's columns, which the whole-block closed form reads and writes
+ * (pf_xblock_kinematics_lanes: nshr = 1, the usual case), the points' F, R
+ * and U formed from them only when read (load_points); or the points' F,
+ * R and U, which the point-by-point kinematics read (3D, the packaging
+ * call, and a block where the closed form failed). */
 struct pf_xhost {
     const pf_xhost_config *cfg;
     pf_xhost_point *pts[2];
@@ -34,6 +41,7 @@ struct pf_xhost {
     double *img[2];          /* npoints x per_point each, block by block */
     size_t per_point;
     double *fixed;           /* npoints x 6: coordMp, charLength, density, temp, as img */
+    unsigned char *planar[2]; /* per block: 1 if the set's F and U are img's columns */
     int cur;
     xthread *th;
     int nth;
@@ -97,7 +105,8 @@ static void stage_old(const xhost *h, pf_xblock *w, int first)
     memcpy(w->defgrad0, m.F, (3 + 2 * nshr) * n * d);
 }
 
-/* The New arrays of the block at first into the tried set's image. */
+/* The VUMAT's answer (stressNew, stateNew, the energies) of the block at
+ * first into the tried set's image. */
 static void unstage_new(xhost *h, const pf_xblock *w, int first)
 {
     const pf_xhost_config *c = h->cfg;
@@ -107,8 +116,36 @@ static void unstage_new(xhost *h, const pf_xblock *w, int first)
     memcpy(m.sv, w->state1, (size_t)c->nstatev * n * d);
     memcpy(m.eint, w->eint1, n * d);
     memcpy(m.einel, w->einel1, n * d);
+}
+
+/* The staged stretchNew and defgradNew of the block at first into the
+ * tried set's image (the point-by-point kinematics; the whole-block form
+ * writes the image itself). */
+static void record_new(xhost *h, const pf_xblock *w, int first)
+{
+    ximage m = image_of(h, 1 - h->cur, first);
+    size_t n = (size_t)m.n, nshr = two_d(h->cfg) ? 1 : 3, d = sizeof(double);
     memcpy(m.U, w->stretch1, (3 + nshr) * n * d);
     memcpy(m.F, w->defgrad1, (3 + 2 * nshr) * n * d);
+}
+
+/* The points' F, R and U of the block at first from its image's columns
+ * (an nshr = 1 block in the planar form): R as the closed form had it
+ * (pf_xblock_polar of the same F: the same bits). */
+static void load_points(xhost *h, int set, int first)
+{
+    ximage m = image_of(h, set, first);
+    size_t n = (size_t)m.n;
+    for (size_t i = 0; i < n; i++) {
+        pf_xhost_point *p = &h->pts[set][(size_t)first + i];
+        double *F = p->F, *U = p->U, Ur[9];
+        memset(F, 0, sizeof p->F), memset(U, 0, sizeof p->U);
+        F[0] = m.F[i], F[4] = m.F[i + n], F[8] = m.F[i + 2 * n];
+        F[1] = m.F[i + 3 * n], F[3] = m.F[i + 4 * n];
+        U[0] = m.U[i], U[4] = m.U[i + n], U[8] = m.U[i + 2 * n];
+        U[1] = U[3] = m.U[i + 3 * n];
+        pf_xblock_polar(F, p->R, Ur);
+    }
 }
 
 /* The inputs that never change, laid out once per block as vumat_ takes
@@ -146,12 +183,15 @@ static void stage_fixed(const xhost *h, pf_xblock *w, int first)
     memcpy(w->temp, f + 5 * n, d);
 }
 
-/* Point k's stress, state and energies from its set's image. */
+/* Point k's stress, state and energies from its set's image (for the
+ * block's first point, the block's F, R and U if in the planar form). */
 static void read_point(xhost *h, int set, int k)
 {
     const pf_xhost_config *c = h->cfg;
     int first = k - k % c->nblock, i = k - first, nc = two_d(c) ? 4 : 6;
     ximage m = image_of(h, set, first);
+    if (i == 0 && h->planar[set][first / c->nblock])
+        load_points(h, set, first);
     pf_xhost_point *p = &h->pts[set][k];
     for (int j = 0; j < nc; j++)
         p->s_gn[j] = m.s[i + j * m.n];
@@ -206,9 +246,9 @@ static int stage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1,
 }
 
 /* Checks the VUMAT's answer for point k and integrates its thickness (into
- * the tried set's F and U, and the block's defgradNew and stretchNew, which
- * unstage_new keeps); thick[0] counts the plane-stress answers with
- * strainInc(k,3) written, thick[1] those where the sentinel came back. */
+ * the tried set's F and U, and the record's defgrad and stretch 33);
+ * thick[0] counts the plane-stress answers with strainInc(k,3) written,
+ * thick[1] those where the sentinel came back. */
 static int unstage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1,
                          long thick[2], char *err, size_t errlen)
 {
@@ -236,8 +276,111 @@ static int unstage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1
             return 0;
         }
         U1[8] = F1[8];
-        w->defgrad1[i + 2 * nb] = w->stretch1[i + 2 * nb] = F1[8];   /* both 33 */
+        ximage m = image_of(h, 1 - h->cur, k - i);
+        m.F[i + 2 * nb] = m.U[i + 2 * nb] = F1[8];   /* both 33 */
     }
+    return 1;
+}
+
+/* The block loops below go by chunks of LANES points (loops of a constant
+ * count, over copies in local arrays, vectorise at -O2) and the rest one
+ * at a time, through the same inline lane function. */
+enum { LANES = 8 };
+
+/* The sentinel in place of a +0 in strainInc(k,3) (stage_point's test). */
+static inline double sentinel_of(double e)
+{
+    return (e == 0.0) & (copysign(1.0, e) > 0.0) ? THICK_SENTINEL : e;
+}
+
+static void arm_thickness(double *e33, int n)
+{
+    int i = 0;
+    for (; i + LANES <= n; i += LANES) {
+        double v[LANES];
+        memcpy(v, e33 + i, sizeof v);
+        for (int j = 0; j < LANES; j++)
+            v[j] = sentinel_of(v[j]);
+        memcpy(e33 + i, v, sizeof v);
+    }
+    for (; i < n; i++)
+        e33[i] = sentinel_of(e33[i]);
+}
+
+/* The planar form's kinematics of the block at first (nshr = 1): the paths
+ * into the tried set's defgrad columns (plane stress: F33 the accepted
+ * one, the material's answer), then the whole-block closed form.  0 when
+ * it failed at some point (the point-by-point kinematics then redo the
+ * block and say why). */
+static int stage_lanes(xhost *h, pf_xblock *w, int first, int n, double t1)
+{
+    const pf_xhost_config *c = h->cfg;
+    ximage m0 = image_of(h, h->cur, first), m1 = image_of(h, 1 - h->cur, first);
+    pf_path_eval_plane(c->paths + first, n, t1, m1.F, n);
+    if (c->plane_stress)
+        memcpy(m1.F + 2 * n, m0.F + 2 * n, (size_t)n * sizeof(double));
+    if (pf_xblock_kinematics_lanes(w, n, m1.F, m0.U, m1.U))
+        return 0;
+    if (c->plane_stress)
+        arm_thickness(w->strain + 2 * n, n);
+    return 1;
+}
+
+/* Whether every value of a stressNew block is finite: x - x is +0 for a
+ * finite x, NaN otherwise, and a sum of them +0 only when all are. */
+static int all_finite(const double *a, size_t len)
+{
+    double z[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    size_t i = 0;
+    for (; i + 8 <= len; i += 8) {
+        double v[8];
+        memcpy(v, a + i, sizeof v);
+        for (int j = 0; j < 8; j++)
+            z[j] += v[j] - v[j];
+    }
+    for (; i < len; i++)
+        z[0] += a[i] - a[i];
+    return ((z[0] + z[1]) + (z[2] + z[3])) + ((z[4] + z[5]) + (z[6] + z[7])) == 0.0;
+}
+
+/* unstage_point over a planar block whose stressNew is finite: the
+ * thickness integrated into the record's defgrad and stretch 33 (the
+ * points' F and U are formed from them when read).  0 when a strain
+ * increment is out of range (nothing counted, nothing said: unstage_point
+ * then says it, having counted the points before). */
+static inline void thickness_lane(double e, double F33_old, double *F33, double *untouched,
+                                   double *bad)
+{
+    int u = e == THICK_SENTINEL;
+    double e0 = u ? 0.0 : e;
+    *F33 = pf_xblock_thickness_of(F33_old, e0);
+    *bad = fabs(e0) < 2.0 ? 0.0 : 1.0;   /* pf_xblock_thickness's test */
+    *untouched = u ? 1.0 : 0.0;
+}
+
+static int unstage_lanes(xhost *h, const pf_xblock *w, int first, int n, long thick[2])
+{
+    ximage m0 = image_of(h, h->cur, first), m1 = image_of(h, 1 - h->cur, first);
+    const double *e = w->strain + 2 * n, *f0 = m0.F + 2 * n;
+    double *f1 = m1.F + 2 * n, *u1 = m1.U + 2 * n, untouched = 0.0, bad = 0.0;
+    int i = 0;
+    for (; i + LANES <= n; i += LANES) {
+        double ev[LANES], f0v[LANES], f1v[LANES], uv[LANES], bv[LANES];
+        memcpy(ev, e + i, sizeof ev), memcpy(f0v, f0 + i, sizeof f0v);
+        for (int j = 0; j < LANES; j++)
+            thickness_lane(ev[j], f0v[j], &f1v[j], &uv[j], &bv[j]);
+        memcpy(f1 + i, f1v, sizeof f1v), memcpy(u1 + i, f1v, sizeof f1v);
+        for (int j = 0; j < LANES; j++)
+            untouched += uv[j], bad += bv[j];
+    }
+    for (; i < n; i++) {
+        double u, b;
+        thickness_lane(e[i], f0[i], &f1[i], &u, &b);
+        u1[i] = f1[i], untouched += u, bad += b;
+    }
+    if (bad > 0.0)
+        return 0;
+    thick[0] += n - (long)untouched, thick[1] += (long)untouched;
     return 1;
 }
 
@@ -285,17 +428,38 @@ static void packaging_failure(const pf_xhost_config *c, int point, int comp, cha
              "dividing by dt or by a prop that is 0", comp, point, zeros);
 }
 
+/* The block's kinematics into its buffers, in the planar form where it
+ * applies, point by point otherwise; *planar says which made them. */
+static int stage_block(xhost *h, pf_xblock *w, int first, int n, double t1, int packaging,
+                       int *planar, char *err, size_t errlen)
+{
+    unsigned char *was = &h->planar[h->cur][first / h->cfg->nblock];
+    *planar = !packaging && *was && stage_lanes(h, w, first, n, t1);
+    if (*planar)
+        return 1;
+    if (!packaging && *was) {   /* the points' F and U are the state now */
+        load_points(h, h->cur, first);
+        *was = 0;
+    }
+    for (int i = 0; i < n; i++)
+        if (!stage_point(h, w, n, i, first + i, t1, packaging, err, errlen))
+            return 0;
+    if (!packaging)
+        record_new(h, w, first);
+    return 1;
+}
+
 /* One vumat_ call on points first .. first+n-1. */
 static int run_block(xhost *h, pf_xblock *w, int first, int n, double t1, double dt,
                      int packaging, long thick[2], char *err, size_t errlen)
 {
     const pf_xhost_config *c = h->cfg;
+    int planar;
     pf_xblock_shape(w, n);
     stage_old(h, w, first);
     stage_fixed(h, w, first);
-    for (int i = 0; i < n; i++)
-        if (!stage_point(h, w, n, i, first + i, t1, packaging, err, errlen))
-            return 0;
+    if (!stage_block(h, w, first, n, t1, packaging, &planar, err, errlen))
+        return 0;
     int nshr = two_d(c) ? 1 : 3;
     if (pf_xblock_call(w, c->vumat, n, nshr, c->nstatev, c->props, c->nprops,
                        packaging ? 0.0 : t1, dt, h->name)) {
@@ -304,7 +468,9 @@ static int run_block(xhost *h, pf_xblock *w, int first, int n, double t1, double
                  pf_abqerr_message());
         return 0;
     }
-    for (int i = 0; i < n; i++) {
+    int checked = planar && all_finite(w->stress1, (size_t)(3 + nshr) * (size_t)n) &&
+                  (!c->plane_stress || unstage_lanes(h, w, first, n, thick));
+    for (int i = 0; !checked && i < n; i++) {
         if (packaging) {
             for (int j = 0; j < 3 + nshr; j++)
                 if (!isfinite(w->stress1[i + j * n])) {
@@ -315,8 +481,10 @@ static int run_block(xhost *h, pf_xblock *w, int first, int n, double t1, double
             return 0;
         }
     }
-    if (!packaging)
+    if (!packaging) {
         unstage_new(h, w, first);
+        h->planar[1 - h->cur][first / c->nblock] = (unsigned char)planar;
+    }
     return 1;
 }
 
@@ -410,6 +578,7 @@ static void init_points(xhost *h)
             ximage m = image_of(h, set, first);
             for (int j = 0; j < 3 * m.n; j++)   /* the 11, 22, 33 columns */
                 m.U[j] = m.F[j] = 1.0;
+            h->planar[set][first / c->nblock] = (unsigned char)two_d(c);
         }
     }
 }
@@ -436,7 +605,7 @@ void pf_xhost_close(pf_xhost *h)
         pf_xblock_free(&h->th[i].w);
     free(h->th);
     for (int set = 0; set < 2; set++)
-        free(h->pts[set]), free(h->state[set]), free(h->img[set]);
+        free(h->pts[set]), free(h->state[set]), free(h->img[set]), free(h->planar[set]);
     free(h->fixed);
     free(h);
 }
@@ -458,7 +627,8 @@ int pf_xhost_open(const pf_xhost_config *cfg, pf_xhost **out, char *err, size_t 
             h->state[set] = calloc((size_t)cfg->npoints * (size_t)cfg->nstatev + 1,
                                    sizeof(double));
             h->img[set] = calloc((size_t)cfg->npoints * h->per_point, sizeof(double));
-            ok = ok && h->pts[set] && h->state[set] && h->img[set];
+            h->planar[set] = calloc((size_t)(cfg->npoints / cfg->nblock + 1), 1);
+            ok = ok && h->pts[set] && h->state[set] && h->img[set] && h->planar[set];
         }
         h->fixed = calloc(6 * (size_t)cfg->npoints, sizeof(double));
         ok = ok && h->fixed;

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 
 double pf_form_amp_value(const pf_form_amp *a, double t)
@@ -25,6 +26,21 @@ double pf_form_amp_value(const pf_form_amp *a, double t)
 
 typedef struct worker worker;
 
+/* The threads' meeting point, a barrier that spins before it sleeps.  An
+ * increment's phases last 0.05-1 ms, and a thread asleep on a futex takes
+ * tens of microseconds to wake on an idle core (a halted virtual CPU
+ * more).  Each thread spins at most its budget, halved when the spin was
+ * in vain (the partner had no core on a loaded machine, or the main thread
+ * was writing the outputs) and grown by a quarter up to SPIN_MAX_NS when
+ * it met: where fewer than about three spins in four pay, the threads
+ * soon sleep at once on the condition variable. */
+typedef struct {
+    atomic_uint arrived, gen;   /* threads at the meeting; meetings held */
+    unsigned n;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+} meeting;
+
 /* The blank's nodes, then one node per tool (its reference point): the same
  * update moves both. */
 struct pf_form_run {
@@ -38,11 +54,16 @@ struct pf_form_run {
     pf_form_contact **contact;
     pf_form_tool *tool;     /* current tools (offset updated) */
     double *tool_f;         /* 3 per tool: force of the blank on it */
+    double *wterm;          /* 3 per node: the work of its dof's external force this increment */
+    double wk_rot;          /* the shells' rotations' share of that work */
     pf_form_energy en;
     double t, dt, dt_prev, t_end;
+    double t_out;           /* the time the increment lands on when lands */
+    int lands;
     worker *wk;
     int nth;
-    pthread_barrier_t go, done;
+    meeting meet;
+    atomic_int next_chunk;  /* the nodal update: the next chunk of nodes to claim */
     atomic_int next_block;  /* the element pass: the next block to claim */
     int quit;
     /* The workers wait at this gate until every one has started (gate 1),
@@ -57,6 +78,7 @@ struct worker {
     pf_form_run *r;
     pthread_t id;
     int tid, failed_block;
+    long spin_ns;           /* this thread's spin budget at a meeting */
     pf_xblock w;
     char err[1024];         /* a shell's message names its section's file:line */
 };
@@ -81,6 +103,77 @@ static int node_of(const pf_form_run *r, int node, int tool)
     return node >= 0 ? node : r->nn + tool;
 }
 
+/* ---- the threads' meeting point ---- */
+
+#define SPIN_MAX_NS 300000L
+#define SPIN_MIN_NS 2000L
+
+static void cpu_relax(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+static long elapsed_ns(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (t.tv_sec - t0->tv_sec) * 1000000000L + (t.tv_nsec - t0->tv_nsec);
+}
+
+/* 1 once meeting g is over within w's budget, 0 when it is time to sleep. */
+static int spin_past(meeting *m, unsigned g, worker *w)
+{
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (unsigned i = 1;; i++) {
+        if (atomic_load_explicit(&m->gen, memory_order_acquire) != g) {
+            w->spin_ns += w->spin_ns / 4;
+            if (w->spin_ns > SPIN_MAX_NS)
+                w->spin_ns = SPIN_MAX_NS;
+            return 1;
+        }
+        cpu_relax();
+        if (i % 16 == 0 && elapsed_ns(&t0) > w->spin_ns) {
+            w->spin_ns = w->spin_ns > 2 * SPIN_MIN_NS ? w->spin_ns / 2 : SPIN_MIN_NS;
+            return 0;
+        }
+    }
+}
+
+/* Every thread of the run calls it, w its own; the last to arrive calls
+ * serial(r) (when not NULL) before it lets the others go, so that what
+ * serial writes is seen by all after the meeting.  On one thread, just
+ * serial(r). */
+static void meet(worker *w, void (*serial)(pf_form_run *))
+{
+    pf_form_run *r = w->r;
+    meeting *m = &r->meet;
+    if (r->nth <= 1) {
+        if (serial)
+            serial(r);
+        return;
+    }
+    unsigned g = atomic_load_explicit(&m->gen, memory_order_acquire);
+    if (atomic_fetch_add_explicit(&m->arrived, 1, memory_order_acq_rel) + 1 == m->n) {
+        if (serial)
+            serial(r);
+        atomic_store_explicit(&m->arrived, 0, memory_order_relaxed);
+        pthread_mutex_lock(&m->mu);
+        atomic_store_explicit(&m->gen, g + 1, memory_order_release);
+        pthread_cond_broadcast(&m->cv);
+        pthread_mutex_unlock(&m->mu);
+        return;
+    }
+    if (spin_past(m, g, w))
+        return;
+    pthread_mutex_lock(&m->mu);
+    while (atomic_load_explicit(&m->gen, memory_order_acquire) == g)
+        pthread_cond_wait(&m->cv, &m->mu);
+    pthread_mutex_unlock(&m->mu);
+}
+
 /* ---- the element pass, on nth threads (blocks dealt out in turn) ---- */
 
 /* Each thread claims the next block until none is left (a block's answer
@@ -103,6 +196,12 @@ static void pass_blocks(worker *w)
         }
 }
 
+static void pass_nodes(worker *w);
+static void advance_clock(pf_form_run *r);
+
+/* An increment on every thread: the nodes moved (chunks dealt out in
+ * turn), the clock advanced, the element pass; the main thread's share
+ * (increment) meets them at the same three points. */
 static void *worker_main(void *arg)
 {
     worker *w = arg;
@@ -114,32 +213,43 @@ static void *worker_main(void *arg)
     if (!go)
         return NULL;
     for (;;) {
-        pthread_barrier_wait(&w->r->go);
+        meet(w, NULL);
         if (w->r->quit)
             return NULL;
+        pass_nodes(w);
+        meet(w, advance_clock);
         pass_blocks(w);
-        pthread_barrier_wait(&w->r->done);
+        meet(w, NULL);
     }
 }
 
 static int external_forces(pf_form_run *r, char *err, size_t errlen);
 
-/* All blocks, then the internal forces assembled node by node in a fixed
- * order (the same bits for any thread count).  The error of the lowest
- * failing block is reported.  The external forces at the same positions
- * (contact, loads) need no element force: this thread works them out while
- * the others start on the blocks, and their error comes after the
- * elements'. */
+/* The work of the external forces over the increment, summed over the
+ * degrees of freedom in their order (as one loop over them would). */
+static void add_work(pf_form_run *r)
+{
+    const double *wt = r->wterm;
+    double wk = 0.0;
+    for (int q = 0; q < 3 * r->ntot; q++)
+        wk += wt[q];
+    if (r->job->step.sh)
+        wk += r->wk_rot;
+    r->en.allwk += wk;
+}
+
+/* All blocks; the error of the lowest failing block is reported.  The
+ * external forces at the same positions (contact, loads) need no element
+ * force: this thread works them out while the others start on the blocks,
+ * and their error comes after the elements'.  The internal forces are
+ * assembled at the next increment's nodal update. */
 static int element_pass(pf_form_run *r, char *err, size_t errlen)
 {
     char ext_err[2048];
-    atomic_store(&r->next_block, 0);
-    if (r->nth > 1)
-        pthread_barrier_wait(&r->go);
+    add_work(r);
     int ext = external_forces(r, ext_err, sizeof ext_err);
     pass_blocks(&r->wk[0]);
-    if (r->nth > 1)
-        pthread_barrier_wait(&r->done);
+    meet(&r->wk[0], NULL);
     int fb = -1, who = -1;
     for (int i = 0; i < r->nth; i++)
         if (r->wk[i].failed_block >= 0 && (fb < 0 || r->wk[i].failed_block < fb))
@@ -148,28 +258,34 @@ static int element_pass(pf_form_run *r, char *err, size_t errlen)
         snprintf(err, errlen, "increment %ld, t = %g: %s", r->en.inc, r->t, r->wk[who].err);
         return -1;
     }
-    const int *start = r->mb->mesh->node_elems_start, *slot = r->slot, nn = r->nn;
-    const double *fe = r->mb->fe;
-    double *fint = r->fint;
-    for (int k = 0; k < nn; k++) {
-        double f0 = 0.0, f1 = 0.0, f2 = 0.0;
-        for (int j = start[k]; j < start[k + 1]; j++) {
-            const double *g = fe + slot[j];
-            f0 += g[0], f1 += g[1], f2 += g[2];
-        }
-        fint[3 * k] = f0, fint[3 * k + 1] = f1, fint[3 * k + 2] = f2;
-    }
-    if (r->job->step.sh)
-        pf_form_shell_gather(r->job->step.sh, r->fint);
     if (ext)
         snprintf(err, errlen, "%s", ext_err);
     return ext ? -1 : 0;
 }
 
+static int meeting_init(meeting *m, unsigned n)
+{
+    atomic_init(&m->arrived, 0);
+    atomic_init(&m->gen, 0);
+    m->n = n;
+    if (pthread_mutex_init(&m->mu, NULL))
+        return -1;
+    if (pthread_cond_init(&m->cv, NULL)) {
+        pthread_mutex_destroy(&m->mu);
+        return -1;
+    }
+    return 0;
+}
+
+static void meeting_destroy(meeting *m)
+{
+    pthread_mutex_destroy(&m->mu);
+    pthread_cond_destroy(&m->cv);
+}
+
 static int start_threads(pf_form_run *r, char *err, size_t errlen)
 {
-    if (r->nth > 1 && (pthread_barrier_init(&r->go, NULL, (unsigned)r->nth) ||
-                       pthread_barrier_init(&r->done, NULL, (unsigned)r->nth))) {
+    if (r->nth > 1 && meeting_init(&r->meet, (unsigned)r->nth)) {
         snprintf(err, errlen, "cannot set up %d threads", r->nth);
         return -1;
     }
@@ -187,8 +303,7 @@ static int start_threads(pf_form_run *r, char *err, size_t errlen)
     if (rc) {   /* the ones started quit at the gate */
         for (int k = 1; k < i - 1; k++)
             pthread_join(r->wk[k].id, NULL);
-        pthread_barrier_destroy(&r->go);
-        pthread_barrier_destroy(&r->done);
+        meeting_destroy(&r->meet);
     }
     if (rc || r->nth == 1) {   /* no worker at the gate: else stop_threads */
         r->nth = 1;
@@ -204,11 +319,10 @@ static void stop_threads(pf_form_run *r, int started)
     if (r->nth <= 1 || !started)
         return;
     r->quit = 1;
-    pthread_barrier_wait(&r->go);
+    meet(&r->wk[0], NULL);
     for (int i = 1; i < r->nth; i++)
         pthread_join(r->wk[i].id, NULL);
-    pthread_barrier_destroy(&r->go);
-    pthread_barrier_destroy(&r->done);
+    meeting_destroy(&r->meet);
     pthread_mutex_destroy(&r->gate_mu);
     pthread_cond_destroy(&r->gate_cv);
 }
@@ -328,6 +442,12 @@ static double move_rotations(pf_form_run *r, double dta, double t0, double t1)
 {
     pf_form_shell *sh = r->job->step.sh;
     double wk = 0.0;
+    if (sh->drow) {     /* a viscous section: its dashpot implicit, through mint (form_shell.h) */
+        for (int q = 0; q < 3 * r->nn; q++)
+            if (sh->presc[q] >= 0)
+                sh->wbc[q] = dof_velocity(r, &r->job->bc[sh->presc[q]], t0, t1);
+        pf_form_shell_dashpot(sh, dta);
+    }
     for (int k = 0; k < r->nn; k++)
         for (int i = 0; sh->on[k] && i < 3; i++) {
             int q = 3 * k + i, b = sh->presc[q];
@@ -347,19 +467,50 @@ static double move_rotations(pf_form_run *r, double dta, double t0, double t1)
     return wk;
 }
 
-/* v^{n+1/2}, reactions and the work of the external forces, x^{n+1}.  The
- * run's fields are read into locals once: a store through x, v or react
- * could otherwise alias them, and they would be read again for every
- * degree of freedom. */
-static void move_nodes(pf_form_run *r)
+/* ---- the nodal update, on nth threads (chunks of nodes dealt out in turn) ---- */
+
+/* Nodes per chunk of the nodal update.  A node's internal force, velocity,
+ * reaction and position depend on that node alone, and the work of the
+ * external forces is kept per degree of freedom (wterm) and summed in
+ * their order by one thread (add_work): the bits are those of one loop over
+ * the nodes for any chunk size and thread count. */
+#define NODE_CHUNK 256
+
+/* f_int of the blank's nodes k0 .. k1 - 1 from the last element pass, each
+ * node's contributions in element order. */
+static void gather_fint(pf_form_run *r, int k0, int k1)
 {
-    const int first = r->en.inc == 0, nn = r->nn, ntot = r->ntot, *presc = r->presc;
-    const double dt = r->dt, dtp = r->dt_prev;
+    const int *start = r->mb->mesh->node_elems_start, *slot = r->slot;
+    const double *fe = r->mb->fe;
+    double *fint = r->fint;
+    for (int k = k0; k < k1; k++) {
+        double f0 = 0.0, f1 = 0.0, f2 = 0.0;
+        for (int j = start[k]; j < start[k + 1]; j++) {
+            const double *g = fe + slot[j];
+            f0 += g[0], f1 += g[1], f2 += g[2];
+        }
+        fint[3 * k] = f0, fint[3 * k + 1] = f1, fint[3 * k + 2] = f2;
+    }
+}
+
+/* The velocity update's step: (dt_{n-1} + dt_n) / 2, dt_0 / 2 at first. */
+static double mid_dt(const pf_form_run *r)
+{
+    return r->en.inc == 0 ? 0.5 * r->dt : 0.5 * (r->dt_prev + r->dt);
+}
+
+/* v^{n+1/2}, reactions, x^{n+1} and the work terms of nodes k0 .. k1 - 1
+ * (the blank's, then the tools' reference points).  The run's fields are
+ * read into locals once: a store through x, v or react could otherwise
+ * alias them, and they would be read again for every degree of freedom. */
+static void move_nodes(pf_form_run *r, int k0, int k1)
+{
+    const int first = r->en.inc == 0, nn = r->nn, *presc = r->presc;
+    const double dt = r->dt, dtp = r->dt_prev, dta = mid_dt(r);
     const double *fext = r->fext, *fint = r->fint, *fload = r->fload, *m = r->m;
-    double *x = r->x, *v = r->v, *react = r->react;
-    double dta = first ? 0.5 * dt : 0.5 * (dtp + dt), wk = 0.0;
+    double *x = r->x, *v = r->v, *react = r->react, *wterm = r->wterm;
     double t0 = r->t, t1 = r->t + dt;
-    for (int k = 0; k < ntot; k++)
+    for (int k = k0; k < k1; k++)
         for (int i = 0; i < 3; i++) {
             int q = 3 * k + i, b = presc[q];
             double fnet = fext[q] - (k < nn ? fint[q] : 0.0), vold = v[q], vnew;
@@ -371,13 +522,45 @@ static void move_nodes(pf_form_run *r)
                 react[q] = 0.0;
             }
             double dxc = 0.5 * ((first ? 0.0 : dtp * vold) + dt * vnew);
-            wk += (fload[q] + react[q]) * dxc;   /* contact is inside the system */
+            wterm[q] = (fload[q] + react[q]) * dxc;   /* contact is inside the system */
             v[q] = vnew;
             x[q] += dt * vnew;
         }
-    if (r->job->step.sh)
-        wk += move_rotations(r, dta, t0, t1);
-    r->en.allwk += wk;
+}
+
+/* This thread's share of the nodal update.  The first increment has no
+ * element forces yet (f_int = 0).  The shells' gather and dashpot span the
+ * blank: with shells the main thread moves every node. */
+static void pass_nodes(worker *w)
+{
+    pf_form_run *r = w->r;
+    pf_form_shell *sh = r->job->step.sh;
+    const int first = r->en.inc == 0, nn = r->nn, ntot = r->ntot;
+    if (sh) {
+        if (w->tid > 0)
+            return;
+        if (!first) {
+            gather_fint(r, 0, nn);
+            pf_form_shell_gather(sh, r->fint);
+        }
+        move_nodes(r, 0, ntot);
+        r->wk_rot = move_rotations(r, mid_dt(r), r->t, r->t + r->dt);
+        return;
+    }
+    const int nc = (ntot + NODE_CHUNK - 1) / NODE_CHUNK;
+    for (int c; (c = atomic_fetch_add(&r->next_chunk, 1)) < nc;) {
+        int k0 = c * NODE_CHUNK, k1 = k0 + NODE_CHUNK < ntot ? k0 + NODE_CHUNK : ntot;
+        if (!first)
+            gather_fint(r, k0, k1 < nn ? k1 : nn);
+        move_nodes(r, k0, k1);
+    }
+}
+
+/* After the nodal update, before the element pass (meet's serial part). */
+static void advance_clock(pf_form_run *r)
+{
+    r->t = r->lands ? r->t_out : r->t + r->dt;
+    r->en.inc++;
 }
 
 /* A tool with a direction neither prescribed nor fixed: it has a mass. */
@@ -450,10 +633,12 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
         mass_scale(r);
     if (next_dt(r, t_out, err, errlen))
         return -1;
-    int lands = r->dt == t_out - r->t;
-    move_nodes(r);
-    r->t = lands ? t_out : r->t + r->dt;
-    r->en.inc++;
+    r->lands = r->dt == t_out - r->t, r->t_out = t_out;
+    atomic_store(&r->next_chunk, 0);
+    atomic_store(&r->next_block, 0);
+    meet(&r->wk[0], NULL);      /* the workers start */
+    pass_nodes(&r->wk[0]);
+    meet(&r->wk[0], advance_clock);
     if (element_pass(r, err, errlen))
         return -1;
     r->dt_prev = r->dt;
@@ -465,7 +650,7 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
 static int alloc_run(pf_form_run *r)
 {
     size_t n3 = 3 * (size_t)r->ntot + 1;
-    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload};
+    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload, &r->wterm};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         if (!(*d[i] = calloc(n3, sizeof(double))))
             return -1;
@@ -482,7 +667,7 @@ static int alloc_run(pf_form_run *r)
         !r->tool_f || !r->wk)
         return -1;
     for (int i = 0; i < r->nth; i++) {
-        r->wk[i].r = r, r->wk[i].tid = i;
+        r->wk[i].r = r, r->wk[i].tid = i, r->wk[i].spin_ns = SPIN_MAX_NS;
         if (pf_form_membrane_work(r->mb, &r->wk[i].w))
             return -1;
     }
@@ -492,7 +677,7 @@ static int alloc_run(pf_form_run *r)
 static void free_run(pf_form_run *r)
 {
     free(r->x), free(r->v), free(r->fint), free(r->fext), free(r->react), free(r->m);
-    free(r->fload);
+    free(r->fload), free(r->wterm);
     free(r->half_t), free(r->presc), free(r->slot), free(r->tool), free(r->tool_f);
     for (int k = 0; r->contact && k < r->nt; k++)
         pf_form_contact_close(r->contact[k]);

@@ -360,19 +360,6 @@ static int probe_viscous(pf_form_shell *sh, pf_form_shsec *sec, int e, const shb
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++)
             sec->visc[3 * r + c] = 2.0 * PROBE_DT * (k1[3 * r + c] - b->ddn[3 + r + 6 * (3 + c)]);
-    /* |C~|_2 <= sqrt(|C~|_1 |C~|_inf), C~ = S C S^-1, S = diag(1, 1, sqrt 2): C in
-     * the components (k11, k22, sqrt2 k12), which an in-plane rotation turns
-     * orthogonally, so the bound holds in any in-plane basis */
-    static const double sw[3] = {1.0, 1.0, M_SQRT2};
-    double row = 0.0, col = 0.0;
-    for (int r = 0; r < 3; r++) {
-        double sr = 0.0, sc = 0.0;
-        for (int c = 0; c < 3; c++)
-            sr += fabs(sw[r] * sec->visc[3 * r + c] / sw[c]),
-            sc += fabs(sw[c] * sec->visc[3 * c + r] / sw[r]);
-        row = fmax(row, sr), col = fmax(col, sc);
-    }
-    sec->vnorm = sqrt(row * col);
     return 0;
 }
 
@@ -392,6 +379,7 @@ static int package(pf_form_shell *sh, int s, char *err, size_t errlen)
     if (probe(sh, sec, e, &b, 0.0, err, errlen))
         return -1;
     sec->bend = b.ddn[3 + 6 * 3], sec->memb = fmax(0.0, b.ddn[0]);
+    sec->mrow = row_bound(&b, 1, 0, 0);
     if (sec->kts[0] == 0.0 && sec->kts[1] == 0.0 && sec->kts[2] == 0.0) {
         double t = sec->thickness;
         sec->kts[0] = sec->kts[1] = 5.0 * sec->bend / (t * t);
@@ -420,17 +408,9 @@ static void bounds(pf_form_shell *sh, int e, const double *B, const double *gam,
     k[2] = HG_R * sec->memb * A * S / 8.0;
     k[3] = DRILL_R * sec->bend * A * S;
     const double *tn = sh->tan + 2 * e;
-    sh->kt[e] = A * K * S + k[0] * G + 2.0 * A * tn[1] * S + k[2] * G + k[3] * S;
+    double mem = sh->carried ? fmax(0.0, tn[1] - sec->mrow) : tn[1];
+    sh->kt[e] = A * K * S + k[0] * G + 2.0 * A * mem * S + k[2] * G + k[3] * S;
     sh->kr[e] = 2.5 * A * tn[0] * S + 2.0 * k[1] * G + 0.5 * A * K + k[3];
-    sh->cr[e] = 0.0;
-    if (sec->vnorm > 0.0) {     /* max over a of A |C~| |B_a| sum_b |B_b| (form_shell.h) */
-        double bmax = 0.0, bsum = 0.0;
-        for (int a = 0; a < 4; a++) {
-            double nb = hypot(B[a], B[4 + a]);
-            bmax = fmax(bmax, nb), bsum += nb;
-        }
-        sh->cr[e] = A * sec->vnorm * bmax * bsum;
-    }
 }
 
 static int build_nodes(pf_form_shell *sh)
@@ -469,9 +449,9 @@ static int alloc_shell(pf_form_shell *sh)
         {&sh->f33, ne}, {&sh->N, 3 * ne}, {&sh->M, 3 * ne}, {&sh->Q, 2 * ne},
         {&sh->H, 5 * ne}, {&sh->Dr, 4 * ne}, {&sh->sv, ne * (size_t)(sh->nsv + 1)}, {&sh->eint, ne},
         {&sh->einel, ne}, {&sh->wq, ne}, {&sh->wh, ne}, {&sh->tan, 2 * ne}, {&sh->kt, ne},
-        {&sh->kr, ne}, {&sh->cr, ne}, {&sh->fe, 24 * ne}, {&sh->kin, K_N * ne}, {&sh->K, 3 * ne},
+        {&sh->kr, ne}, {&sh->fe, 24 * ne}, {&sh->kin, K_N * ne}, {&sh->K, 3 * ne},
         {&sh->Kdot, 3 * ne}, {&sh->w, 3 * nn},
-        {&sh->rot, 3 * nn}, {&sh->I, nn}, {&sh->crn, nn}, {&sh->tn, nn}, {&sh->mint, 3 * nn},
+        {&sh->rot, 3 * nn}, {&sh->I, nn}, {&sh->tn, nn}, {&sh->mint, 3 * nn},
         {&sh->react, 3 * nn},
         {&sh->blk, buf_per(sh->nsv) * (size_t)sh->nblock}};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
@@ -499,8 +479,195 @@ static void make_blocks(pf_form_shell *sh)
     }
 }
 
+/* ---- the rotations' dashpot (form_shell.h, "Rotary inertia") ---- */
+
+static int viscous(const pf_form_shsec *sec)
+{
+    for (int j = 0; j < 9; j++)
+        if (sec->visc[j] != 0.0)
+            return 1;
+    return 0;
+}
+
+/* The node graph of the shells (nodes sharing an element), CSR, for the
+ * ordering; -1 out of memory. */
+static int node_graph(const pf_form_shell *sh, int **start, int **adj)
+{
+    const int nn = sh->nnode, *conn = sh->def->conn;
+    int *st = calloc((size_t)nn + 1, sizeof(int)), *mark = malloc(((size_t)nn + 1) * sizeof(int));
+    int *a = calloc(16 * (size_t)sh->nel + 1, sizeof(int));
+    if (!st || !mark || !a) {
+        free(st), free(mark), free(a);
+        return -1;
+    }
+    for (int k = 0, n = 0; k < nn; k++) {
+        mark[k] = -1;
+        for (int j = sh->ne_start[k]; j < sh->ne_start[k + 1]; j++)
+            for (int b = 0, e = sh->ne[j] / 24; b < 4; b++) {
+                int u = conn[4 * e + b];
+                if (u != k && mark[u] != k)
+                    mark[u] = k, a[n++] = u;
+            }
+        st[k + 1] = n;
+    }
+    free(mark);
+    *start = st, *adj = a;
+    return 0;
+}
+
+/* The rows of the free rotational dofs in the reverse Cuthill-McKee order
+ * of their nodes, and the profile the elements' blocks fill. */
+static int dash_open(pf_form_shell *sh)
+{
+    const int nn = sh->nnode, *conn = sh->def->conn;
+    int *start = NULL, *adj = NULL, n = 0;
+    sh->drow = malloc(3 * ((size_t)nn + 1) * sizeof(int));
+    sh->wbc = calloc(3 * (size_t)nn + 1, sizeof(double));
+    sh->dw = calloc(3 * (size_t)nn + 1, sizeof(double));
+    sh->db = calloc(6 * (size_t)nn + 1, sizeof(double));     /* the dofs', then the rows' */
+    int *perm = malloc(3 * ((size_t)nn + 1) * sizeof(int));  /* order and work; then first */
+    if (!sh->drow || !sh->wbc || !sh->dw || !sh->db || !perm || node_graph(sh, &start, &adj)) {
+        free(perm);
+        return -1;
+    }
+    pf_skyline_rcm(nn, start, adj, perm, perm + nn + 1);
+    free(start), free(adj);
+    for (int q = 0; q < 3 * nn; q++)
+        sh->drow[q] = -1;
+    for (int p = 0; p < nn; p++)
+        for (int i = 0, k = perm[p]; sh->on[k] && i < 3; i++)
+            if (sh->presc[3 * k + i] < 0)
+                sh->drow[3 * k + i] = n++;
+    for (int r = 0; r < n; r++)
+        perm[r] = r;            /* now the first column of each row */
+    for (int e = 0; e < sh->nel; e++) {
+        int lo = n;
+        for (int j = 0; j < 12; j++) {
+            int r = sh->drow[3 * conn[4 * e + j / 3] + j % 3];
+            if (r >= 0 && r < lo)
+                lo = r;
+        }
+        for (int j = 0; j < 12; j++) {
+            int r = sh->drow[3 * conn[4 * e + j / 3] + j % 3];
+            if (r >= 0 && lo < perm[r])
+                perm[r] = lo;
+        }
+    }
+    int rc = pf_skyline_open(&sh->dash, n, perm);
+    free(perm);
+    sh->dash_bad = -1;
+    return rc;
+}
+
+/* Element e's curvature-rate map H (3 x 12: k11, k22, k12 from the corners'
+ * global angular velocities, H_a = G_a [f1; f2], the kinematics' rows) and
+ * A sym(W C), W = diag(1, 1, 2), of the last pass. */
+static void dash_map(const pf_form_shell *sh, int e, double H[3][12], double S[9])
+{
+    const double *kin = sh->kin + (size_t)K_N * e, *f = kin + K_F, *B = kin + K_B;
+    const double *C = sh->def->secs[sh->def->sec[e]].visc, W[3] = {1.0, 1.0, 2.0};
+    for (int a = 0; a < 4; a++)
+        for (int i = 0; i < 3; i++) {
+            double b1 = B[a], b2 = B[4 + a];
+            H[0][3 * a + i] = b1 * f[3 + i];
+            H[1][3 * a + i] = -b2 * f[i];
+            H[2][3 * a + i] = 0.5 * (b2 * f[3 + i] - b1 * f[i]);
+        }
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            S[3 * r + c] = 0.5 * kin[K_A] * (W[r] * C[3 * r + c] + W[c] * C[3 * c + r]);
+}
+
+/* out += s P dw, P = sum_e H^T S H: into every dof, or the system's rows
+ * alone (free_only). */
+static void dash_apply(const pf_form_shell *sh, const double *dw, double s, double *out,
+                       int free_only)
+{
+    const int *conn = sh->def->conn;
+    for (int e = 0; e < sh->nel; e++) {
+        if (!viscous(&sh->def->secs[sh->def->sec[e]]))
+            continue;
+        double H[3][12], S[9], k[3] = {0, 0, 0}, m[3];
+        dash_map(sh, e, H, S);
+        for (int j = 0; j < 12; j++)
+            for (int r = 0; r < 3; r++)
+                k[r] += H[r][j] * dw[3 * conn[4 * e + j / 3] + j % 3];
+        for (int r = 0; r < 3; r++)
+            m[r] = s * (S[3 * r] * k[0] + S[3 * r + 1] * k[1] + S[3 * r + 2] * k[2]);
+        for (int j = 0; j < 12; j++) {
+            int q = 3 * conn[4 * e + j / 3] + j % 3;
+            if (!free_only || sh->drow[q] >= 0)
+                out[q] += H[0][j] * m[0] + H[1][j] * m[1] + H[2][j] * m[2];
+        }
+    }
+}
+
+/* The system I / dta + P / 2 over the free rows. */
+static void dash_assemble(pf_form_shell *sh, double dta)
+{
+    const int *conn = sh->def->conn;
+    pf_skyline_zero(&sh->dash);
+    for (int q = 0; q < 3 * sh->nnode; q++)
+        if (sh->drow[q] >= 0)
+            pf_skyline_add(&sh->dash, sh->drow[q], sh->drow[q], sh->I[q / 3] / dta);
+    for (int e = 0; e < sh->nel; e++) {
+        if (!viscous(&sh->def->secs[sh->def->sec[e]]))
+            continue;
+        double H[3][12], S[9];
+        dash_map(sh, e, H, S);
+        for (int j = 0; j < 12; j++) {
+            int rj = sh->drow[3 * conn[4 * e + j / 3] + j % 3];
+            double sh_j[3];     /* S H e_j */
+            for (int r = 0; r < 3; r++)
+                sh_j[r] = S[3 * r] * H[0][j] + S[3 * r + 1] * H[1][j] + S[3 * r + 2] * H[2][j];
+            for (int l = 0; rj >= 0 && l < 12; l++) {
+                int rl = sh->drow[3 * conn[4 * e + l / 3] + l % 3];
+                if (rl >= 0 && rl <= rj)
+                    pf_skyline_add(&sh->dash, rj, rl, 0.5 * (H[0][l] * sh_j[0] +
+                                                            H[1][l] * sh_j[1] +
+                                                            H[2][l] * sh_j[2]));
+            }
+        }
+    }
+}
+
+/* Centred (trapezoidal) dashpot on the rotations: the pass's moments hold
+ * P w^{n-1/2}; the update I (w+ - w-) / dta = -mint + P w- - P (w- + w+) / 2
+ * is (I / dta + P / 2) dw = -mint, the prescribed dofs' dw given. */
+void pf_form_shell_dashpot(pf_form_shell *sh, double dta)
+{
+    const int n3 = 3 * sh->nnode;
+    int bad = -1;
+    for (int q = 0; q < n3; q++) {
+        sh->dw[q] = sh->presc[q] >= 0 && sh->on[q / 3] ? sh->wbc[q] - sh->w[q] : 0.0;
+        sh->db[q] = -sh->mint[q];
+    }
+    dash_apply(sh, sh->dw, -0.5, sh->db, 1);
+    dash_assemble(sh, dta);
+    if (pf_skyline_factor(&sh->dash, &bad)) {
+        for (int q = 0; q < n3; q++)
+            if (sh->drow[q] == bad)
+                sh->dash_bad = q / 3;
+        return;
+    }
+    double *b = sh->db + n3;
+    for (int q = 0; q < n3; q++)
+        if (sh->drow[q] >= 0)
+            b[sh->drow[q]] = sh->db[q];
+    pf_skyline_solve(&sh->dash, b);
+    for (int q = 0; q < n3; q++)
+        if (sh->drow[q] >= 0)
+            sh->dw[q] = b[sh->drow[q]];
+    dash_apply(sh, sh->dw, 0.5, sh->mint, 0);
+}
+
 int pf_form_shell_threads(pf_form_shell *sh, int nth)
 {
+    int damped = 0;
+    for (int s = 0; s < sh->def->nsec; s++)
+        damped |= viscous(&sh->def->secs[s]);
+    if (damped && !sh->drow && dash_open(sh))
+        return -1;
     if (nth <= sh->nth)
         return 0;
     size_t per = buf_per(sh->nsv) * (size_t)sh->nblock;
@@ -514,6 +681,17 @@ int pf_form_shell_threads(pf_form_shell *sh, int nth)
         return -1;
     sh->nth = nth;
     return 0;
+}
+
+/* The bounds of every element in its reference placement. */
+static void open_bounds(pf_form_shell *sh)
+{
+    for (int e = 0; e < sh->nel; e++) {
+        double c[3], B[8], gam[4], k[4], xa[12];
+        corners(sh, e, sh->mesh->X, xa);
+        double A = plane_b(xa, sh->X0 + 9 * e, c, B, gam);
+        bounds(sh, e, B, gam, A, k);
+    }
 }
 
 int pf_form_shell_open(pf_form_shell *sh, const pf_form_mesh *mesh,
@@ -546,50 +724,47 @@ int pf_form_shell_open(pf_form_shell *sh, const pf_form_mesh *mesh,
             pf_form_shell_close(sh);
             return -1;
         }
-    for (int e = 0; e < sh->nel; e++) {
-        double c[3], B[8], gam[4], k[4], xa[12];
-        corners(sh, e, mesh->X, xa);
-        double A = plane_b(xa, sh->X0 + 9 * e, c, B, gam);
-        bounds(sh, e, B, gam, A, k);
-    }
+    open_bounds(sh);
     return 0;
+}
+
+void pf_form_shell_set_carried(pf_form_shell *sh)
+{
+    sh->carried = 1;
+    open_bounds(sh);
 }
 
 void pf_form_shell_close(pf_form_shell *sh)
 {
     double *d[] = {sh->X0, sh->dn, sh->area0, sh->F, sh->f33, sh->N, sh->M, sh->Q, sh->H, sh->Dr,
-                   sh->sv, sh->eint, sh->einel, sh->wq, sh->wh, sh->tan, sh->kt, sh->kr, sh->cr,
-                   sh->fe, sh->kin, sh->K, sh->Kdot, sh->w, sh->rot, sh->I, sh->crn, sh->tn,
+                   sh->sv, sh->eint, sh->einel, sh->wq, sh->wh, sh->tan, sh->kt, sh->kr,
+                   sh->fe, sh->kin, sh->K, sh->Kdot, sh->w, sh->rot, sh->I, sh->tn,
                    sh->mint, sh->react, sh->blk};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(sh->on), free(sh->presc), free(sh->jelem), free(sh->ne_start), free(sh->ne);
     free(sh->blk_first), free(sh->blk_n);
+    free(sh->drow), free(sh->wbc), free(sh->dw), free(sh->db);
+    pf_skyline_close(&sh->dash);
     memset(sh, 0, sizeof *sh);
 }
 
 /* ---- the increment ---- */
 
-/* The rotary inertia: I = max(m t^2 / 12, k d_m^2 + c d_m), k and c the
- * sums of the node's shells' kr and cr (the c term only where c > 0: an
- * elastic section's I is k d_m^2 to the bit). */
+/* The rotary inertia: I = max(m t^2 / 12, k d_m^2), k the sum of the
+ * node's shells' kr. */
 static void rotary_inertia(pf_form_shell *sh, const double *m, double d_m)
 {
     const int *conn = sh->def->conn;
-    double *c = sh->crn;
     for (int k = 0; k < sh->nnode; k++)
-        sh->I[k] = 0.0, c[k] = 0.0;
+        sh->I[k] = 0.0;
     for (int e = 0; e < sh->nel; e++)
         for (int a = 0; a < 4; a++)
-            sh->I[conn[4 * e + a]] += sh->kr[e], c[conn[4 * e + a]] += sh->cr[e];
-    double dm2 = isfinite(d_m) ? d_m * d_m : 0.0, dm = isfinite(d_m) ? d_m : 0.0;
+            sh->I[conn[4 * e + a]] += sh->kr[e];
+    double dm2 = isfinite(d_m) ? d_m * d_m : 0.0;
     for (int k = 0; k < sh->nnode; k++)
-        if (sh->on[k]) {
-            double i = sh->I[k] * dm2;
-            if (c[k] > 0.0)
-                i += c[k] * dm;
-            sh->I[k] = fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, i);
-        }
+        if (sh->on[k])
+            sh->I[k] = fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, sh->I[k] * dm2);
 }
 
 double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m)
@@ -601,10 +776,8 @@ double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m)
         double mmin = INFINITY, imin = INFINITY;
         for (int a = 0; a < 4; a++)
             mmin = fmin(mmin, m[conn[4 * e + a]]), imin = fmin(imin, sh->I[conn[4 * e + a]]);
-        double lam = sh->kt[e] / mmin + sh->kr[e] / imin, gam = sh->cr[e] / imin;
-        if (gam > 0.0)          /* damped: lam dt^2 + 2 gam dt <= 4 */
-            ds = fmin(ds, 4.0 / (sqrt(gam * gam + 4.0 * lam) + gam));
-        else if (lam > 0.0)
+        double lam = sh->kt[e] / mmin + sh->kr[e] / imin;
+        if (lam > 0.0)
             ds = fmin(ds, 2.0 / sqrt(lam));
     }
     if (!isfinite(d_m))
@@ -740,6 +913,12 @@ int pf_form_shell_block(pf_form_shell *sh, int k, int tid, const double *x, cons
     const int first = sh->blk_first[k], n = sh->blk_n[k];
     int *jelem = sh->jelem + (size_t)tid * sh->nblock;
     buf_carve(sh->blk + (size_t)tid * buf_per(sh->nsv) * sh->nblock, n, sh->nsv, &b);
+    if (k == 0 && sh->drow && sh->dash_bad >= 0) {
+        snprintf(err, errlen, "shells: the rotations' dashpot system has a pivot <= 0 at node "
+                 "%d (rotary inertia against the section's viscous part beyond rounding)",
+                 sh->mesh->node_id[sh->dash_bad]);
+        return -1;
+    }
     for (int i = 0; i < n; i++) {
         int e = first + i;
         double c[3], de[4], dk[3];

@@ -65,49 +65,58 @@
  * membrane tangent, 0 bending only).  gamma is orthogonal to linear fields:
  * a homogeneous curvature (linear rotations) is untouched.
  *
- * Rotary inertia: I_a = max(m_a t^2 / 12, k_a d_m^2 + c_a d_m), m_a the
- * node's lumped mass (the membranes'; the shell section adds none), d_m the
- * translational stable increment, k_a and c_a the sums of its shells'
- * elastic rotational stiffness bound kr and rotational damping bound cr.
- * Why two terms: central differences see a dashpot c through the velocity
- * of the half-increment before, and one degree of freedom is stable iff
- * k dt^2 / I + 2 c dt / I < 4 (z^2 - (2 - a - b) z + 1 - b, a = k dt^2 / I,
- * b = c dt / I, has its roots in the unit disc iff 0 < b < 2, a > 0 and
- * a + 2 b < 4): a dashpot needs I >= c dt / 2, a spring I >= k dt^2 / 4.
- * The elastic term is the rotary mass scaling LS-DYNA and Abaqus/Explicit
- * apply to thin shells (the rotational frequencies at half the
- * translational one or below, k d_m^2); the viscous term keeps the same
- * margin (the dashpot's limit 2 I / c at 2 d_m).  Statics do not depend on
- * I; a viscous section's rotations are slowed by it (below).
- *   The split: vugens_ returns only ddndde = K_e + C / dt (Abaqus/Explicit
- * reads ddndde as the effective modulus of its stable increment, and
- * documents nothing that tells a viscous part apart or scales rotary
- * inertia with it).  At open, two probe calls on one element of each
- * section (F = I, zero state, outputs discarded in a scratch block: the
- * kept state never sees them) at dt = h = 1e-6 s and 2 h give C = 2 h
- * (K(h) - K(2 h)), exactly 0 for a tangent that does not depend on dt: the
- * elastic and Maxwell laws' bounds, whose inertia, increments and outputs
- * are the single-term rule's to the bit.  Each call's bending row bound
- * less C / dt is K_e (kr, as before); cr = max_a A |C~| |B_a| sum_b |B_b|,
- * a block-Gershgorin bound (the dashpot's element blocks C_ab = A G_a^T
- * W C G_b, G_a the corner's curvature-rate map, W = diag(1, 1, 2)) written
- * in the components (k11, k22, sqrt2 k12), which an in-plane rotation
- * turns orthogonally: |G~_a|_2 = |B_a| and |C~|_2 hold in any in-plane
- * basis, so the probe's C at F = I serves in the frame the section has
- * later.  A C that changes in the run moves stiffness between the two
- * terms and stays stable (k d_m^2 covers a dashpot read as c / dt, c d_m a
- * spring read as k dt).
- *   Before (one term, k from the whole ddndde) a Voigt-Kelvin section's I
- * was about c d_m^2 / dt, 2.3 times c d_m with a trace bound 2.5 times
- * cr's: a VK strip (tau = 2 s) under an 8 s self-weight ramp
- * (tests/test_form_cantilever.c, 8 elements) fell 28 % short of the
- * quasi-static rig at t = 2 s; now 5 %.  The residual is still this
- * inertia (halved with a quarter of the density: I ~ d_m ~ sqrt(density);
- * extrapolated to I = 0 the strip agrees with the rig to 2e-3 over the
- * ramp); it grows on finer meshes (3.9 / 5.0 / 7.1 % on 4 / 8 / 16
- * elements: the floor c dt / 2 per node does not fall with h while the
- * nodes multiply); only an implicit treatment of the rotations' dashpot
- * would remove it.
+ * Rotary inertia: I_a = max(m_a t^2 / 12, k_a d_m^2), m_a the node's
+ * lumped mass (the membranes'; the shell section adds none), d_m the
+ * translational stable increment, k_a the sum of its shells' elastic
+ * rotational stiffness bounds kr: the rotary mass scaling LS-DYNA and
+ * Abaqus/Explicit apply to thin shells (the rotational frequencies at half
+ * the translational one or below).  Statics do not depend on I.
+ *
+ * The rotations' dashpot, implicit.  vugens_ returns only ddndde = K_e +
+ * C / dt (Abaqus/Explicit reads it as the effective modulus of its stable
+ * increment and documents nothing that tells a viscous part apart).  At
+ * open, two probe calls on one element of each section (F = I, zero state,
+ * outputs discarded in a scratch block) at dt = h = 1e-6 s and 2 h give
+ * C = 2 h (K(h) - K(2 h)), exactly 0 for a tangent that does not depend on
+ * dt (the elastic and Maxwell laws).  Each call's bending row bound less
+ * C / dt is K_e (kr).  With a C != 0 the rotations' velocity update is
+ * central differences with the dashpot at the full step, the explicit
+ * Newmark scheme (beta = 0, gamma = 1/2) implicit in its damping alone:
+ * the pass's moments hold the section's viscous part P w^{n-1/2}
+ * (C dk / dt, dk = H w^{n-1/2} dt), and the update takes the dashpot at
+ * the mean velocity of the two half-increments instead:
+ *   I (w+ - w-) / dta = -mint + P w- - P (w- + w+) / 2,
+ *   i.e.  (I / dta + P / 2) dw = -mint,   P = sum_e A H_e^T sym(W C) H_e,
+ * H_e the element's map from its corners' global angular velocities to the
+ * curvature rate (the pass's B and basis, through which it staged dk), W =
+ * diag(1, 1, 2) (tensor twist): for a constant C, P is exactly the viscous
+ * part of mint, nothing lumped, so one element is the section host's
+ * dashpot to rounding.  The prescribed dofs' dw are given (their columns
+ * to the right side, their rows the reactions); the host then hands
+ * mint' = mint + P dw / 2 to the unchanged explicit update w+ = w- - dta
+ * mint' / I.  The system is one profile Cholesky an increment over the free
+ * rotational dofs, the nodes in reverse Cuthill-McKee order
+ * (driver/hosts/skyline.h); without a viscous section there is none and
+ * every bit is the explicit scheme's.
+ *   Stability: for one dof, (I + dt c / 2) (w+ - w-) / dt = -k theta - c w-
+ * is stable iff k dt^2 < 4 I: the dashpot drops out of the bound (for
+ * symmetric P >= 0: I - dt^2 K / 4 >= 0), which is the elastic rule's.
+ * Accuracy: second order in dt, the dashpot as the trapezoidal rule.  A
+ * law whose viscosity moves in the run (the cross model) keeps the
+ * difference to the probe's C explicit: less is an added inertia dt (P -
+ * C_t) / 2, more shows in K_e as a spring (C_t - C) / dt, which k d_m^2
+ * covers (I >= (C_t - C) dt, twice the dashpot's need).
+ *   Why: before, the dashpot was explicit and the rotary inertia carried it
+ * (I >= c dt / 2 per node, c a Gershgorin bound of C's nodal blocks): the
+ * strip's bending mode then held far more rotary inertia than its damping
+ * asks, a per-node floor that does not fall with the mesh.  A Voigt-Kelvin
+ * strip (tau = 2 s) under an 8 s self-weight ramp (tests/
+ * test_form_cantilever.c) fell 3.9 / 5.0 / 7.1 % short of the quasi-static
+ * rig at t = 2 on 4 / 8 / 16 elements; implicit, 0.27 / 0.27 / 0.25 %, the
+ * strip's translational inertia (the Maxwell strip's 0.16 %), the meshes
+ * within 2e-4 of each other.  A diagonal (lumped) P would not do: with the
+ * lagged P w- in mint it is an inertia dt c_node / 2 on every mode, the old
+ * floor halved.
  *
  * Every call's ddndde must give dM11/dk11 > 0 and dM22/dk22 > 0: the
  * bounds below are built on them (a refused call leaves the elements'
@@ -118,11 +127,13 @@
  * Stable increment: per element lambda = K_t / m_min + K_r / I_min with the
  * trace bounds K_t = A K S + k_w G + 2 A C S + k_mem G, K_r = 2.5 A D' S + 2
  * k_rot G + A K / 2 (G = sum gamma_a^2, D' the largest row sum of the
- * returned ddndde's bending block less C / dt), and gamma = cr / I_min:
- * dt_s = min 4 / (sqrt(gamma^2 + 4 lambda) + gamma), the sufficient
- * lambda dt^2 + 2 gamma dt <= 4 of M - dt^2 K / 4 - dt C / 2 >= 0 (2 /
- * sqrt(lambda) without a viscous part); the time loop takes 1 / sqrt(1/d_m^2
- * + 1/dt_s^2), an upper bound of the overlaid frequencies' sum.
+ * returned ddndde's bending block less C / dt): dt_s = min 2 / sqrt(lambda)
+ * (the dashpot is implicit, out of it); the time loop takes 1 / sqrt(1/d_m^2
+ * + 1/dt_s^2), an upper bound of the overlaid frequencies' sum.  Shells
+ * alone (form_shell_alone.h): the carrier's d_m holds the membrane
+ * stiffness of the packaging call, C_0 (its largest row sum), and K_t then
+ * counts only 2 A max(0, C - C_0) S, what a stiffening law adds: each
+ * stiffness once.
  *
  * Threads: the blocks (runs of consecutive elements of one section,
  * nblock at most) are independent, each writes only its own elements'
@@ -137,6 +148,7 @@
 
 #include "driver/hosts/form_membrane.h"
 #include "driver/hosts/form_mesh.h"
+#include "driver/hosts/skyline.h"
 #include "driver/hosts/userlib.h"
 
 /* A *SHELL GENERAL SECTION, USER with its *TRANSVERSE SHEAR STIFFNESS. */
@@ -150,9 +162,9 @@ typedef struct {
     pf_form_orient orient;  /* ORIENTATION=: the local 1 axis (none: global x) */
     pf_vugens_fn vugens;    /* the caller binds it */
     double bend, memb;      /* packaging call: dM11/dk11, dN11/de11 */
+    double mrow;            /* packaging call: the membrane block's largest row sum */
     double visc[9];         /* probe calls: the viscous part C of ddndde's bending block
                              * (ddndde = K_e + C / dt; row-major, 0 for an elastic law) */
-    double vnorm;           /* a bound of C's norm, the same in any in-plane basis */
 } pf_form_shsec;
 
 /* The S4R elements of a case: numbers, nodes (indices), section. */
@@ -180,8 +192,7 @@ typedef struct {
     double *wq, *wh;        /* transverse shear and hourglass work (per element) */
     double *tan;            /* 2: the elastic bending row-sum bound (ddndde's bending block
                              * less C / dt) and membrane tangent, last call */
-    double *kt, *kr, *cr;   /* translational and rotational stiffness bounds, rotational
-                             * damping bound (the tangent's viscous part, N mm s) */
+    double *kt, *kr;        /* translational and rotational stiffness bounds */
     double *fe;             /* 24: force and moment on each node (global) */
     double *kin;            /* 36 per element: the pass's kinematics (see form_shell.c) */
     double *K, *Kdot;       /* 3: curvature k11, k22, k12 (tensor twist; the sum of the
@@ -190,7 +201,6 @@ typedef struct {
     /* nodes */
     int *on;                /* 1: the node carries rotations */
     double *w, *rot, *I;    /* angular velocity, sum of w dt, rotary inertia */
-    double *crn;            /* its shells' rotational damping bounds cr, summed */
     double *tn;             /* thickness of its thickest shell */
     double *mint, *react;   /* internal moments, reaction moments (3 per node) */
     int *presc;             /* 3 per node: the index of its *BOUNDARY or -1 */
@@ -198,6 +208,15 @@ typedef struct {
     double *blk;            /* vugens_ block buffers (one allocation, nth of them) */
     int *jelem;             /* nth x nblock */
     int nblocks, *blk_first, *blk_n, nth;
+    /* the rotations' dashpot, implicit (set up by pf_form_shell_threads when a
+     * section has a viscous part, else drow is NULL) */
+    int *drow;              /* 3 per node: the dof's row in its system, -1 prescribed/none */
+    pf_skyline dash;        /* I / dta + P / 2 over the free rotational dofs */
+    double *wbc;            /* 3 per node: the prescribed dofs' next velocities (the caller's) */
+    double *dw, *db;        /* 3 per node: the velocity change; the system's right side */
+    int dash_bad;           /* a node whose pivot was not positive, -1 none */
+    int carried;            /* shells alone: the carrier's increment holds the packaging
+                             * call's membrane stiffness (form_shell_alone.h) */
 } pf_form_shell;
 
 /* References, the packaging call of every section (an error when its
@@ -206,6 +225,11 @@ typedef struct {
 int pf_form_shell_open(pf_form_shell *sh, const pf_form_mesh *mesh,
                        const pf_form_shell_def *def, int nblock, char *err, size_t errlen);
 void pf_form_shell_close(pf_form_shell *sh);
+
+/* Shells alone (form_shell_alone.h): from now on the shells' own bound
+ * counts only the membrane tangent above the packaging call's, which the
+ * carrier's increment holds. */
+void pf_form_shell_set_carried(pf_form_shell *sh);
 
 /* Rotary inertia from the nodal masses m and the translational stable
  * increment d_m, then the combined bound 1 / sqrt(1/d_m^2 + 1/dt_s^2). */
@@ -218,8 +242,16 @@ double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m);
 int pf_form_shell_pass(pf_form_shell *sh, const double *x, const double *v, double t,
                        double dt, long inc, double *fint, char *err, size_t errlen);
 
-/* Buffers for nth threads (before the time loop).  0, or -1 out of memory. */
+/* Buffers for nth threads, and the dashpot's system (after the *BOUNDARY
+ * rotations are in presc, before the time loop).  0, or -1 out of memory. */
 int pf_form_shell_threads(pf_form_shell *sh, int nth);
+/* With drow: the rotations' dashpot over the next half-increment dta made
+ * implicit (the head comment, "Rotary inertia"), wbc holding the
+ * prescribed dofs' new velocities: mint becomes the moments whose explicit
+ * update gives its velocities (and the prescribed dofs' reactions).  A
+ * pivot that is not positive (rounding only) leaves mint as it was and
+ * fails the next pass naming the node. */
+void pf_form_shell_dashpot(pf_form_shell *sh, double dta);
 /* Block k (0 .. nblocks - 1) on thread tid's buffers: its elements' state
  * and corner forces.  -1 naming the element (no increment in the message). */
 int pf_form_shell_block(pf_form_shell *sh, int k, int tid, const double *x, const double *v,

@@ -6,8 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
-int pf_form_shell_carry(pf_form_membrane *mb, const pf_form_shell *sh, char *err,
-                        size_t errlen)
+int pf_form_shell_carry(pf_form_membrane *mb, pf_form_shell *sh, char *err, size_t errlen)
 {
     int any = 0;
     for (int k = 0; k < mb->nmat; k++)
@@ -37,6 +36,7 @@ int pf_form_shell_carry(pf_form_membrane *mb, const pf_form_shell *sh, char *err
         }
         ml->modulus = s->memb / s->thickness;
     }
+    pf_form_shell_set_carried(sh);
     return 0;
 }
 

@@ -16,10 +16,10 @@
  *   the increment: its M = C / t, C = dN11/de11 of the section's packaging
  *     call, the in-plane wave speed sqrt(M / rho) over the element's
  *     characteristic length, d_m of the shells' rotary inertia and of the
- *     mass scaling's target; the shells' own bound (membrane, shear,
- *     bending, hourglass: form_shell.h) is added to it as for overlaid
- *     shells, so the in-plane stiffness is counted twice (a smaller
- *     increment than needed, by up to 1 / sqrt(2), never a larger one);
+ *     mass scaling's target; the shells' own bound (shear, bending,
+ *     hourglass, and of the membrane tangent only what it gains over the
+ *     packaging call's, which the carrier holds: form_shell.h) is added to
+ *     it as for overlaid shells, each stiffness once;
  *   contact: the shell's thickness as the offsets and the element's faces;
  *   outputs: the frames' cells take the shell's values (this header).
  * A section without a membrane part (PF_BEND_* with Em = 0: the bending-only
@@ -38,8 +38,7 @@
  * Call after both are open and before the run; nothing to do without
  * carriers.  -1 naming the section (file:line) whose packaging call shows
  * no membrane stiffness, or a carrier that is not the shells' mesh. */
-int pf_form_shell_carry(pf_form_membrane *mb, const pf_form_shell *sh, char *err,
-                        size_t errlen);
+int pf_form_shell_carry(pf_form_membrane *mb, pf_form_shell *sh, char *err, size_t errlen);
 
 /* The frame's cell values of shell element e, as pf_form_membrane_output
  * gives a membrane's: S = N / (t f33) (the section forces over the current

@@ -33,9 +33,19 @@ static void table_eval(const pf_path *p, double t, double F[9])
         F[j] = a[1 + j] + w * (b[1 + j] - a[1 + j]);
 }
 
-static void base_eval(const pf_path *p, double t, double F[9])
+/* Each kind forms only what it needs (the point host evaluates every point
+ * of every increment): the fraction f of the duration, then F. */
+static inline __attribute__((always_inline)) void base_eval(const pf_path *p, double t,
+                                                          double F[9])
 {
     double f = p->duration > 0.0 ? t / p->duration : 1.0;
+    if (p->kind == PF_PATH_PICTURE_FRAME) {
+        double a = p->scale * p->amount * f;
+        F[0] = F[4] = cos(0.5 * a);
+        F[1] = F[3] = sin(0.5 * a);
+        F[2] = F[5] = F[6] = F[7] = 0.0, F[8] = 1.0;
+        return;
+    }
     double a = p->scale * p->amount * f;
     double l1 = 1.0 + p->scale * (p->stretch1 - 1.0) * f;
     double l2 = 1.0 + p->scale * (p->stretch2 - 1.0) * f;
@@ -44,9 +54,7 @@ static void base_eval(const pf_path *p, double t, double F[9])
     case PF_PATH_SIMPLE_SHEAR:
         F[PF_IDX(0, 1)] = a;
         break;
-    case PF_PATH_PICTURE_FRAME:
-        F[0] = F[4] = cos(0.5 * a);
-        F[1] = F[3] = sin(0.5 * a);
+    case PF_PATH_PICTURE_FRAME:   /* above */
         break;
     case PF_PATH_UNIAXIAL:
         F[0] = l1;
@@ -66,7 +74,8 @@ static void base_eval(const pf_path *p, double t, double F[9])
     }
 }
 
-void pf_path_eval(const pf_path *p, double t, double F[9])
+static inline __attribute__((always_inline)) void path_eval(const pf_path *p, double t,
+                                                          double F[9])
 {
     if (p->rot_angle == 0.0) {
         base_eval(p, t, F);
@@ -77,6 +86,22 @@ void pf_path_eval(const pf_path *p, double t, double F[9])
     double Q[9], f = p->duration > 0.0 ? t / p->duration : 1.0;
     pf_mat3_rotation(p->rot_axis, p->rot_angle * f, Q);
     pf_mat3_mul(Q, F0, F);
+}
+
+void pf_path_eval(const pf_path *p, double t, double F[9])
+{
+    path_eval(p, t, F);
+}
+
+/* Inline here, the per-path calls and the unused components' stores go. */
+void pf_path_eval_plane(const pf_path *p, int n, double t, double *cols, int nb)
+{
+    for (int i = 0; i < n; i++) {
+        double F[9];
+        path_eval(&p[i], t, F);
+        cols[i] = F[0], cols[i + nb] = F[4], cols[i + 2 * nb] = F[8];
+        cols[i + 3 * nb] = F[1], cols[i + 4 * nb] = F[3];
+    }
 }
 
 int pf_path_in_plane(const pf_path *p)

@@ -38,6 +38,10 @@ typedef struct {
 /* A path with the defaults: scale 1, no rotation. */
 void pf_path_init(pf_path *p, pf_path_kind kind, double duration);
 void pf_path_eval(const pf_path *p, double t, double F[9]);
+/* F of the n paths p[0..n-1] at t as the columns of an nshr = 1 block of nb
+ * rows: F11, F22, F33, F12, F21 (column j of path i at cols[i + j nb]); the
+ * out-of-plane components are not written. */
+void pf_path_eval_plane(const pf_path *p, int n, double t, double *cols, int nb);
 /* 1 if every F of the path keeps e3 out of plane (F13=F23=F31=F32=0): what a
  * plane-stress (membrane) host needs.  Checked on the table rows or by kind. */
 int pf_path_in_plane(const pf_path *p);

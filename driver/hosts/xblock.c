@@ -8,6 +8,7 @@
 #include "driver/hosts/guard.h"
 
 #include <assert.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -111,41 +112,109 @@ static pf_status increments(const double U0[9], const double U1[9], double D[9],
     return pf_status_ok();
 }
 
+/* The in-plane closed form in stages, on one point's scalars: the point
+ * functions below chain them, and pf_xblock_kinematics_lanes runs each
+ * stage over a chunk of lanes (loops that vectorise) with the libm calls
+ * between them (hypot, sqrt) one lane at a time: the same operations, so
+ * the same bits.  Failures are flags (selects, no branches). */
+
+/* polar_plane's test of F (1: det F > 0, F33 > 0, finite) and the sum and
+ * difference whose hypot scales the rotation. */
+static inline int plane_start(double f11, double f12, double f21, double f22, double f33,
+                              double *det, double *a, double *b)
+{
+    double d = f11 * f22 - f12 * f21;
+    *det = d, *a = f11 + f22, *b = f21 - f12;
+    return (d > 0.0) & (f33 > 0.0) & (fabs(d * f33) <= DBL_MAX);
+}
+
+/* R1 = [c -s; s c] and the in-plane stretch U1 = sym(R1^T F1), n = hypot(a, b). */
+static inline void plane_rotation(double f11, double f12, double f21, double f22, double a,
+                                  double b, double n, double *c, double *s, double *u11,
+                                  double *u22, double *u12)
+{
+    double cc = a / n, ss = b / n;
+    double p = cc * f12 + ss * f22, q = -ss * f11 + cc * f21;
+    *c = cc, *s = ss;
+    *u11 = cc * f11 + ss * f21;
+    *u22 = -ss * f12 + cc * f22;
+    *u12 = 0.5 * (p + q);
+}
+
 /* increments() for in-plane U0, U1 (13, 23, 31, 32 zero: U1 from the
- * closed form below, U0 its last value or I), bit for bit: the same
- * operations less the products of two zeros.  Each sum of the product and
- * of the norm starts from +0 and so is never -0, and adding a zero of
- * either sign leaves it as it is; on success Um is finite, so each of the
- * zero cofactors (c2, c5, c6, c7) is a zero and so is every product
- * dropped.  The 3x3 inverse reduces to its 2x2 block and 1/Um33, with the
- * general formula's norm and test of singularity. */
+ * closed form, U0 its last value or I), bit for bit: the same operations
+ * less the products of two zeros.  Each sum of the product and of the norm
+ * starts from +0 and so is never -0, and adding a zero of either sign
+ * leaves it as it is; on success Um is finite, so each of the zero
+ * cofactors (c2, c5, c6, c7) is a zero and so is every product dropped.
+ * The 3x3 inverse reduces to its 2x2 block and 1/Um33, with the general
+ * formula's norm and test of singularity.  Components by their row-major
+ * index (0, 1, 3, 4, 8); first stage: dU, Um's cofactors, det Um and the
+ * square of its norm. */
+typedef struct {
+    double d0, d1, d3, d4, d8;      /* dU = U1 - U0 */
+    double c0, c1, c3, c4, c8, det; /* of Um = (U0 + U1) / 2 */
+} plane_rates;
+
+static inline double plane_rates_start(double a0, double a1, double a3, double a4, double a8,
+                                       double b0, double b1, double b3, double b4, double b8,
+                                       plane_rates *r)
+{
+    /* pf_mat3_axpby's operations, U0 = a, U1 = b */
+    r->d0 = 1.0 * b0 + -1.0 * a0, r->d1 = 1.0 * b1 + -1.0 * a1, r->d3 = 1.0 * b3 + -1.0 * a3;
+    r->d4 = 1.0 * b4 + -1.0 * a4, r->d8 = 1.0 * b8 + -1.0 * a8;
+    double A0 = 0.5 * b0 + 0.5 * a0, A1 = 0.5 * b1 + 0.5 * a1, A3 = 0.5 * b3 + 0.5 * a3;
+    double A4 = 0.5 * b4 + 0.5 * a4, A8 = 0.5 * b8 + 0.5 * a8;
+    r->c0 = A4 * A8, r->c1 = 0.0 - A1 * A8, r->c3 = 0.0 - A3 * A8;
+    r->c4 = A0 * A8, r->c8 = A0 * A4 - A1 * A3;
+    r->det = A0 * r->c0 + A1 * r->c3;
+    return 0.0 + A0 * A0 + A1 * A1 + A3 * A3 + A4 * A4 + A8 * A8;
+}
+
+/* 1 unless Um is singular (n = |Um|, the general inverse's test). */
+static inline int plane_rates_ok(double det, double n)
+{
+    return (fabs(det) > 1e-300 * n * n * n) & (fabs(det) <= DBL_MAX);
+}
+
+/* A test that implies plane_rates_ok without the square root (vectorises):
+ * for |Um|^2 <= 1e4, |Um| <= 100 and the test's 1e-300 |Um|^3 rounds to at
+ * most 1.0000000000000002e-294 (no product leaves the normal range), less
+ * than 1e-293.  Where it fails, plane_rates_ok decides. */
+static inline int plane_rates_surely_ok(double det, double nn)
+{
+    return (nn <= 1e4) & (fabs(det) > 1e-293) & (fabs(det) <= DBL_MAX);
+}
+
+/* Second stage: D (11, 22, 33, 12 = 21) and the spin's 3 component. */
+static inline void plane_rates_end(const plane_rates *r, double *D0, double *D4, double *D8,
+                                   double *D1, double *S2)
+{
+    double det = r->det;
+    double i0 = r->c0 / det, i1 = r->c1 / det, i3 = r->c3 / det, i4 = r->c4 / det;
+    double i8 = r->c8 / det;
+    double L0 = 0.0 + r->d0 * i0 + r->d1 * i3, L1 = 0.0 + r->d0 * i1 + r->d1 * i4;
+    double L3 = 0.0 + r->d3 * i0 + r->d4 * i3, L4 = 0.0 + r->d3 * i1 + r->d4 * i4;
+    double L8 = 0.0 + r->d8 * i8;
+    *D0 = 0.5 * (L0 + 1.0 * L0), *D4 = 0.5 * (L4 + 1.0 * L4), *D8 = 0.5 * (L8 + 1.0 * L8);
+    *D1 = 0.5 * (L1 + 1.0 * L3);
+    *S2 = 0.5 * (0.5 * (L3 + -1.0 * L1) - 0.5 * (L1 + -1.0 * L3));
+}
+
 static pf_status increments_plane(const double U0[9], const double U1[9], double D[9],
                                   double S[3])
 {
-    enum { A0 = 0, A1 = 1, A3 = 3, A4 = 4, A8 = 8 };
-    static const int nonzero[5] = {A0, A1, A3, A4, A8};
-    double dU[9], A[9];
-    PF_UNROLL(5)
-    for (int k = 0; k < 5; k++) {   /* pf_mat3_axpby's operations */
-        int i = nonzero[k];
-        dU[i] = 1.0 * U1[i] + -1.0 * U0[i], A[i] = 0.5 * U1[i] + 0.5 * U0[i];
-    }
-    double c0 = A[A4] * A[A8], c1 = 0.0 - A[A1] * A[A8], c3 = 0.0 - A[A3] * A[A8];
-    double c4 = A[A0] * A[A8], c8 = A[A0] * A[A4] - A[A1] * A[A3];
-    double det = A[A0] * c0 + A[A1] * c3;
-    double n = sqrt(0.0 + A[A0] * A[A0] + A[A1] * A[A1] + A[A3] * A[A3] + A[A4] * A[A4] +
-                    A[A8] * A[A8]);
-    if (!(fabs(det) > 1e-300 * n * n * n) || !isfinite(det))
+    plane_rates r;
+    double nn = plane_rates_start(U0[0], U0[1], U0[3], U0[4], U0[8], U1[0], U1[1], U1[3],
+                                  U1[4], U1[8], &r);
+    double D0, D4, D8, D1, S2;
+    if (!plane_rates_ok(r.det, sqrt(nn)))
         return pf_status_make(PF_ERR_SINGULAR, 1, 0.0, "singular mid-increment stretch");
-    double i0 = c0 / det, i1 = c1 / det, i3 = c3 / det, i4 = c4 / det, i8 = c8 / det;
-    double L0 = 0.0 + dU[0] * i0 + dU[1] * i3, L1 = 0.0 + dU[0] * i1 + dU[1] * i4;
-    double L3 = 0.0 + dU[3] * i0 + dU[4] * i3, L4 = 0.0 + dU[3] * i1 + dU[4] * i4;
-    double L8 = 0.0 + dU[8] * i8;
+    plane_rates_end(&r, &D0, &D4, &D8, &D1, &S2);
     memset(D, 0, 9 * sizeof(double));
-    D[0] = 0.5 * (L0 + 1.0 * L0), D[4] = 0.5 * (L4 + 1.0 * L4), D[8] = 0.5 * (L8 + 1.0 * L8);
-    D[1] = 0.5 * (L1 + 1.0 * L3), D[3] = 0.5 * (L3 + 1.0 * L1);
+    D[0] = D0, D[4] = D4, D[8] = D8, D[1] = D[3] = D1;   /* L1 + L3 = L3 + L1 */
     S[0] = S[1] = 0.0;
-    S[2] = 0.5 * (0.5 * (L3 + -1.0 * L1) - 0.5 * (L1 + -1.0 * L3));
+    S[2] = S2;
     return pf_status_ok();
 }
 
@@ -153,17 +222,14 @@ static pf_status increments_plane(const double U0[9], const double U1[9], double
  * inline in each of its callers, the fast paths. */
 static inline __attribute__((always_inline)) pf_status polar_plane(const double F1[9], double R1[9], double U1[9])
 {
-    double det = F1[0] * F1[4] - F1[1] * F1[3];
-    if (!(det > 0.0) || !(F1[8] > 0.0) || !isfinite(det * F1[8]))
+    double det, a, b, c, s, u11, u22, u12;
+    if (!plane_start(F1[0], F1[1], F1[3], F1[4], F1[8], &det, &a, &b))
         return pf_status_make(PF_ERR_SINGULAR, 0, det * F1[8], "det F <= 0");
-    double a = F1[0] + F1[4], b = F1[3] - F1[1], n = hypot(a, b), c = a / n, s = b / n;
+    plane_rotation(F1[0], F1[1], F1[3], F1[4], a, b, hypot(a, b), &c, &s, &u11, &u22, &u12);
     pf_mat3_identity(R1);
     R1[0] = c, R1[1] = -s, R1[3] = s, R1[4] = c;
-    double u12 = c * F1[1] + s * F1[4], u21 = -s * F1[0] + c * F1[3];
     memset(U1, 0, 9 * sizeof(double));
-    U1[0] = c * F1[0] + s * F1[3];
-    U1[4] = -s * F1[1] + c * F1[4];
-    U1[1] = U1[3] = 0.5 * (u12 + u21);
+    U1[0] = u11, U1[4] = u22, U1[1] = U1[3] = u12;
     U1[8] = F1[8];
     return pf_status_ok();
 }
@@ -184,6 +250,92 @@ pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], dou
                                      double U1[9], double D[9], double S[3])
 {
     return kinematics_plane(U0, F1, R1, U1, D, S);
+}
+
+enum { XL = 8 };   /* lanes per chunk of pf_xblock_kinematics_lanes */
+
+/* An nshr = 1 block's columns (nb points; restrict: the loops over a
+ * chunk vectorise): F1 (defgrad order 11, 22, 33, 12, 21) and U0 (stretch
+ * order 11, 22, 33, 12) in; strainInc, relSpinInc, stretchNew, defgradNew
+ * and the caller's U1 out. */
+
+/* Point i up to its hypot: 1 if polar_plane's test holds. */
+static inline __attribute__((always_inline)) int lane_start(int nb, const double *restrict F1, int i, double *a, double *b)
+{
+    double det;
+    return plane_start(F1[i], F1[i + 3 * nb], F1[i + 4 * nb], F1[i + nb], F1[i + 2 * nb], &det,
+                       a, b);
+}
+
+/* Point i from its hypot n on: the stretch, the rates, the staged columns;
+ * det Um and the square of its norm returned for the singularity test. */
+static inline __attribute__((always_inline)) void lane_end(int nb, const double *restrict F1,
+                                                          const double *restrict U0,
+                            double *restrict strain, double *restrict spin,
+                            double *restrict stretch, double *restrict defgrad,
+                            double *restrict U1, int i, double a, double b, double n,
+                            double *det, double *nn)
+{
+    double f11 = F1[i], f22 = F1[i + nb], f33 = F1[i + 2 * nb], f12 = F1[i + 3 * nb];
+    double f21 = F1[i + 4 * nb], w = U0[i + 3 * nb], c, s, u11, u22, u12;
+    plane_rotation(f11, f12, f21, f22, a, b, n, &c, &s, &u11, &u22, &u12);
+    plane_rates r;
+    *nn = plane_rates_start(U0[i], w, w, U0[i + nb], U0[i + 2 * nb], u11, u12, u12, u22, f33,
+                            &r);
+    *det = r.det;
+    plane_rates_end(&r, &strain[i], &strain[i + nb], &strain[i + 2 * nb],
+                    &strain[i + 3 * nb], &spin[i]);
+    stretch[i] = U1[i] = u11, stretch[i + nb] = U1[i + nb] = u22;
+    stretch[i + 2 * nb] = U1[i + 2 * nb] = f33, stretch[i + 3 * nb] = U1[i + 3 * nb] = u12;
+    defgrad[i] = f11, defgrad[i + nb] = f22, defgrad[i + 2 * nb] = f33;
+    defgrad[i + 3 * nb] = f12, defgrad[i + 4 * nb] = f21;
+}
+
+/* The lanes of a chunk are independent: a lane's columns (nb apart) never
+ * meet another lane's, which gcc cannot see for an unknown nb. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define XL_INDEPENDENT _Pragma("GCC ivdep")
+#else
+#define XL_INDEPENDENT
+#endif
+
+/* Points i0 .. i0 + XL - 1; *bad counts those whose closed form failed. */
+static void lanes_chunk(int nb, const double *restrict F1, const double *restrict U0,
+                        double *restrict strain, double *restrict spin,
+                        double *restrict stretch, double *restrict defgrad,
+                        double *restrict U1, int i0, double *bad)
+{
+    double a[XL], b[XL], n[XL], det[XL], nn[XL], ok[XL];
+    XL_INDEPENDENT
+    for (int j = 0; j < XL; j++)
+        ok[j] = lane_start(nb, F1, i0 + j, &a[j], &b[j]) ? 1.0 : 0.0;
+    for (int j = 0; j < XL; j++)
+        n[j] = hypot(a[j], b[j]);
+    XL_INDEPENDENT
+    for (int j = 0; j < XL; j++)
+        lane_end(nb, F1, U0, strain, spin, stretch, defgrad, U1, i0 + j, a[j], b[j], n[j],
+                 &det[j], &nn[j]);
+    double sure = 0.0;
+    for (int j = 0; j < XL; j++)
+        sure += (ok[j] == 1.0) & plane_rates_surely_ok(det[j], nn[j]) ? 1.0 : 0.0;
+    for (int j = 0; sure < XL && j < XL; j++)
+        *bad += ok[j] == 1.0 && plane_rates_ok(det[j], sqrt(nn[j])) ? 0.0 : 1.0;
+}
+
+int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1, const double *U0,
+                               double *U1)
+{
+    double bad = 0.0, a, b, det, nn;
+    int i = 0;
+    for (; i + XL <= n; i += XL)
+        lanes_chunk(n, F1, U0, w->strain, w->spin, w->stretch1, w->defgrad1, U1, i, &bad);
+    for (; i < n; i++) {
+        int ok = lane_start(n, F1, i, &a, &b);
+        lane_end(n, F1, U0, w->strain, w->spin, w->stretch1, w->defgrad1, U1, i, a, b,
+                 hypot(a, b), &det, &nn);
+        bad += ok && plane_rates_ok(det, sqrt(nn)) ? 0.0 : 1.0;
+    }
+    return bad == 0.0 ? 0 : -1;
 }
 
 static int in_plane(const double F[9])
@@ -325,14 +477,6 @@ int pf_xblock_call(pf_xblock *w, pf_vumat_fn vumat, int n, int nshr, int nstatev
     else
         armed[0] = n, armed[1] = nshr, armed[2] = nsv;
     return pf_abqerr_failed() ? -1 : 0;
-}
-
-int pf_xblock_thickness(double F33_old, double e, double *F33)
-{
-    if (!isfinite(e) || fabs(e) >= 2.0)
-        return -1;
-    *F33 = F33_old * (1.0 + 0.5 * e) / (1.0 - 0.5 * e);
-    return 0;
 }
 
 void pf_xblock_name(const char *material, char name[80])

@@ -16,6 +16,8 @@
 #include "core/status.h"
 #include "driver/hosts/userlib.h"
 
+#include <math.h>
+
 typedef struct {
     double *strain, *spin, *stretch0, *stretch1, *defgrad0, *defgrad1;
     double *stress0, *stress1, *state0, *state1;
@@ -74,6 +76,18 @@ pf_status pf_xblock_kinematics(const double U0[9], const double F1[9], double R1
 pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], double R1[9],
                                      double U1[9], double D[9], double S[3]);
 
+/* pf_xblock_kinematics_plane and pf_xblock_stage_new for a whole nshr = 1
+ * block of n points at once (its columns vectorised, to the bit the same):
+ * F1 the end-of-increment defgrad columns (11, 22, 33, 12, 21) and U0 the
+ * start-of-increment stretch columns (11, 22, 33, 12, U0 symmetric and in
+ * plane), column-major with n rows.  Stages strainInc, relSpinInc,
+ * stretchNew and defgradNew (nb = n) and writes U1's stretch columns for the
+ * caller's record; R1 is not formed (pf_xblock_polar of F1 has it).  0, or -1
+ * when the closed form failed at some point (nothing said: the point
+ * functions, point by point, have the message and the fallback). */
+int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1, const double *U0,
+                               double *U1);
+
 /* strainInc, relSpinInc, stretch and defgrad of slot i (nshr 1 or 3). */
 void pf_xblock_stage(pf_xblock *w, int nb, int i, int nshr, const double D[9],
                      const double S[3], const double U0[9], const double U1[9],
@@ -94,8 +108,20 @@ int pf_xblock_call(pf_xblock *w, pf_vumat_fn vumat, int n, int nshr, int nstatev
 
 /* The thickness stretch after a plane-stress increment: the mid-point rule
  * de = dF33 / F33_mid on the strain increment e the VUMAT returned in
- * strainInc(k,3).  0 and *F33 set, or -1 when e is not finite or |e| >= 2. */
-int pf_xblock_thickness(double F33_old, double e, double *F33);
+ * strainInc(k,3).  0 and *F33 set, or -1 when e is not finite or |e| >= 2;
+ * _of is the rule alone (inline: the point host runs it over whole blocks). */
+static inline double pf_xblock_thickness_of(double F33_old, double e)
+{
+    return F33_old * (1.0 + 0.5 * e) / (1.0 - 0.5 * e);
+}
+
+static inline int pf_xblock_thickness(double F33_old, double e, double *F33)
+{
+    if (!(fabs(e) < 2.0))   /* not finite, or |e| >= 2 */
+        return -1;
+    *F33 = pf_xblock_thickness_of(F33_old, e);
+    return 0;
+}
 
 /* Blank-padded upper-case copy of a material name, as Abaqus passes it. */
 void pf_xblock_name(const char *material, char name[80]);

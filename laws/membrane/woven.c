@@ -317,15 +317,15 @@ enum { W = PF_XCHUNK };
 
 /* One of the four yarn stiffness sets k[0..3] (knock-down of yarn 1: bit
  * 0, of yarn 2: bit 1) by the yarns' stretches. */
-static inline double pick(const double k[4], double n1, double n2)
+PF_XCHUNK_INLINE double pick(const double k[4], double n1, double n2)
 {
     double tense2 = n1 < 1.0 ? k[1] : k[0], short2 = n1 < 1.0 ? k[3] : k[2];
     return n2 < 1.0 ? short2 : tense2;
 }
 
 /* G12(|gamma|) and the locking of each lane (pf_woven_g12, membrane_update). */
-static void chunk_g12(const pf_xprep *restrict pr, const double gm[restrict W],
-                      double g[restrict W])
+PF_XCHUNK_INLINE void chunk_g12(const pf_xprep *restrict pr, const double gm[restrict W],
+                                double g[restrict W])
 {
     const double *p = pr->v + WP_C, glock = pr->v[WP_GLOCK], klock = pr->v[WP_KLOCK];
     for (int i = 0; i < W; i++) {
@@ -340,9 +340,10 @@ static void chunk_g12(const pf_xprep *restrict pr, const double gm[restrict W],
 }
 
 /* The frame stresses, the stress, the thickness and the state of a lane. */
-static void chunk_law(const pf_xprep *restrict pr, const pf_xchunk_frame *restrict m,
-                      const pf_xchunk_frame *restrict e, const double gm[restrict W],
-                      const double ge[restrict W], pf_xchunk *restrict c)
+PF_XCHUNK_INLINE void chunk_law(const pf_xprep *restrict pr,
+                                const pf_xchunk_frame *restrict m,
+                                const pf_xchunk_frame *restrict e, const double gm[restrict W],
+                                const double ge[restrict W], pf_xchunk *restrict c)
 {
     const double *v = pr->v;
     double K[3][4];   /* in registers: a select between loads is a branch */
@@ -382,7 +383,7 @@ static void chunk_law(const pf_xprep *restrict pr, const pf_xchunk_frame *restri
             c->de[2][i] = 0.0;
 }
 
-static void woven_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
+PF_XCHUNK_CLONES static void woven_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
 {
     (void)dt;
     double um[4][W], gm[W], ge[W];

@@ -5,25 +5,19 @@
 
 enum { W = PF_XCHUNK };
 
-void pf_xchunk_roots(double *x, int n)
-{
-    for (int i = 0; i < n; i++)
-        x[i] = sqrt(x[i]);
-}
-
-/* t = U a (pf_mat3_vec) for yarn y of lane i, and |t|^2. */
-static inline void lane_image(const double U[restrict 4][W], int i, const double a[3],
-                              pf_xchunk_frame *restrict f, int y)
+/* t = U a (pf_mat3_vec) for yarn y of lane i, and |t|. */
+PF_XCHUNK_INLINE void lane_image(const double U[restrict 4][W], int i, const double a[3],
+                                 pf_xchunk_frame *restrict f, int y)
 {
     double t0 = U[0][i] * a[0] + U[3][i] * a[1] + 0.0 * a[2];
     double t1 = U[3][i] * a[0] + U[1][i] * a[1] + 0.0 * a[2];
     double t2 = 0.0 * a[0] + 0.0 * a[1] + U[2][i] * a[2];
     f->g[y][0][i] = t0, f->g[y][1][i] = t1, f->g[y][2][i] = t2;
-    f->n[y][i] = t0 * t0 + t1 * t1 + t2 * t2;
+    f->n[y][i] = sqrt(t0 * t0 + t1 * t1 + t2 * t2);
 }
 
-static void images(const double U[restrict 4][W], const double *a1, const double *a2,
-                   pf_xchunk_frame *restrict f)
+PF_XCHUNK_INLINE void images(const double U[restrict 4][W], const double *a1,
+                             const double *a2, pf_xchunk_frame *restrict f)
 {
     const double a[3] = {a1[0], a1[1], a1[2]}, b[3] = {a2[0], a2[1], a2[2]};
     for (int i = 0; i < W; i++) {
@@ -34,7 +28,7 @@ static void images(const double U[restrict 4][W], const double *a1, const double
 
 /* g_i = t_i / |t_i|, cos12 and |g_1 x g_2|^2; unit_image's and frame_cos'
  * failures flag the lane. */
-static void units(pf_xchunk_frame *restrict f, double bad[restrict W])
+PF_XCHUNK_INLINE void units(pf_xchunk_frame *restrict f, double bad[restrict W])
 {
     for (int i = 0; i < W; i++) {
         double n1 = f->n[0][i], n2 = f->n[1][i], b = bad[i];
@@ -53,11 +47,11 @@ static void units(pf_xchunk_frame *restrict f, double bad[restrict W])
     }
 }
 
-void pf_xchunk_frame_of(const double U[restrict 4][W], const double a1[restrict 3],
-                        const double a2[restrict 3], pf_xchunk_frame *restrict f,
-                        double bad[restrict W])
+PF_XCHUNK_CLONES void pf_xchunk_frame_of(const double U[restrict 4][W],
+                                          const double a1[restrict 3],
+                                          const double a2[restrict 3],
+                                          pf_xchunk_frame *restrict f, double bad[restrict W])
 {
     images(U, a1, a2, f);
-    pf_xchunk_roots(&f->n[0][0], 2 * W);
     units(f, bad);
 }

@@ -14,6 +14,25 @@
 
 #include "laws/membrane/xlaw.h"
 
+#include <math.h>
+
+/* The chunk path's entry functions (the kernels, vumat_'s copies and
+ * checks) are built three times where gcc makes ifunc clones (x86-64 ELF),
+ * the loader choosing one for the CPU: AVX-512 (64-byte vectors, a whole
+ * chunk in one), AVX2 (32 bytes, four lanes) and the baseline (16-byte
+ * SSE2).  The same bits from each: an IEEE add, mul, div or sqrt rounds
+ * alike in any lane width, and no clone contracts (-ffp-contract=off).
+ * What an entry calls must be PF_XCHUNK_INLINE: gcc does not inline an
+ * ordinary function into a clone, which would leave its body baseline.
+ * PF_NO_CLONES, or another compiler: the baseline build alone. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(PF_NO_CLONES)
+#define PF_XCHUNK_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define PF_XCHUNK_CLONES
+#endif
+#define PF_XCHUNK_INLINE static inline __attribute__((always_inline))
+
 /* A chunk's frame g_i = U a_i / |U a_i| (pf_frame_nonortho_unit). */
 typedef struct {
     double g[2][3][PF_XCHUNK];   /* g_1, g_2: component j of lane i at g[y][j][i] */
@@ -29,13 +48,18 @@ void pf_xchunk_frame_of(const double U[restrict 4][PF_XCHUNK], const double a1[r
                         const double a2[restrict 3], pf_xchunk_frame *restrict f,
                         double bad[restrict PF_XCHUNK]);
 
-/* x[i] = sqrt(x[i]), one at a time (libm's sqrt sets errno, so gcc keeps
- * it out of vector loops). */
-void pf_xchunk_roots(double *x, int n);
+/* x[i] = sqrt(x[i]), i < n; inlined with a constant n, the loop vectorises
+ * (laws/membrane is built with -fno-math-errno: a sqrt that may set errno
+ * is a scalar call; IEEE sqrt is correctly rounded, so the same bits). */
+PF_XCHUNK_INLINE void pf_xchunk_roots(double *x, int n)
+{
+    for (int i = 0; i < n; i++)
+        x[i] = sqrt(x[i]);
+}
 
 /* x . D y (pf_mat3_bilin) for the plane strain increment d11, d22, d12. */
-static inline double pf_xchunk_bilin(double d0, double d1, double d3, const double x[3],
-                                     const double y[3])
+PF_XCHUNK_INLINE double pf_xchunk_bilin(double d0, double d1, double d3, const double x[3],
+                                        const double y[3])
 {
     double t0 = d0 * y[0] + d3 * y[1] + 0.0 * y[2];
     double t1 = d3 * y[0] + d1 * y[1] + 0.0 * y[2];
@@ -44,8 +68,8 @@ static inline double pf_xchunk_bilin(double d0, double d1, double d3, const doub
 }
 
 /* Component (i, j) of s^11 g1g1 + s^22 g2g2 + s^12 (g1g2 + g2g1) (core/frames.c). */
-static inline double pf_xchunk_sig(const double s[3], double ai, double aj, double bi,
-                                   double bj)
+PF_XCHUNK_INLINE double pf_xchunk_sig(const double s[3], double ai, double aj, double bi,
+                                      double bj)
 {
     return s[0] * ai * aj + s[1] * bi * bj + s[2] * (ai * bj + bi * aj);
 }

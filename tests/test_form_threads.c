@@ -1,0 +1,99 @@
+/* The forming host's threads on a blank of several node chunks: the coarse
+ * woven hemisphere (fixtures/forming/hemisphere_woven_coarse.inp, 625 nodes,
+ * 576 M3D4R) until the punch has touched, on 1, 2 and 3 threads and with
+ * blocks of 256, 64 and 37 elements, gives the same bits of the positions,
+ * reactions, tool forces and energies (the nodal update and the element
+ * pass are dealt out to the threads, the sums kept in one order). */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "driver/cases/form_case.h"
+#include "tests/support/form.h"
+
+#define STEP_TIME 0.0075    /* the punch on the blank from 0.007 s */
+
+typedef struct {
+    int nn, nt;
+    double *x, *react;      /* 3 per node */
+    double tf[3][3];        /* the force of the blank on each tool */
+    pf_form_energy en;
+    long rows;
+} last_row;
+
+static int keep_row(void *ctx, const pf_form_run *r)
+{
+    last_row *l = ctx;
+    memcpy(l->x, pf_form_run_x(r), 3 * (size_t)l->nn * sizeof(double));
+    memcpy(l->react, pf_form_run_reaction(r), 3 * (size_t)l->nn * sizeof(double));
+    for (int k = 0; k < l->nt; k++) {
+        double u[3];
+        pf_form_run_tool(r, k, u, l->tf[k]);
+    }
+    l->en = *pf_form_run_energy(r);
+    l->rows++;
+    return 0;
+}
+
+static void run(int nth, int nblock, last_row *l)
+{
+    pf_form_case fc;
+    pf_form_membrane mb;
+    form_test_read("fixtures/forming/hemisphere_woven_coarse.inp", NULL, &fc);
+    assert_true(fc.mesh.nnode > 2 * 256);    /* more than two chunks of the nodal update */
+    assert_int_equal(fc.ntools, 3);
+    fc.step.time = STEP_TIME;
+    fc.step.nthreads = nth;
+    memset(l, 0, sizeof *l);
+    l->nn = fc.mesh.nnode, l->nt = fc.ntools;
+    l->x = calloc(3 * (size_t)l->nn, sizeof(double));
+    l->react = calloc(3 * (size_t)l->nn, sizeof(double));
+    assert_non_null(l->x);
+    assert_non_null(l->react);
+    form_test_open(&fc, &mb, nblock);
+    pf_form_job job = form_test_job(&fc, &mb, NULL, keep_row, l);
+    form_test_run(&job);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
+static void drop(last_row *l)
+{
+    free(l->x), free(l->react);
+}
+
+static void test_threads_bits(void **state)
+{
+    (void)state;
+    last_row ref, l;
+    run(1, 256, &ref);
+    assert_true(ref.en.inc > 1000);
+    double fz = 0.0;
+    for (int k = 0; k < 3; k++)
+        fz += ref.tf[k][2] * ref.tf[k][2];
+    assert_true(fz > 0.0);                  /* the tools carry the blank */
+    assert_true(ref.en.allwk != 0.0);
+    static const int runs[3][2] = {{2, 256}, {3, 37}, {2, 64}};
+    for (int i = 0; i < 3; i++) {
+        run(runs[i][0], runs[i][1], &l);
+        assert_int_equal(l.rows, ref.rows);
+        assert_memory_equal(l.x, ref.x, 3 * (size_t)ref.nn * sizeof(double));
+        assert_memory_equal(l.react, ref.react, 3 * (size_t)ref.nn * sizeof(double));
+        assert_memory_equal(l.tf, ref.tf, sizeof ref.tf);
+        assert_memory_equal(&l.en, &ref.en, sizeof ref.en);
+        drop(&l);
+    }
+    drop(&ref);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_threads_bits),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
