@@ -255,8 +255,8 @@ fuzz-run: deps $(FUZZ_BIN)
 
 # The tests that run threads (the explicit point host, the forming host, the
 # CLI with THREADS=): under ThreadSanitizer with make test-threads TSAN=1.
-THREAD_TESTS := $(filter $(addprefix $(BUILD)/tests/,test_blocks test_cli test_form_verify), \
-                         $(TEST_BIN))
+THREAD_TESTS := $(filter $(addprefix $(BUILD)/tests/,test_blocks test_cli test_form_verify \
+                                                   test_form_threads), $(TEST_BIN))
 test-threads: all $(THREAD_TESTS) $(BUILD)/fortran/libfvumat_iso.so
 	@scripts/run_tests.sh $(BUILD) $(THREAD_TESTS)
 

@@ -4,15 +4,17 @@
  * STIFFNESS and the ENHANCED hourglass control, on one thread and on two.
  *
  * The speed-up on two threads is a ratio of CPU times measured in the same
- * run, so that a loaded machine does not decide it: one thread's CPU time
- * over the two-thread run's critical path, the larger of the main thread's
- * CPU time (CLOCK_THREAD_CPUTIME_ID: the serial part and its share of the
- * blocks) and the worker's (the process' CPU time less the main thread's).
- * A thread waiting at a barrier uses no CPU, so on two free cores the ratio
- * is the wall-clock one (printed beside it).  On a loaded machine it
- * overstates the speed-up: the threads claim the blocks as they come, and
- * while one waits for a core the other claims more, so the main thread's
- * share shrinks (1.85-2.0 loaded against 1.3-1.5 idle, docs/bench.md).
+ * run: one thread's CPU time over the two-thread run's critical path, the
+ * larger of the main thread's CPU time (CLOCK_THREAD_CPUTIME_ID: the serial
+ * part and its share of the blocks) and the worker's (the process' CPU time
+ * less the main thread's).
+ * A thread waiting at a meeting spins (a bounded, adaptive budget:
+ * form_explicit.c) before it sleeps, so on two free cores the waits count
+ * as CPU time and the ratio is about the wall-clock one (printed beside
+ * it).  On a loaded machine neither ratio is the idle one: the threads
+ * claim the blocks and chunks as they come, and while one waits for a core
+ * the other claims more, and a spin in vain counts as work
+ * (docs/bench.md).
  *
  * bench_form [CASE.inp [STEP_TIME]]: the case's step shortened to STEP_TIME
  * (default: both hemispheres, 0.02 s: 4000 increments of the coarse one's

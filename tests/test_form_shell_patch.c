@@ -25,9 +25,9 @@
  *     forces cancel at every interior node (gamma = h / 4 alternates round a
  *     node), so what is left is the finite rotation's, of higher order:
  *     shown by halving the curvature.  On a distorted mesh the centre shear
- *     is first order in h (edges that do not cancel) and so are the
- *     interior nodes' forces (three meshes, the same distortion amplitude in
- *     units of h); M stays the section host's to (k h)^2.  The warped
+ *     is first order in h (edges that do not cancel), the interior nodes'
+ *     forces fall about as h^2 (three meshes, the same distortion amplitude
+ *     in units of h); M stays the section host's to (k h)^2.  The warped
  *     element (nodes off one plane) is not tested: form_shell.h says its
  *     curvature ignores warping. */
 #include <stdarg.h>
@@ -58,7 +58,7 @@
 
 static const double KAP[3] = {0.04, -0.015, 0.01};      /* k11, k22, k12 (tensor), 1/mm */
 static const double GST[3] = {0.08, -0.03, 0.05};       /* dF/dt: G11, G22, G12 = G21 */
-#define KB 0.04             /* pure bending: a cylinder of curvature KB (1/mm), */
+#define KB 0.04             /* pure bending: a cylinder of curvature KB x scale (1/mm), */
 #define BDIR (M_PI / 6.0)   /* bent along xi = x cos + y sin of this angle to x */
 
 /* The curvature's amplitude: to 1 at 0.6 s, back to 0.4 at 1 s. */
@@ -77,7 +77,7 @@ typedef struct {
     double dist;            /* interior nodes moved by up to dist h */
     int overlaid;           /* M3D4R under the S4R (Em = 0 in the section) */
     field f;
-    double scale;           /* of KAP */
+    double scale;           /* of the curvature (KAP, or the cylinder's KB) */
 } patch;
 
 static int nid(const patch *p, int i, int j)
@@ -85,8 +85,9 @@ static int nid(const patch *p, int i, int j)
     return 1 + i + j * (p->n + 1);
 }
 
-/* Node (i, j)'s local coordinates (x, y): the distortion a fixed pattern
- * in units of h, so that refining keeps the elements' shapes alike. */
+/* Node (i, j)'s local coordinates (x, y): the interior nodes moved by a
+ * fixed pseudo-random pattern of amplitude dist h, so that refining keeps
+ * the distortion's size in units of h. */
 static void local_xy(const patch *p, int i, int j, double xy[2])
 {
     double h = SIDE / p->n;

@@ -116,6 +116,12 @@ static void test_confounded_by_design(void **state)
     verdict_of(buf, "viscous", v1, sizeof v1);
     verdict_of(buf, "temperature", v2, sizeof v2);
     verdict_of(buf, "viscous + temperature", v3, sizeof v3);
+    /* not supported on top of the viscous term: set against the interface
+     * temperature's own detectable size (PF_FRIC's QMU, the one param it
+     * adds), not the general 3 */
+    double det = atof(cli_json_member(buf, "viscous + temperature", "detectable_size"));
+    print_message("viscous + temperature: detectable size %g\n", det);
+    assert_true(det == 1.5);
     cli_slurp("confound.txt", buf, sizeof buf);
     print_message("viscous: %s; temperature: %s; viscous + temperature: %s\n", v1, v2, v3);
     const char *note = strstr(buf, "confounded with");

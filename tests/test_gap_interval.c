@@ -151,11 +151,76 @@ static void test_interval_cross_fold(void **state)
     assert_true(fixed > plain + 0.02);
 }
 
+/* Coverage of the truth by R intervals on a twin of multiplicative scatter
+ * (the readings zero offset's structure): nine curves of NP points, three
+ * replicates at each of three conditions, y_k = s_k f(x) + noise with s_k =
+ * 1 + 0.06 z_k (the thickness cubed) and 0.5 % noise; the effect fits a f(x)
+ * (the right shape), the base a g(x) (a wrong one), each curve predicted by
+ * the scale fitted to the other eight.  The fitted scale carries the
+ * sample's mean deviation into every prediction (a common-mode error the
+ * held-out curves do not show), and each curve's error is one chi-square
+ * term: the effect's held-out error is sometimes a third of its population
+ * value (docs/gap.md, "Intervals").  The truth: sum over curves and points
+ * of (p - f)^2 + (0.06^2 + 0.005^2 (1 + 0.06^2)) f^2 (the same with g's
+ * predictions against f for the base). */
+static double scatter_coverage(int R)
+{
+    enum { N = 9, NP = 20 };
+    double x[NP], f[NP], g[NP], y[N][NP], pr[N][NP], pe[N][NP], *rp[N], *ep[N], s[N];
+    pf_curve c[N];
+    for (int i = 0; i < NP; i++)
+        x[i] = 0.05 + 0.45 * i / (NP - 1), f[i] = 0.3 + x[i], g[i] = x[i];
+    for (int k = 0; k < N; k++) {
+        c[k] = (pf_curve){.n = NP, .x = x, .y = y[k], .cond = {(double)(k / 3)}};
+        rp[k] = pr[k], ep[k] = pe[k];
+    }
+    pf_curves hc = {.ncurves = N, .ncond = 1, .c = c};
+    pf_gap_fitted ref = {.hc = &hc, .pred = rp, .nlev = N}, eff = {.hc = &hc, .pred = ep, .nlev = N};
+    for (int k = 0; k < N; k++)   /* a scale fitted to nine curves: the hat's diagonal 1/9 */
+        ref.lev[k] = eff.lev[k] = 1.0 / N;
+    const pf_gap_regime all = {.cond = NAN, .lo = -HUGE_VAL, .hi = HUGE_VAL};
+    const double sd = 0.06, noise = 0.005, v = sd * sd + noise * noise * (1 + sd * sd);
+    unsigned long long st = 0xD1B54A32D192ED03ULL;
+    int covered = 0;
+    for (int r = 0; r < R; r++) {
+        for (int k = 0; k < N; k++) {
+            s[k] = 1 + sd * normal(&st);
+            for (int i = 0; i < NP; i++)
+                y[k][i] = s[k] * f[i] * (1 + noise * normal(&st));
+        }
+        double tr = 0, te = 0;
+        for (int k = 0; k < N; k++) {
+            double yf = 0, yg = 0, ff = 0, gg = 0;   /* the scales fitted without curve k */
+            for (int j = 0; j < N; j++)
+                for (int i = 0; j != k && i < NP; i++)
+                    yf += y[j][i] * f[i], yg += y[j][i] * g[i], ff += f[i] * f[i], gg += g[i] * g[i];
+            for (int i = 0; i < NP; i++) {
+                pe[k][i] = yf / ff * f[i], pr[k][i] = yg / gg * g[i];
+                te += (pe[k][i] - f[i]) * (pe[k][i] - f[i]) + v * f[i] * f[i];
+                tr += (pr[k][i] - f[i]) * (pr[k][i] - f[i]) + v * f[i] * f[i];
+            }
+        }
+        pf_gap_interval iv;
+        pf_gap_shrink_in(&ref, &eff, 200, 0, (unsigned long)r, &all, NULL, &iv);
+        covered += sqrt(tr / te) >= iv.lo && sqrt(tr / te) <= iv.hi;
+    }
+    return (double)covered / R;
+}
+
+static void test_interval_scatter(void **state)
+{
+    (void)state;
+    double cov = scatter_coverage(2000);
+    print_message("multiplicative-scatter twin, one specimen out: coverage %.1f %%\n", 100 * cov);
+    assert_true(cov >= 0.90 && cov <= 0.98);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_interval_few_curves),
         cmocka_unit_test(test_interval_cross_fold),
+        cmocka_unit_test(test_interval_scatter),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

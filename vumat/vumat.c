@@ -102,7 +102,6 @@ PF_XCHUNK_CLONES static int block_finite(const pf_finite_var *v, int nvars, int 
 {
     double z0 = 0, z1 = 0, z2 = 0, z3 = 0, z4 = 0, z5 = 0, z6 = 0, z7 = 0;
     double z8 = 0, z9 = 0, z10 = 0, z11 = 0, z12 = 0, z13 = 0, z14 = 0, z15 = 0;
-    double y0 = 0, y1 = 0, y2 = 0, y3 = 0, y4 = 0, y5 = 0, y6 = 0;
     for (int m = 0; m < nvars; m++) {
         size_t len = v[m].n > 0 ? (size_t)v[m].n * (size_t)nb : 0, i = 0;
         const pf_real *a = v[m].a;
@@ -114,23 +113,11 @@ PF_XCHUNK_CLONES static int block_finite(const pf_finite_var *v, int nvars, int 
             z12 += (double)a[i + 12], z13 += (double)a[i + 13], z14 += (double)a[i + 14];
             z15 += (double)a[i + 15];
         }
-        /* the rest on sums of their own: one running sum would chain every
-         * addition of a short block (nblock 1) */
-        if (i + 8 <= len) {
-            z0 += (double)a[i], z1 += (double)a[i + 1], z2 += (double)a[i + 2];
-            z3 += (double)a[i + 3], z4 += (double)a[i + 4], z5 += (double)a[i + 5];
-            z6 += (double)a[i + 6], z7 += (double)a[i + 7], i += 8;
-        }
-        if (i + 4 <= len)
-            y0 += (double)a[i], y1 += (double)a[i + 1], y2 += (double)a[i + 2],
-                y3 += (double)a[i + 3], i += 4;
-        if (i + 2 <= len)
-            y4 += (double)a[i], y5 += (double)a[i + 1], i += 2;
-        if (i < len)
-            y6 += (double)a[i];
+        for (; i < len; i++)
+            z0 += (double)a[i];
     }
     double t = ((z0 + z1) + (z2 + z3)) + ((z4 + z5) + (z6 + z7)) + ((z8 + z9) + (z10 + z11)) +
-               ((z12 + z13) + (z14 + z15)) + ((y0 + y1) + (y2 + y3)) + ((y4 + y5) + y6);
+               ((z12 + z13) + (z14 + z15));
     return t - t == 0.0;
 }
 

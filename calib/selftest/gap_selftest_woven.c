@@ -42,7 +42,8 @@
  * same design, the shear stiffness' temperature: G12 times exp(QG x) (the
  * model layer's QG, calib/model_membrane.c) log-uniform in QG_LO..QG_HI
  * hidden beside an isothermal viscosity, menu {stiffness temperature (QG
- * free under *FREE, RIG), temperature of the viscosity, friction}. */
+ * free under *FREE, RIG), temperature of the viscosity, friction}; the
+ * isothermal twins' menu has it too (a false positive there). */
 #include "calib/gap_int.h"
 
 #include "driver/io/errbuf.h"
@@ -74,8 +75,8 @@
 #define DFSLIP_HI 0.05
 #define QV_LO 1500.0    /* K: the hidden activation temperature of the viscosity, */
 #define QV_HI 25000.0   /* log-uniform (a_T(180 C) 1.15 to 10.3 about TREF 200 C) */
-#define QG_LO 100.0     /* K: the hidden activation temperature of G12, log-uniform */
-#define QG_HI 4000.0    /* (G12(180 C) / G12(200 C) 1.01 to 1.47) */
+#define QG_LO 300.0     /* K: the hidden activation temperature of G12, log-uniform */
+#define QG_HI 12000.0   /* (G12(180 C) / G12(200 C) 1.03 to 3.06) */
 
 /* Hidden friction, nothing, friction off the menu, hidden matrix viscosity;
  * on the force-displacement design: hidden intra-ply slip, nothing; on the
@@ -245,7 +246,7 @@ static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
                                             EFF_F EFF_L EFF_M EFF_FM EFF_R, EFF_L,
                                             EFF_R EFF_F EFF_L EFF_M EFF_FM,
                                             EFF_S EFF_SF EFF_FS, EFF_S EFF_SF EFF_FS,
-                                            EFF_T EFF_TF, EFF_T EFF_TF, EFF_G EFF_T EFF_TF};
+                                            EFF_T EFF_TF, EFF_T EFF_TF EFF_G, EFF_G EFF_T EFF_TF};
 
 /* One test's twin: dir/NAME.csv generated through the fixture case
  * gap_woven_PRE GEN SUF.inp, and the fixture cases gap_woven_PRE KIND

@@ -335,6 +335,7 @@ static int all_finite(const double *a, size_t len)
     for (; i + 8 <= len; i += 8) {
         double v[8];
         memcpy(v, a + i, sizeof v);
+        PF_UNROLL(8)
         for (int j = 0; j < 8; j++)
             z[j] += v[j] - v[j];
     }
@@ -343,21 +344,24 @@ static int all_finite(const double *a, size_t len)
     return ((z[0] + z[1]) + (z[2] + z[3])) + ((z[4] + z[5]) + (z[6] + z[7])) == 0.0;
 }
 
+/* One point's thickness rule on the strain increment e as returned: with
+ * the sentinel itself, not the 0 unstage_point puts in its place (a select
+ * would stop the loop vectorising), since 0.5 e rounds to +0 (half the
+ * smallest subnormal, a tie, to even) and the rule and its test give what
+ * they give for 0, to the bit. */
+static inline void thickness_lane(double e, double F33_old, double *F33, double *untouched,
+                                  double *bad)
+{
+    *F33 = pf_xblock_thickness_of(F33_old, e);
+    *bad = fabs(e) < 2.0 ? 0.0 : 1.0;   /* pf_xblock_thickness's test */
+    *untouched = e == THICK_SENTINEL ? 1.0 : 0.0;
+}
+
 /* unstage_point over a planar block whose stressNew is finite: the
  * thickness integrated into the record's defgrad and stretch 33 (the
  * points' F and U are formed from them when read).  0 when a strain
  * increment is out of range (nothing counted, nothing said: unstage_point
  * then says it, having counted the points before). */
-static inline void thickness_lane(double e, double F33_old, double *F33, double *untouched,
-                                   double *bad)
-{
-    int u = e == THICK_SENTINEL;
-    double e0 = u ? 0.0 : e;
-    *F33 = pf_xblock_thickness_of(F33_old, e0);
-    *bad = fabs(e0) < 2.0 ? 0.0 : 1.0;   /* pf_xblock_thickness's test */
-    *untouched = u ? 1.0 : 0.0;
-}
-
 static int unstage_lanes(xhost *h, const pf_xblock *w, int first, int n, long thick[2])
 {
     ximage m0 = image_of(h, h->cur, first), m1 = image_of(h, 1 - h->cur, first);

@@ -254,13 +254,12 @@ pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], dou
 
 enum { XL = 8 };   /* lanes per chunk of pf_xblock_kinematics_lanes */
 
-/* An nshr = 1 block's columns (nb points; restrict: the loops over a
- * chunk vectorise): F1 (defgrad order 11, 22, 33, 12, 21) and U0 (stretch
- * order 11, 22, 33, 12) in; strainInc, relSpinInc, stretchNew, defgradNew
- * and the caller's U1 out. */
-
-/* Point i up to its hypot: 1 if polar_plane's test holds. */
-static inline __attribute__((always_inline)) int lane_start(int nb, const double *restrict F1, int i, double *a, double *b)
+/* The columns of an nshr = 1 block of nb points: F1 (defgrad order 11, 22,
+ * 33, 12, 21) and U0 (stretch order 11, 22, 33, 12) in; strainInc,
+ * relSpinInc, stretchNew, defgradNew and the caller's U1 out.  Point i up
+ * to its hypot: 1 if polar_plane's test holds. */
+static inline __attribute__((always_inline)) int lane_start(int nb, const double *restrict F1,
+                                                            int i, double *a, double *b)
 {
     double det;
     return plane_start(F1[i], F1[i + 3 * nb], F1[i + 4 * nb], F1[i + nb], F1[i + 2 * nb], &det,
@@ -269,12 +268,10 @@ static inline __attribute__((always_inline)) int lane_start(int nb, const double
 
 /* Point i from its hypot n on: the stretch, the rates, the staged columns;
  * det Um and the square of its norm returned for the singularity test. */
-static inline __attribute__((always_inline)) void lane_end(int nb, const double *restrict F1,
-                                                          const double *restrict U0,
-                            double *restrict strain, double *restrict spin,
-                            double *restrict stretch, double *restrict defgrad,
-                            double *restrict U1, int i, double a, double b, double n,
-                            double *det, double *nn)
+static inline __attribute__((always_inline)) void lane_end(
+    int nb, const double *restrict F1, const double *restrict U0, double *restrict strain,
+    double *restrict spin, double *restrict stretch, double *restrict defgrad,
+    double *restrict U1, int i, double a, double b, double n, double *det, double *nn)
 {
     double f11 = F1[i], f22 = F1[i + nb], f33 = F1[i + 2 * nb], f12 = F1[i + 3 * nb];
     double f21 = F1[i + 4 * nb], w = U0[i + 3 * nb], c, s, u11, u22, u12;
@@ -299,7 +296,8 @@ static inline __attribute__((always_inline)) void lane_end(int nb, const double 
 #define XL_INDEPENDENT
 #endif
 
-/* Points i0 .. i0 + XL - 1; *bad counts those whose closed form failed. */
+/* Points i0 .. i0 + XL - 1 (restrict: the loops over the lanes
+ * vectorise); *bad counts those whose closed form failed. */
 static void lanes_chunk(int nb, const double *restrict F1, const double *restrict U0,
                         double *restrict strain, double *restrict spin,
                         double *restrict stretch, double *restrict defgrad,
