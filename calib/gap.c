@@ -385,6 +385,7 @@ static const struct {
     {NULL, "J", "the drive inertia", PF_GAP_DETECT_INERTIA},
     {NULL, "MF", "a fixture friction", PF_GAP_DETECT_FRICTION},
     {NULL, "CDRIVE", "a drive compliance", PF_GAP_DETECT_COMPLIANCE},
+    {NULL, "QG", "a shear-stiffness temperature", PF_GAP_DETECT_WOVEN_STIFFNESS},
     {"PF_WOVEN", "tauf", "an inter-yarn friction", PF_GAP_DETECT_WOVEN_FRICTION},
     {"PF_FRIC", "ETA", "an interface viscous term", PF_GAP_DETECT_FRIC_VISCOUS},
     {"PF_FRIC", "DMU", "a Stribeck term", PF_GAP_DETECT_FRIC_STRIBECK},
@@ -432,7 +433,7 @@ static void detection(pf_gap_state *g, int i)
         return;
     const char *what;
     e->detectable = detectable(g, i, &what);
-    char who[48];   /* "the twins detect[ a zero offset]" */
+    char who[64];   /* "the twins detect[ a zero offset]" */
     snprintf(who, sizeof who, "the twins detect%s%s", what ? " " : "", what ? what : "");
     if (isnan(e->size))
         snprintf(e->detect, sizeof e->detect, "no noise to size it against (no replicates "

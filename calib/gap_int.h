@@ -306,18 +306,26 @@ int pf_gap_twin_text(const char *dir, const char *name, const char *text);
  * Voigt-Kelvin design of tests/test_gap_compliance.c, every one of the 31
  * above 4.5 recovered (of 140; the largest miss 4.46) */
 #define PF_GAP_DETECT_COMPLIANCE 4.5
-/* The interface twins' (calib/selftest/gap_selftest_interface.c, the
- * friction sled, one velocity held out; `plyform gap --selftest --menu
- * interface --only KIND --twins 20 --sizes`), in the report's size: the
- * viscous term (PF_FRIC's ETA) accepted on every one of the 18 twins from
- * 0.88 (the largest miss 0.46; 19 of 20 in all); the Stribeck term (DMU,
- * VS) on every one of the 12 from 1.32 (the largest miss 0.83, 1 of the 8
- * below accepted) */
+/* Measured with the self-tests' --only KIND --sizes (docs/gap.md,
+ * "Detectable sizes"), in the report's size (size_over_noise), each the
+ * smallest from which every twin of the run was accepted.  Interface twins
+ * (the friction sled, one velocity held out, 20 a kind): the viscous term
+ * (PF_FRIC's ETA) on every one of the 18 from 0.88 (the largest miss
+ * 0.46); the Stribeck term (DMU, VS) on every one of the 13 from 1.32 (the
+ * largest miss 0.83); the temperature (QMU, three temperatures) on all 20,
+ * the smallest 1.43. */
 #define PF_GAP_DETECT_FRIC_VISCOUS 0.9
 #define PF_GAP_DETECT_FRIC_STRIBECK 1.3
-/* MEASURING: placeholders */
-#define PF_GAP_DETECT_WOVEN_FRICTION 3.0
-#define PF_GAP_DETECT_FRIC_TEMPERATURE 3.0
+#define PF_GAP_DETECT_FRIC_TEMPERATURE 1.5
+/* Woven thermal twins, the shear stiffness' temperature (the model layer's
+ * QG, 22 twins): accepted on every one of the 16 from 0.49 (the largest
+ * miss 0.29). */
+#define PF_GAP_DETECT_WOVEN_STIFFNESS 0.5
+/* Woven twins, the inter-yarn friction (PF_WOVEN's tauf, the Fig. 39
+ * validation, bootstrap-t, 40 twins): not every twin above any size (one
+ * miss at 6.18), so the docs' 90 % rule: from 2.5, 25 of the 26 accepted,
+ * 11 of 11 between 2.5 and 5 (the misses 1.24-2.32 and 6.18). */
+#define PF_GAP_DETECT_WOVEN_FRICTION 2.5
 int pf_gap_conditions(const pf_curves *cs, double *v, int max);
 /* Whether curve c of cs is in regime q's conditions (every column equal). */
 int pf_gap_in_regime(const pf_curves *cs, const pf_curve *c, const pf_gap_regime *q);

@@ -1,23 +1,21 @@
 /* The shrink factor's 90 % interval: a bootstrap over the held-out curves
- * (clusters), the fitted models held fixed, as percentiles of the resampled
- * shrinks or (INTERVAL=T) as a bootstrap-t on log S with a jackknife
- * standard error, which holds when a few curves carry the pooled error.  It
- * holds the test-data sampling of the shrink only, not the refits'
- * (docs/gap.md, "Intervals").  With one curve held out at a time the
- * held-out curves trained the other folds, a coupling the resampling does
- * not see: the percentile interval's spread of log S is widened by the
- * factor the curves' leverages give (cross_factor).  Its spread is an
- * estimate from the few curves that carry the pooled error, so its
- * quantiles are Student's at their effective count less one, not the
- * normal's (few_cluster_factor).  Fewer than PF_GAP_PCT_MIN curves give no
- * interval (NaN: nothing is accepted on it, and the effect's note says
- * why); the bootstrap-t needs PF_GAP_T_MIN curves (with fewer, a twentieth
- * of the resamples or more hold one or two distinct curves, whose
- * jackknife error is near zero, so the t* tails run off: [0.44, 32043] on
- * four or five curves) and below that bounds nothing either. */
+ * (clusters), the fitted models held fixed, or (INTERVAL=T) a bootstrap-t
+ * on log S with a jackknife standard error, which holds when a few curves
+ * carry the pooled error.  It holds the test-data sampling of the shrink
+ * only, not the refits' (docs/gap.md, "Intervals").  The percentile
+ * interval resamples the reference's part of log S (widened by the
+ * cross-fold factor: with one curve held out at a time the held-out curves
+ * trained the other folds, a coupling the resampling does not see) and
+ * draws the judged effect's part from a chi-square pivot (its curves'
+ * errors are the specimens' own deviations, whose spread the few curves
+ * estimate too poorly to resample; see pivot).  Fewer than PF_GAP_PCT_MIN
+ * curves give no interval (NaN: nothing is accepted on it, and the
+ * effect's note says why); the bootstrap-t needs PF_GAP_T_MIN curves (with
+ * fewer, a twentieth of the resamples or more hold one or two distinct
+ * curves, whose jackknife error is near zero, so the t* tails run off:
+ * [0.44, 32043] on four or five curves) and below that bounds nothing
+ * either. */
 #include "calib/gap_int.h"
-
-#include <gsl/gsl_cdf.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -108,8 +106,8 @@ static void boot_t(const double *c, int nc, int B, unsigned long long st, double
     out->lo = exp(l0 - thi * se0), out->hi = exp(l0 - tlo * se0);
 }
 
-/* HOLDOUT=SPECIMEN: the factor by which the percentile spread of log S
- * falls short.  Curve k, of leverage h (the share of its residual the fit
+/* HOLDOUT=SPECIMEN: the factor by which the resampled spread of log S
+ * falls short (applied to the reference's part, see percentile).  Curve k, of leverage h (the share of its residual the fit
  * follows), carries e^2 + 2 e d of error, d the fold's error from the other
  * curves' scatter.  The cross terms of two curves are correlated (each
  * trained the other's fold), which the resampling misses: in a linear
@@ -135,17 +133,17 @@ static double cross_factor(const pf_gap_fitted *ref, const pf_gap_fitted *eff, c
     return sqrt(g2 * nc / (nc - 1.0));
 }
 
-/* The effective number of curves behind the spread of a model's held-out
- * error c (nc curves, idx into cs): a curve's squared error is about a
- * chi-square term of scale a_k, variance 2 a_k^2, so the spread estimated
- * from them has (sum a_k^2)^2 / sum a_k^4 degrees of freedom
+/* The effective number of curves behind a model's held-out error c (nc
+ * curves, idx into cs): a curve's squared error is about a chi-square term
+ * of scale a_k, variance 2 a_k^2, so their sum is about a scaled
+ * chi-square of (sum a_k)^2 / sum a_k^2 degrees of freedom
  * (Satterthwaite): nc for equal curves, about one when one dominates.
  * a_k, the curve's expected error, is the mean of c over its replicates
  * (the curves sharing every condition): c_k alone is one chi-square draw,
  * whose scatter would make the count look smaller than the design's. */
 static double effective_curves(const pf_curves *cs, const int *idx, const double *c, int nc)
 {
-    double s2 = 0, s4 = 0;
+    double s1 = 0, s2 = 0;
     for (int k = 0; k < nc; k++) {
         double a = 0;
         int n = 0;
@@ -153,32 +151,15 @@ static double effective_curves(const pf_curves *cs, const int *idx, const double
             if (pf_gap_replicates(cs, &cs->c[idx[k]], &cs->c[idx[j]]))
                 a += c[j], n++;
         a /= n;
-        s2 += a * a, s4 += a * a * a * a;
+        s1 += a, s2 += a * a;
     }
-    return s4 > 0 ? s2 * s2 / s4 : 0.0;
+    return s2 > 0 ? s1 * s1 / s2 : 0.0;
 }
 
-/* The percentile interval reads the bootstrap's spread of log S* as if it
- * were known, i.e. with the normal's quantiles.  It is an estimate: each
- * curve's squared error is about one chi-square term (its specimen's own
- * deviation), and the spread comes from the m curves that carry the pooled
- * error, m = the smaller effective count of the two models (about three at
- * the fastest speed of a rate design, nine of nine in the readings
- * twins).  Studentizing by a spread estimated from m clusters gives
- * Student's t with m - 1 degrees of freedom (the few-cluster rule, Cameron
- * & Miller 2015; the effective count for unequal clusters, Carter,
- * Schnepel & Steigerwald 2017), so the deviations of log S* are scaled by
- * t_(m-1)(95 %) / z(95 %): 1.78 for m = 3, 1.29 for m = 5, 1.06 for 17;
- * below m = 2 (one curve carries most of the error) one degree of freedom,
- * 3.84. */
-static double few_cluster_factor(double m)
-{
-    return gsl_cdf_tdist_Pinv(0.95, fmax(m - 1.0, 1.0)) / gsl_cdf_ugaussian_Pinv(0.95);
-}
-
-/* A chi-square variate of nu degrees of freedom, nu >= 1: a gamma of shape
- * nu / 2 (Marsaglia & Tsang's squeeze; below shape 1 a draw of shape + 1
- * times U^(1/shape)), scale 2. */
+/* A chi-square variate of nu >= 1 degrees of freedom: twice a gamma of
+ * shape nu / 2 (Marsaglia & Tsang, "A simple method for generating gamma
+ * variables", ACM TOMS 2000; below shape 1, one of shape + 1 times
+ * U^(1/shape)). */
 static double chisq(double nu, unsigned long long *st)
 {
     double a = 0.5 * nu, boost = 1.0;
@@ -186,34 +167,48 @@ static double chisq(double nu, unsigned long long *st)
         boost = pow(pf_fit_uniform(st), 1.0 / a), a += 1.0;
     double d = a - 1.0 / 3, c = 1.0 / sqrt(9 * d);
     for (;;) {
-        double z = pf_fit_normal(st), v = 1 + c * z, u = pf_fit_uniform(st);
+        double z = pf_fit_normal(st), v = 1 + c * z;
         if (v <= 0)
             continue;
         v = v * v * v;
-        if (log(u) < 0.5 * z * z + d - d * v + d * log(v))
+        if (log(pf_fit_uniform(st)) < 0.5 * z * z + d - d * v + d * log(v))
             return 2 * d * v * boost;
     }
 }
 
-/* The percentile interval: B resamples of the curves, each resampled
- * shrink's deviation from S in log widened by f; with nu > 0 the effect's
- * part drawn from the chi-square pivot instead (see pivot). */
+/* The percentile interval.  log S_pop - log S = (log(B_pop/B) -
+ * log(E_pop/E)) / 2, B the reference's held-out error and E the judged
+ * effect's, _pop on new specimens.  The reference's part is resampled: a
+ * model that misses an effect carries its bias, and its spread, the bias
+ * times each specimen's deviation, is what the curves show (widened by
+ * f, the cross-fold factor).  The effect's part is a pivot: when the
+ * effect is right its curves' errors are the specimens' own deviations,
+ * curve k's about a_k chi-square(1) (one deviation per specimen, the
+ * noise averaging out over its points), and its fitted params carry the
+ * sample's mean deviation into every prediction (a common-mode error that
+ * raises E_pop and that no held-out residual shows; held out one at a
+ * time, E's expectation is E_pop's).  E / E_pop is then about
+ * chi-square(nu) / nu with nu = (sum a)^2 / sum a^2 (Satterthwaite), a_k
+ * the mean over curve k's replicates (effective_curves): the shape known,
+ * the spread set by the count.  Resampling the curves instead estimates
+ * that spread from the same few chi-square draws (a fourth moment: nine
+ * draws of chi-square(1) give it about as well as one or two normal ones),
+ * so a sample whose draws are all low by chance, E a third of E_pop, got
+ * an interval too narrow exactly when it was wrong (the readings zero
+ * offset: 80 % coverage).  The two parts are drawn independently; they
+ * share the specimens and correlate positively, so the interval errs wide.
+ * An effect that leaves a bias has a noncentral error of smaller relative
+ * spread: wider than needed again, never narrower. */
 static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
-                       double fr, double nu, double *s, pf_gap_interval *out)
+                       double nu, double *s, pf_gap_interval *out)
 {
-    double tr = 0;
+    double br0 = 0;
     for (int k = 0; k < nc; k++)
-        tr += c[k];
+        br0 += c[k];
     for (int b = 0; b < B; b++) {
         double br, be;
         draw(c, nc, &st, NULL, NULL, &br, &be);
-        if (nu > 0) {
-            s[b] = br > 0 ? S * pow(br / tr, 0.5 * fr) * sqrt(chisq(nu, &st) / nu) : 0.0;
-            continue;
-        }
-        s[b] = be > 0 ? sqrt(br / be) : HUGE_VAL;
-        if (f != 1.0 && s[b] > 0 && isfinite(s[b]))
-            s[b] = S * pow(s[b] / S, f);
+        s[b] = br > 0 ? S * pow(br / br0, 0.5 * f) * sqrt(chisq(nu, &st) / nu) : 0.0;
     }
     pf_gap_percentiles(s, B, &out->lo, &out->hi);
 }
@@ -232,37 +227,14 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         c[k] = sse_in(ref->pred[idx[k]], &ref->hc->c[idx[k]], wk, q->lo, q->hi, &n);
         c[nc + k] = sse_in(eff->pred[idx[k]], &eff->hc->c[idx[k]], wk, q->lo, q->hi, &n);
     }
-    out->neff = fmin(effective_curves(ref->hc, idx, c, nc),
-                     effective_curves(ref->hc, idx, c + nc, nc));
+    out->neff = effective_curves(ref->hc, idx, c + nc, nc);
     if (nc < (t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN))
         out->lo = out->hi = NAN;
     else if (t_interval)
         boot_t(c, nc, B, st, c + 2 * nc, out);
-    else {
-        const char *mv = getenv("PF_GO_METHOD");
-        int m = mv ? atoi(mv) : 0;
-        double cf = cross_factor(ref, eff, c, idx, nc);
-        double nr = effective_curves(ref->hc, idx, c, nc), ne = effective_curves(ref->hc, idx, c + nc, nc);
-        double fr = m == 1 ? cf : m == 2 ? cf * few_cluster_factor(nr) : 1.0;
-        percentile(c, nc, B, st, out->shrink, cf * few_cluster_factor(out->neff), fr,
-                   m ? ne : 0.0, c + 2 * nc, out);
-    }
-    if (getenv("PF_GO_DEBUG") && isnan(q->cond) && q->lo < -1e300) {
-        fprintf(stderr, "GODBG S %.6g lo %.6g hi %.6g neff %.4g cf %.4g tf %.4g np %d",
-                out->shrink, out->lo, out->hi, out->neff, cross_factor(ref, eff, c, idx, nc),
-                few_cluster_factor(out->neff), eff->nparams);
-        for (int i = 0; i < eff->nparams; i++)
-            fprintf(stderr, " p%d %.6g se %.4g", i, eff->all.p[i], eff->all.stderr_[i]);
-        fprintf(stderr, "\nGODBG cr");
-        for (int k = 0; k < nc; k++) fprintf(stderr, " %.6g", c[k]);
-        fprintf(stderr, "\nGODBG ce");
-        for (int k = 0; k < nc; k++) fprintf(stderr, " %.6g", c[nc + k]);
-        fprintf(stderr, "\nGODBG lev");
-        for (int k = 0; k < nc; k++) fprintf(stderr, " %.4g %.4g", ref->nlev ? ref->lev[idx[k]] : -1, eff->nlev ? eff->lev[idx[k]] : -1);
-        fprintf(stderr, "\nGODBG folds");
-        for (int f = 0; f < eff->nfolds; f++) for (int i = 0; i < eff->nparams; i++) fprintf(stderr, " %.6g", eff->folds[f][i]);
-        fprintf(stderr, "\n");
-    }
+    else if (isfinite(out->shrink))
+        percentile(c, nc, B, st, out->shrink, cross_factor(ref, eff, c, idx, nc),
+                   fmax(out->neff, 1.0), c + 2 * nc, out);
     free(c);
 }
 
@@ -278,7 +250,7 @@ void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
         long n = 0;
         const double *wk = w ? w[k] : NULL;
         double r = sse_in(ref->pred[k], c, wk, q->lo, q->hi, &n);
-        if (pf_gap_in_regime(ref->hc, c, q) && n > 0)
+        if ((isnan(q->cond) || c->cond[ref->hc->hold] == q->cond) && n > 0)
             idx[nc++] = k, sr += r, se += sse_in(eff->pred[k], c, wk, q->lo, q->hi, &n);
     }
     out->shrink = nc && se > 0 ? sqrt(sr / se) : NAN;

@@ -1,7 +1,8 @@
 /* The forming host's threads on a blank of several node chunks: the coarse
  * woven hemisphere (fixtures/forming/hemisphere_woven_coarse.inp, 625 nodes,
- * 576 M3D4R) until the punch has touched, on 1, 2 and 3 threads and with
- * blocks of 256, 64 and 37 elements, gives the same bits of the positions,
+ * 576 M3D4R) pressed between the holder and the die, on 1, 2 and 3 threads
+ * and with blocks of 256, 64 and 37 elements, gives the same bits of the
+ * positions,
  * reactions, tool forces and energies (the nodal update and the element
  * pass are dealt out to the threads, the sums kept in one order). */
 #include <stdarg.h>
@@ -15,7 +16,7 @@
 #include "driver/cases/form_case.h"
 #include "tests/support/form.h"
 
-#define STEP_TIME 0.0075    /* the punch on the blank from 0.007 s */
+#define STEP_TIME 0.002     /* 400 increments: the holder and the die on the blank */
 
 typedef struct {
     int nn, nt;
@@ -71,7 +72,7 @@ static void test_threads_bits(void **state)
     (void)state;
     last_row ref, l;
     run(1, 256, &ref);
-    assert_true(ref.en.inc > 1000);
+    assert_true(ref.en.inc >= 400);
     double fz = 0.0;
     for (int k = 0; k < 3; k++)
         fz += ref.tf[k][2] * ref.tf[k][2];

@@ -606,27 +606,30 @@ static void dash_apply(const pf_form_shell *sh, const double *dw, double s, doub
 static void dash_assemble(pf_form_shell *sh, double dta)
 {
     const int *conn = sh->def->conn;
-    pf_skyline_zero(&sh->dash);
+    pf_skyline *K = &sh->dash;
+    pf_skyline_zero(K);
     for (int q = 0; q < 3 * sh->nnode; q++)
         if (sh->drow[q] >= 0)
-            pf_skyline_add(&sh->dash, sh->drow[q], sh->drow[q], sh->I[q / 3] / dta);
+            K->L[K->at[sh->drow[q]]] += sh->I[q / 3] / dta;
     for (int e = 0; e < sh->nel; e++) {
         if (!viscous(&sh->def->secs[sh->def->sec[e]]))
             continue;
-        double H[3][12], S[9];
+        double H[3][12], S[9], SH[3][12];
+        int row[12];
         dash_map(sh, e, H, S);
         for (int j = 0; j < 12; j++) {
-            int rj = sh->drow[3 * conn[4 * e + j / 3] + j % 3];
-            double sh_j[3];     /* S H e_j */
-            for (int r = 0; r < 3; r++)
-                sh_j[r] = S[3 * r] * H[0][j] + S[3 * r + 1] * H[1][j] + S[3 * r + 2] * H[2][j];
-            for (int l = 0; rj >= 0 && l < 12; l++) {
-                int rl = sh->drow[3 * conn[4 * e + l / 3] + l % 3];
-                if (rl >= 0 && rl <= rj)
-                    pf_skyline_add(&sh->dash, rj, rl, 0.5 * (H[0][l] * sh_j[0] +
-                                                            H[1][l] * sh_j[1] +
-                                                            H[2][l] * sh_j[2]));
-            }
+            row[j] = sh->drow[3 * conn[4 * e + j / 3] + j % 3];
+            for (int r = 0; r < 3; r++)     /* S H / 2 */
+                SH[r][j] = 0.5 * (S[3 * r] * H[0][j] + S[3 * r + 1] * H[1][j] +
+                                  S[3 * r + 2] * H[2][j]);
+        }
+        for (int j = 0; j < 12; j++) {
+            if (row[j] < 0)
+                continue;
+            double *rj = K->L + K->at[row[j]] - row[j];    /* rj[c]: entry (row j, c) */
+            for (int l = 0; l < 12; l++)
+                if (row[l] >= 0 && row[l] <= row[j])
+                    rj[row[l]] += H[0][l] * SH[0][j] + H[1][l] * SH[1][j] + H[2][l] * SH[2][j];
         }
     }
 }
@@ -637,12 +640,14 @@ static void dash_assemble(pf_form_shell *sh, double dta)
 void pf_form_shell_dashpot(pf_form_shell *sh, double dta)
 {
     const int n3 = 3 * sh->nnode;
-    int bad = -1;
+    int bad = -1, given = 0;
     for (int q = 0; q < n3; q++) {
         sh->dw[q] = sh->presc[q] >= 0 && sh->on[q / 3] ? sh->wbc[q] - sh->w[q] : 0.0;
         sh->db[q] = -sh->mint[q];
+        given |= sh->dw[q] != 0.0;
     }
-    dash_apply(sh, sh->dw, -0.5, sh->db, 1);
+    if (given)      /* the prescribed rotations' columns */
+        dash_apply(sh, sh->dw, -0.5, sh->db, 1);
     dash_assemble(sh, dta);
     if (pf_skyline_factor(&sh->dash, &bad)) {
         for (int q = 0; q < n3; q++)

@@ -39,11 +39,6 @@ void pf_skyline_zero(pf_skyline *s)
         memset(s->L, 0, (s->at[s->n - 1] + 1) * sizeof(double));
 }
 
-void pf_skyline_add(pf_skyline *s, int i, int j, double v)
-{
-    s->L[s->at[i] - (size_t)(i - j)] += v;
-}
-
 /* Row-wise (Crout) Cholesky: row i's entries from the rows above it, each
  * dot product over the two rows' common profile. */
 int pf_skyline_factor(pf_skyline *s, int *row)

@@ -21,13 +21,12 @@ typedef struct {
     double *L;
 } pf_skyline;
 
-/* The profile of n rows with these first columns (first[i] <= i), zeroed.
- * 0, or -1 out of memory. */
+/* The profile of n rows with these first columns (first[i] <= i), zeroed
+ * (the caller adds a(i, j), i >= j, into L[at[i] - i + j]).  0, or -1 out
+ * of memory. */
 int pf_skyline_open(pf_skyline *s, int n, const int *first);
 void pf_skyline_close(pf_skyline *s);
 void pf_skyline_zero(pf_skyline *s);
-/* a(i, j) += v for i >= j within the profile (the lower triangle). */
-void pf_skyline_add(pf_skyline *s, int i, int j, double v);
 /* L L^T = a in place.  -1 when a pivot is not positive (row in *row). */
 int pf_skyline_factor(pf_skyline *s, int *row);
 /* b := a^-1 b with the factor. */
