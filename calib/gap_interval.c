@@ -176,39 +176,54 @@ static double chisq(double nu, unsigned long long *st)
     }
 }
 
-/* The percentile interval.  log S_pop - log S = (log(B_pop/B) -
- * log(E_pop/E)) / 2, B the reference's held-out error and E the judged
- * effect's, _pop on new specimens.  The reference's part is resampled: a
- * model that misses an effect carries its bias, and its spread, the bias
- * times each specimen's deviation, is what the curves show (widened by
- * f, the cross-fold factor).  The effect's part is a pivot: when the
- * effect is right its curves' errors are the specimens' own deviations,
- * curve k's about a_k chi-square(1) (one deviation per specimen, the
- * noise averaging out over its points), and its fitted params carry the
- * sample's mean deviation into every prediction (a common-mode error that
- * raises E_pop and that no held-out residual shows; held out one at a
- * time, E's expectation is E_pop's).  E / E_pop is then about
- * chi-square(nu) / nu with nu = (sum a)^2 / sum a^2 (Satterthwaite), a_k
- * the mean over curve k's replicates (effective_curves): the shape known,
- * the spread set by the count.  Resampling the curves instead estimates
- * that spread from the same few chi-square draws (a fourth moment: nine
- * draws of chi-square(1) give it about as well as one or two normal ones),
- * so a sample whose draws are all low by chance, E a third of E_pop, got
- * an interval too narrow exactly when it was wrong (the readings zero
- * offset: 80 % coverage).  The two parts are drawn independently; they
- * share the specimens and correlate positively, so the interval errs wide.
- * An effect that leaves a bias has a noncentral error of smaller relative
- * spread: wider than needed again, never narrower. */
+/* The percentile interval.  log S_pop - log S = u - v, u = log(B_pop/B) / 2
+ * and v = log(E_pop/E) / 2, B the reference's held-out error and E the
+ * judged effect's, _pop on new specimens.  u is resampled: a model that
+ * misses an effect carries its bias, and its spread, the bias times each
+ * specimen's deviation, is what the curves show (widened by f, the
+ * cross-fold factor).  v is a pivot: when the effect is right its curves'
+ * errors are the specimens' own deviations, curve k's about a_k
+ * chi-square(1) (one deviation per specimen, the noise averaging out over
+ * its points), and its fitted params carry the sample's mean deviation into
+ * every prediction (a common-mode error that raises E_pop and that no
+ * held-out residual shows; held out one at a time, E's expectation is
+ * E_pop's).  E / E_pop is then about chi-square(nu) / nu with nu = (sum
+ * a)^2 / sum a^2 (Satterthwaite), a_k the mean over curve k's replicates
+ * (effective_curves): the shape known, the spread set by the count.
+ * Resampling the curves instead estimates that spread from the same few
+ * chi-square draws (a fourth moment: nine draws of chi-square(1) give it
+ * about as well as one or two normal ones), so a sample whose draws were all
+ * low by chance, E a third of E_pop, got an interval too narrow exactly when
+ * it was wrong (the readings zero offset: 80 % coverage).  The two models
+ * share the specimens: u moves with v by the resamples' regression slope
+ * beta (1 for two models of the same predictions, whose interval stays a
+ * point), so a draw is f (u* - beta v*) + (beta - 1) v_pivot, the part of u
+ * that does not move with v kept as resampled.  An effect that leaves a
+ * bias has a noncentral error of smaller relative spread: the interval is
+ * then wider than needed, never narrower.  s: 2 B doubles. */
 static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
                        double nu, double *s, pf_gap_interval *out)
 {
-    double br0 = 0;
+    double br0 = 0, be0 = 0, *u = s + B, mu = 0, mv = 0, cuv = 0, cvv = 0;
     for (int k = 0; k < nc; k++)
-        br0 += c[k];
+        br0 += c[k], be0 += c[nc + k];
     for (int b = 0; b < B; b++) {
         double br, be;
         draw(c, nc, &st, NULL, NULL, &br, &be);
-        s[b] = br > 0 ? S * pow(br / br0, 0.5 * f) * sqrt(chisq(nu, &st) / nu) : 0.0;
+        u[b] = br > 0 ? 0.5 * log(br / br0) : -HUGE_VAL;
+        s[b] = be > 0 ? 0.5 * log(be / be0) : -HUGE_VAL;
+        if (!isfinite(u[b]) || !isfinite(s[b])) {   /* a resample of error-free curves */
+            u[b] = s[b] = 0;
+            continue;
+        }
+        mu += u[b] / B, mv += s[b] / B;
+    }
+    for (int b = 0; b < B; b++)
+        cuv += (u[b] - mu) * (s[b] - mv), cvv += (s[b] - mv) * (s[b] - mv);
+    double beta = cvv > 0 ? cuv / cvv : 0.0;
+    for (int b = 0; b < B; b++) {
+        double vp = -0.5 * log(chisq(nu, &st) / nu);
+        s[b] = S * exp(f * (u[b] - beta * s[b]) + (beta - 1) * vp);
     }
     pf_gap_percentiles(s, B, &out->lo, &out->hi);
 }
@@ -218,7 +233,7 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
                     const int *idx, int nc, pf_gap_interval *out)
 {
     /* the clusters' squared errors (ref, then eff), then the workspace */
-    double *c = malloc((size_t)(5 * nc + B) * sizeof *c);
+    double *c = malloc((size_t)(5 * nc + 2 * B) * sizeof *c);
     if (!c)
         return;
     for (int k = 0; k < nc; k++) {

@@ -308,9 +308,10 @@ static void test_selftest(void **state)
 /* The woven twins (calib/selftest/gap_selftest_woven.c) in a small configuration:
  * hidden inter-yarn friction and hidden matrix viscosity each recovered,
  * hidden intra-ply slip on the force-displacement design, and a hidden
- * temperature dependence of the viscosity on the thermal design (every
- * curve at 180, 200 and 220 C, base the isothermal viscous law), where
- * nothing hidden must not be answered either; friction's small-angle mimic
+ * temperature dependence of the viscosity, and one of the shear stiffness
+ * (QG), on the thermal design (every curve at 180, 200 and 220 C, base the
+ * isothermal viscous law), where nothing hidden must not be answered
+ * either; friction's small-angle mimic
  * (fibre tension from misalignment) reported confounded with it, nothing
  * accepted when nothing is hidden, friction off the menu reported
  * unexplained. */
@@ -325,6 +326,8 @@ static void test_selftest_woven(void **state)
     family_recovered(buf, "rate", 4, "matrix viscosity");
     family_recovered(buf, "slip", 3, "intra-ply slip (force-displacement design)");
     family_recovered(buf, "temperature", 3, "temperature (menu {temperature, friction})");
+    family_recovered(buf, "stiffness", 1,
+                     "shear-stiffness temperature (menu {stiffness, temperature, friction})");
     assert_true(key(buf, "false_positive_rate_three_temperatures") <= 0.1);
     double conf = key(buf, "misalignment_confounded_rate");
     print_message("  misalignment confounded with the hidden friction: %.2f\n", conf);

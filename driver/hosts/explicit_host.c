@@ -290,7 +290,7 @@ enum { LANES = 8 };
 /* The sentinel in place of a +0 in strainInc(k,3) (stage_point's test). */
 static inline double sentinel_of(double e)
 {
-    return (e == 0.0) & (copysign(1.0, e) > 0.0) ? THICK_SENTINEL : e;
+    return ((e == 0.0) & (copysign(1.0, e) > 0.0)) ? THICK_SENTINEL : e;
 }
 
 static void arm_thickness(double *e33, int n)

@@ -116,7 +116,10 @@
  * strip's translational inertia (the Maxwell strip's 0.16 %), the meshes
  * within 2e-4 of each other.  A diagonal (lumped) P would not do: with the
  * lagged P w- in mint it is an inertia dt c_node / 2 on every mode, the old
- * floor halved.
+ * floor halved.  Its cost: the factor's n b^2 / 2 an increment (b the
+ * profile's row length, about three times the nodes across a ply), some
+ * 40 % of a VK strip's run and as much again as the rest on a UD
+ * hemisphere's plies (docs/forming.md).
  *
  * Every call's ddndde must give dM11/dk11 > 0 and dM22/dk22 > 0: the
  * bounds below are built on them (a refused call leaves the elements'

@@ -315,7 +315,7 @@ static void lanes_chunk(int nb, const double *restrict F1, const double *restric
                  &det[j], &nn[j]);
     double sure = 0.0;
     for (int j = 0; j < XL; j++)
-        sure += (ok[j] == 1.0) & plane_rates_surely_ok(det[j], nn[j]) ? 1.0 : 0.0;
+        sure += ((ok[j] == 1.0) & plane_rates_surely_ok(det[j], nn[j])) ? 1.0 : 0.0;
     for (int j = 0; sure < XL && j < XL; j++)
         *bad += ok[j] == 1.0 && plane_rates_ok(det[j], sqrt(nn[j])) ? 0.0 : 1.0;
 }
