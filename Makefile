@@ -332,9 +332,10 @@ study-hemisphere: all
 study-buckle: $(BUILD)/tests/test_form_buckle
 	@PF_BUCKLE_STUDY=1 $(BUILD)/tests/test_form_buckle
 
-# The gap self-tests' interval coverage at 60 twins a scenario (docs/gap.md,
-# Measured guarantees), each family checked against the 90-98 % band widened
-# by two binomial standard errors; some 4 min of CPU, so not in make test.
+# The gap self-tests' interval coverage at 60 twins a scenario, the readings
+# 120 (docs/gap.md, Measured guarantees), each family checked against the
+# 90-98 % band widened by two binomial standard errors; minutes of CPU, so
+# not in make test.
 .PHONY: coverage-gap
 coverage-gap: all
 	@scripts/gap_coverage.sh $(BUILD) $(BUILD)/coverage-gap

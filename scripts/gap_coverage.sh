@@ -1,9 +1,9 @@
 #!/bin/sh
 # make coverage-gap: the gap self-tests' shrink-interval coverage on the
-# curve-bootstrap designs, 60 twins a scenario (docs/gap.md, "Measured
-# guarantees"), each family's coverage checked against the 90-98 % band
-# widened by two binomial standard errors of its scored twins.  Too long
-# for make test (some 4 min of CPU); TWINS from the environment.
+# curve-bootstrap designs, 60 twins a scenario, the readings 120 (docs/gap.md,
+# "Measured guarantees"), each family's coverage checked against the 90-98 %
+# band widened by two binomial standard errors of its scored twins.  Too long
+# for make test (minutes of CPU); TWINS from the environment.
 # Usage: scripts/gap_coverage.sh BUILD OUTDIR
 set -eu
 build=$1
@@ -11,7 +11,10 @@ out=$2
 twins=${TWINS:-60}
 mkdir -p "$out"
 p="$build/plyform gap --selftest --quiet --twins $twins"
-$p --menu readings --json "$out/readings.json" > "$out/readings.out"
+# the readings at twice the count: 60 scored zero offsets, whose band (82.3 % and
+# up) an interval of 80 % fails
+$build/plyform gap --selftest --quiet --twins $((2 * twins)) --menu readings \
+    --json "$out/readings.json" > "$out/readings.out"
 $p --menu startup --json "$out/startup.json" > "$out/startup.out"
 $p --menu interface --only adhesion --json "$out/adhesion.json" > "$out/adhesion.out"
 $p --refit 0 --procedure 0 --json "$out/bending.json" > "$out/bending.out"

@@ -93,6 +93,9 @@ void pf_skyline_rcm(int n, const int *start, const int *adj, int *perm, int *wor
 {
     int *seen = work, tail = 0;
     memset(seen, 0, (size_t)n * sizeof(int));
+    for (int v = 0; v < n; v++)     /* the isolated vertices at once: no search for each */
+        if (degree(start, v) == 0)
+            seen[v] = 1, perm[tail++] = v;
     while (tail < n) {
         int root = -1;
         for (int v = 0; v < n; v++)
