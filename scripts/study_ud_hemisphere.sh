@@ -39,9 +39,9 @@ for law in $LAWS; do
 done > "$OUT/runs.txt"
 
 # Each run, in the order of LAWS: its CPU time (user + sys), wall time and the
-# load at its start (.time), the tree it ran on (.tree: the binary and its
-# checksum, the commit, the sources changed against it and their diff's
-# checksum, the start; the host may change under a study).
+# load at its start (.time), what it ran (.tree: the binary and its checksum;
+# the commit, the sources changed against it and their diff's checksum at the
+# run's start, the binary's sources only if it was built from them; the start).
 xargs -P "$JOBS" -I{} sh -c '
     c={}; n=$(basename "$c" .inp); d=$(dirname "$c")
     load=$(cut -d" " -f1 /proc/loadavg)

@@ -171,71 +171,48 @@ PF_XCHUNK_INLINE void row_out(pf_real *restrict d, const double *restrict s)
     d[4] = (pf_real)s[4], d[5] = (pf_real)s[5], d[6] = (pf_real)s[6], d[7] = (pf_real)s[7];
 }
 
-/* Columns 0 .. n-1 of points k0 .. k0+PF_XCHUNK-1 into a chunk's rows,
- * and back; each lane's values added to sum[i] (the finiteness of
- * block_finite, taken where the values are at hand). */
-PF_XCHUNK_INLINE void load_cols(double (*restrict dst)[PF_XCHUNK], double sum[restrict PF_XCHUNK],
-                                const pf_real *restrict src, int n, int nb, int k0)
+/* Columns 0 .. n-1 of points k0 .. k0+PF_XCHUNK-1 into a chunk's rows. */
+PF_XCHUNK_INLINE void load_cols(double (*restrict dst)[PF_XCHUNK], const pf_real *restrict src,
+                                int n, int nb, int k0)
 {
-    for (int j = 0; j < n; j++) {
+    for (int j = 0; j < n; j++)
         row_in(dst[j], src + (size_t)j * (size_t)nb + (size_t)k0);
-        for (int i = 0; i < PF_XCHUNK; i++)
-            sum[i] += dst[j][i];
-    }
 }
 
-PF_XCHUNK_INLINE void store_cols(pf_real *restrict dst, double sum[restrict PF_XCHUNK],
-                                 const double (*restrict src)[PF_XCHUNK], int n, int nb, int k0)
+PF_XCHUNK_INLINE void store_cols(pf_real *restrict dst, const double (*restrict src)[PF_XCHUNK],
+                                 int n, int nb, int k0)
 {
-    for (int j = 0; j < n; j++) {
+    for (int j = 0; j < n; j++)
         row_out(dst + (size_t)j * (size_t)nb + (size_t)k0, src[j]);
-        for (int i = 0; i < PF_XCHUNK; i++)
-            sum[i] += src[j][i];
-    }
 }
 
-/* 1 when the lanes' sums are finite (so is every value summed, block_finite). */
-PF_XCHUNK_INLINE int lanes_finite(const double z[PF_XCHUNK])
+/* Points k0 .. k0+PF_XCHUNK-1 into a chunk; a density outside [0, inf)
+ * flags its point (check_density reports it). */
+PF_XCHUNK_INLINE void chunk_load(const xarrays *a, int k0, pf_xchunk *c)
 {
-    double t = ((z[0] + z[1]) + (z[2] + z[3])) + ((z[4] + z[5]) + (z[6] + z[7]));
-    return t - t == 0.0;
-}
-
-/* Points k0 .. k0+PF_XCHUNK-1 into a chunk (and their old energies into
- * e0): 0 when an input is not finite.  A density outside [0, inf) flags
- * its point (check_density reports it). */
-PF_XCHUNK_INLINE int chunk_load(const xarrays *a, int k0, pf_xchunk *c,
-                                double e0[restrict 2][PF_XCHUNK])
-{
-    double z[PF_XCHUNK] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    load_cols(c->de, z, a->strain, 4, a->nb, k0);
-    load_cols(c->U0, z, a->stretch0, 4, a->nb, k0);
-    load_cols(c->U1, z, a->stretch1, 4, a->nb, k0);
-    load_cols(c->s_old, z, a->stress0, 4, a->nb, k0);
-    load_cols(c->sv_old, z, a->state0, a->nsv, a->nb, k0);
-    load_cols(e0, z, a->eint0, 1, a->nb, k0);
-    load_cols(e0 + 1, z, a->einel0, 1, a->nb, k0);
-    for (int j = 0; j < a->nsv; j++)
-        row_in(c->sv_new[j], a->state0 + (size_t)j * (size_t)a->nb + (size_t)k0);
+    load_cols(c->de, a->strain, 4, a->nb, k0);
+    load_cols(c->U0, a->stretch0, 4, a->nb, k0);
+    load_cols(c->U1, a->stretch1, 4, a->nb, k0);
+    load_cols(c->s_old, a->stress0, 4, a->nb, k0);
+    load_cols(c->sv_old, a->state0, a->nsv, a->nb, k0);
+    load_cols(c->sv_new, a->state0, a->nsv, a->nb, k0);
     double rho[PF_XCHUNK];   /* a local row: the block's arrays may alias c */
     row_in(rho, a->density + k0);
     for (int i = 0; i < PF_XCHUNK; i++) {
         double b = rho[i] >= 0.0 ? 0.0 : 1.0;
         c->bad[i] = rho[i] <= DBL_MAX ? b : 1.0;   /* selects: a && would be a branch */
     }
-    return lanes_finite(z);
 }
 
 /* The chunk's answers, with the energies formed as the point path forms
- * them (the zero 23, 31 terms included); sum as store_cols'. */
-PF_XCHUNK_INLINE void chunk_store(const xarrays *a, int k0, const pf_xchunk *c,
-                                  double e0[restrict 2][PF_XCHUNK], double sum[restrict PF_XCHUNK])
+ * them (the zero 23, 31 terms included). */
+PF_XCHUNK_INLINE void chunk_store(const xarrays *a, int k0, const pf_xchunk *c)
 {
-    store_cols(a->stress1, sum, c->s_new, 4, a->nb, k0);
-    store_cols(a->strain + 2 * (size_t)a->nb, sum, c->de + 2, 1, a->nb, k0);
-    store_cols(a->state1, sum, c->sv_new, a->nsv, a->nb, k0);
-    double rho[PF_XCHUNK];
-    row_in(rho, a->density + k0);
+    store_cols(a->stress1, c->s_new, 4, a->nb, k0);
+    store_cols(a->strain + 2 * (size_t)a->nb, c->de + 2, 1, a->nb, k0);
+    store_cols(a->state1, c->sv_new, a->nsv, a->nb, k0);
+    double rho[PF_XCHUNK], ei[PF_XCHUNK], en[PF_XCHUNK];   /* local rows, as in chunk_load */
+    row_in(rho, a->density + k0), row_in(ei, a->eint0 + k0), row_in(en, a->einel0 + k0);
     for (int i = 0; i < PF_XCHUNK; i++) {
         double w = 0.0 + 0.5 * (c->s_old[0][i] + c->s_new[0][i]) * c->de[0][i] +
                    0.5 * (c->s_old[1][i] + c->s_new[1][i]) * c->de[1][i] +
@@ -243,35 +220,31 @@ PF_XCHUNK_INLINE void chunk_store(const xarrays *a, int k0, const pf_xchunk *c,
                    1.0 * (c->s_old[3][i] + c->s_new[3][i]) * c->de[3][i] + 0.0 + 0.0;
         /* rho, or 1 for rho = 0: a select of 1.0 itself would be a branch around w / 1 */
         double r = rho[i] + (rho[i] > 0.0 ? 0.0 : 1.0);
-        e0[0][i] = e0[0][i] + w / r, e0[1][i] = e0[1][i] + c->e_inelas[i] / r;
+        ei[i] = ei[i] + w / r, en[i] = en[i] + c->e_inelas[i] / r;
     }
-    store_cols(a->eint1, sum, e0, 1, a->nb, k0);
-    store_cols(a->einel1, sum, e0 + 1, 1, a->nb, k0);
+    row_out(a->eint1 + k0, ei), row_out(a->einel1 + k0, en);
 }
 
-/* The whole chunks of a plane-stress block through the law's chunk kernel,
- * up to the first chunk with a point the point path must take (a
- * non-finite input, a lane the kernel flags): the points done, from which
- * the point path goes on and reports in point order.  *results_finite: 1
- * when every result the chunks wrote is finite. */
+/* The whole chunks of a plane-stress block through the law's chunk kernel:
+ * the points done (the rest go through the point path), or 0 when a point
+ * needs the point path, which then runs the block from its start and
+ * reports it in point order (it reads nothing the chunks wrote: the
+ * thickness slot of strainInc is an output in plane stress). */
 PF_XCHUNK_CLONES static int run_chunks(const pf_xlaw *law, const pf_xprep *prep, double dt,
-                                       const xarrays *a, int *results_finite)
+                                       const xarrays *a)
 {
     pf_xchunk c;
-    double e0[2][PF_XCHUNK], z[PF_XCHUNK] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     int k0 = 0;
     for (; k0 + PF_XCHUNK <= a->nb; k0 += PF_XCHUNK) {
-        if (!chunk_load(a, k0, &c, e0))
-            break;
+        chunk_load(a, k0, &c);
         law->update_chunk(prep, dt, &c);
         double bad = 0.0;
         for (int i = 0; i < PF_XCHUNK; i++)
             bad += c.bad[i];
         if (bad != 0.0)
-            break;
-        chunk_store(a, k0, &c, e0, z);
+            return 0;
+        chunk_store(a, k0, &c);
     }
-    *results_finite = lanes_finite(z);
     return k0;
 }
 
@@ -318,8 +291,6 @@ void vumat_(const int *nblock, const int *ndir, const int *nshr, const int *nsta
         return;
     }
     const size_t b = (size_t)nb;
-    /* in[5 .. 7] and in[10 .. 11]: what the chunk path does not read (checked
-     * before it; the rest as it loads them) */
     const pf_finite_var in[] = {
         {strainInc, nc, 1, b, "non-finite input strainInc"},
         {stressOld, nc, 1, b, "non-finite input stressOld"},
@@ -342,19 +313,19 @@ void vumat_(const int *nblock, const int *ndir, const int *nshr, const int *nsta
         {enerInelasNew, 1, 1, b, "non-finite result enerInelasNew"},
     };
     const int nin = (int)(sizeof in / sizeof *in), nout = (int)(sizeof out / sizeof *out);
+    const int inputs_finite = block_finite(in, nin, nb);
     pf_xprep prep;
     prep.chunk = 0;
     if (law->prepare)
         law->prepare(pd, *nprops, &prep);
     const int packaging = *stepTime == 0 && *totalTime == 0;
     if (law->update_chunk && nb >= PF_XCHUNK && ns == 1 && *lanneal != 1 && !packaging &&
-        *dt > 0 && block_finite(in + 5, 3, nb) && block_finite(in + 10, 2, nb))
+        *dt > 0 && inputs_finite)
         law->prepare_chunk(pd, *nprops, &prep);
     const xarrays arr = {nb, nsv, stretchOld, stretchNew, stressOld, stateOld, enerInternOld,
                          enerInelasOld, density, strainInc, stressNew, stateNew, enerInternNew,
                          enerInelasNew};
-    int chunks_finite = 1, k = prep.chunk ? run_chunks(law, &prep, *dt, &arr, &chunks_finite) : 0;
-    const int nchunked = k, inputs_finite = k < nb ? block_finite(in, nin, nb) : 1;
+    int k = prep.chunk ? run_chunks(law, &prep, *dt, &arr) : 0;
     /* Zeroed once, and only for the point path (its 1.7 kB cost as much as a
      * law): per point, every field a kernel reads is set below and every one
      * it writes reset. */
@@ -420,7 +391,6 @@ void vumat_(const int *nblock, const int *ndir, const int *nshr, const int *nsta
         enerInternNew[k] = (pf_real)(enerInternOld[k] + w / rho);
         enerInelasNew[k] = (pf_real)(enerInelasOld[k] + p.e_inelas_inc / rho);
     }
-    /* the chunks' results are checked as they are written */
-    if (*lanneal != 1 && !(nchunked == nb ? chunks_finite : block_finite(out, nout, nb)))
+    if (*lanneal != 1 && !block_finite(out, nout, nb))
         report_first(cmname, len, law, out, nout, nb, st);
 }
