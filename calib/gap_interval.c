@@ -17,6 +17,8 @@
  * either. */
 #include "calib/gap_int.h"
 
+#include <gsl/gsl_cdf.h>
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -134,16 +136,18 @@ static double cross_factor(const pf_gap_fitted *ref, const pf_gap_fitted *eff, c
 }
 
 /* The effective number of curves behind a model's held-out error c (nc
- * curves, idx into cs): a curve's squared error is about a chi-square term
- * of scale a_k, variance 2 a_k^2, so their sum is about a scaled
- * chi-square of (sum a_k)^2 / sum a_k^2 degrees of freedom
- * (Satterthwaite): nc for equal curves, about one when one dominates.
+ * curves, idx into cs), Satterthwaite's: a curve's squared error is about a
+ * chi-square term of scale a_k, variance 2 a_k^2, so their sum is about a
+ * scaled chi-square of (sum a_k)^2 / sum a_k^2 degrees of freedom (*sum),
+ * and the spread estimated from them has (sum a_k^2)^2 / sum a_k^4
+ * (*spread): nc for equal curves, about one when one dominates.
  * a_k, the curve's expected error, is the mean of c over its replicates
  * (the curves sharing every condition): c_k alone is one chi-square draw,
  * whose scatter would make the count look smaller than the design's. */
-static double effective_curves(const pf_curves *cs, const int *idx, const double *c, int nc)
+static void effective_curves(const pf_curves *cs, const int *idx, const double *c, int nc,
+                             double *sum, double *spread)
 {
-    double s1 = 0, s2 = 0;
+    double s1 = 0, s2 = 0, s4 = 0;
     for (int k = 0; k < nc; k++) {
         double a = 0;
         int n = 0;
@@ -151,9 +155,29 @@ static double effective_curves(const pf_curves *cs, const int *idx, const double
             if (pf_gap_replicates(cs, &cs->c[idx[k]], &cs->c[idx[j]]))
                 a += c[j], n++;
         a /= n;
-        s1 += a, s2 += a * a;
+        s1 += a, s2 += a * a, s4 += a * a * a * a;
     }
-    return s2 > 0 ? s1 * s1 / s2 : 0.0;
+    *sum = s2 > 0 ? s1 * s1 / s2 : 0.0;
+    *spread = s4 > 0 ? s2 * s2 / s4 : 0.0;
+}
+
+/* HOLDOUT=CONDITION or a validation set: the percentile interval reads the
+ * bootstrap's spread of log S* as if it were known, i.e. with the normal's
+ * quantiles.  It is an estimate: each
+ * curve's squared error is about one chi-square term (its specimen's own
+ * deviation), and the spread comes from the m curves that carry the pooled
+ * error, m = the smaller effective count of the two models (about three at
+ * the fastest speed of a rate design, nine of nine in the readings
+ * twins).  Studentizing by a spread estimated from m clusters gives
+ * Student's t with m - 1 degrees of freedom (the few-cluster rule, Cameron
+ * & Miller 2015; the effective count for unequal clusters, Carter,
+ * Schnepel & Steigerwald 2017), so the deviations of log S* are scaled by
+ * t_(m-1)(95 %) / z(95 %): 1.78 for m = 3, 1.29 for m = 5, 1.06 for 17;
+ * below m = 2 (one curve carries most of the error) one degree of freedom,
+ * 3.84. */
+static double few_cluster_factor(double m)
+{
+    return gsl_cdf_tdist_Pinv(0.95, fmax(m - 1.0, 1.0)) / gsl_cdf_ugaussian_Pinv(0.95);
 }
 
 /* A chi-square variate of nu >= 1 degrees of freedom: twice a gamma of
@@ -176,7 +200,7 @@ static double chisq(double nu, unsigned long long *st)
     }
 }
 
-/* The percentile interval.  log S_pop - log S = u - v, u = log(B_pop/B) / 2
+/* HOLDOUT=SPECIMEN, the percentile interval.  log S_pop - log S = u - v, u = log(B_pop/B) / 2
  * and v = log(E_pop/E) / 2, B the reference's held-out error and E the
  * judged effect's, _pop on new specimens.  u is resampled: a model that
  * misses an effect carries its bias, and its spread, the bias times each
@@ -200,9 +224,13 @@ static double chisq(double nu, unsigned long long *st)
  * point), so a draw is f (u* - beta v*) + (beta - 1) v_pivot, the part of u
  * that does not move with v kept as resampled.  An effect that leaves a
  * bias has a noncentral error of smaller relative spread: the interval is
- * then wider than needed, never narrower.  s: 2 B doubles. */
-static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
-                       double nu, double *s, pf_gap_interval *out)
+ * then wider than needed, never narrower.  Only with one specimen out: its
+ * folds see every condition, so a right effect leaves the specimens'
+ * deviations alone; a held-out condition adds its extrapolation's bias (the
+ * shipped bending plan's sinh branch, accepted at [1.31, 4.43], was not
+ * with the pivot: [0.97, 2.96]).  s: 2 B doubles. */
+static void pivot(const double *c, int nc, int B, unsigned long long st, double S, double f,
+                  double nu, double *s, pf_gap_interval *out)
 {
     double br0 = 0, be0 = 0, *u = s + B, mu = 0, mv = 0, cuv = 0, cvv = 0;
     for (int k = 0; k < nc; k++)
@@ -228,6 +256,21 @@ static void percentile(const double *c, int nc, int B, unsigned long long st, do
     pf_gap_percentiles(s, B, &out->lo, &out->hi);
 }
 
+/* The percentile interval otherwise: B resamples of the curves, each
+ * resampled shrink's deviation from S in log widened by f. */
+static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
+                       double *s, pf_gap_interval *out)
+{
+    for (int b = 0; b < B; b++) {
+        double br, be;
+        draw(c, nc, &st, NULL, NULL, &br, &be);
+        s[b] = be > 0 ? sqrt(br / be) : HUGE_VAL;
+        if (f != 1.0 && s[b] > 0 && isfinite(s[b]))
+            s[b] = S * pow(s[b] / S, f);
+    }
+    pf_gap_percentiles(s, B, &out->lo, &out->hi);
+}
+
 static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, int t_interval,
                     unsigned long long st, const pf_gap_regime *q, double *const *w,
                     const int *idx, int nc, pf_gap_interval *out)
@@ -242,14 +285,22 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         c[k] = sse_in(ref->pred[idx[k]], &ref->hc->c[idx[k]], wk, q->lo, q->hi, &n);
         c[nc + k] = sse_in(eff->pred[idx[k]], &eff->hc->c[idx[k]], wk, q->lo, q->hi, &n);
     }
-    out->neff = effective_curves(ref->hc, idx, c + nc, nc);
+    double sr, pr, se, pe;   /* the counts (effective_curves) of ref and eff */
+    effective_curves(ref->hc, idx, c, nc, &sr, &pr);
+    effective_curves(ref->hc, idx, c + nc, nc, &se, &pe);
+    int by_pivot = eff->by_specimen && !eff->validate;
+    out->neff = by_pivot ? se : fmin(pr, pe);
     if (nc < (t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN))
         out->lo = out->hi = NAN;
     else if (t_interval)
         boot_t(c, nc, B, st, c + 2 * nc, out);
-    else if (isfinite(out->shrink))
-        percentile(c, nc, B, st, out->shrink, cross_factor(ref, eff, c, idx, nc),
-                   fmax(out->neff, 1.0), c + 2 * nc, out);
+    else if (by_pivot && isfinite(out->shrink))
+        pivot(c, nc, B, st, out->shrink, cross_factor(ref, eff, c, idx, nc),
+              fmax(out->neff, 1.0), c + 2 * nc, out);
+    else if (!by_pivot)
+        percentile(c, nc, B, st, out->shrink,
+                   cross_factor(ref, eff, c, idx, nc) * few_cluster_factor(out->neff),
+                   c + 2 * nc, out);
     free(c);
 }
 

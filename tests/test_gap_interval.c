@@ -110,8 +110,8 @@ static double linear_coverage(int corrected, int R)
         rp[k] = &pr[k], ep[k] = &pe[k];
     }
     pf_curves hc = {.ncurves = N, .ncond = 1, .c = c};   /* replicates share x */
-    pf_gap_fitted ref = {.hc = &hc, .pred = rp, .nlev = corrected ? N : 0};
-    pf_gap_fitted eff = {.hc = &hc, .pred = ep, .nlev = ref.nlev};
+    pf_gap_fitted ref = {.hc = &hc, .pred = rp, .by_specimen = 1, .nlev = corrected ? N : 0};
+    pf_gap_fitted eff = {.hc = &hc, .pred = ep, .by_specimen = 1, .nlev = ref.nlev};
     for (int k = 0; k < N; k++)
         ref.lev[k] = 1.0 / N, eff.lev[k] = 1.0 / N + x[k] * x[k] / 6;
     const pf_gap_regime all = {.cond = NAN, .lo = -HUGE_VAL, .hi = HUGE_VAL};
@@ -174,7 +174,8 @@ static double scatter_coverage(int R)
         rp[k] = pr[k], ep[k] = pe[k];
     }
     pf_curves hc = {.ncurves = N, .ncond = 1, .c = c};
-    pf_gap_fitted ref = {.hc = &hc, .pred = rp, .nlev = N}, eff = {.hc = &hc, .pred = ep, .nlev = N};
+    pf_gap_fitted ref = {.hc = &hc, .pred = rp, .by_specimen = 1, .nlev = N};
+    pf_gap_fitted eff = {.hc = &hc, .pred = ep, .by_specimen = 1, .nlev = N};
     for (int k = 0; k < N; k++)   /* a scale fitted to nine curves: the hat's diagonal 1/9 */
         ref.lev[k] = eff.lev[k] = 1.0 / N;
     const pf_gap_regime all = {.cond = NAN, .lo = -HUGE_VAL, .hi = HUGE_VAL};
