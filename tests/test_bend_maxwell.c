@@ -355,6 +355,31 @@ static void test_kernel_near_zero_stress(void **state)
     }
 }
 
+/* An S-shaped residual (a forming job's flange corner at 7,400 times the
+ * characterised curvature rate; the inputs as the host passed them): Newton
+ * alone crawled 300 iterations inside the bracket and reported no
+ * convergence.  The update must converge, and sigma must be the invariant of
+ * the mid-increment moment it returns. */
+static void test_sinh_s_shaped_residual(void **state)
+{
+    (void)state;
+    pf_bend_branch b = {0x1.90b1a5119ce07p+10, 0x1.2d6b73b645a1dp+14, 0x1.4b58eeae9ee46p+4,
+                        -0x1.d8e4ea24f75b4p-3};
+    const double h = 0x1.ef34c2e1c723fp-16, c = 0x1.eec7789f65c61p+5;
+    const double y0[3] = {0x1.527cea4a8f35cp-5, 0x1.8708ba51eda7p-10, 0x1.0cefa2cac2854p-8};
+    const double kw[3] = {0x1.024b8d0ede83ap+2, 0x1.9d45ae7e30d29p-2, 0x1.9d45ae7e30d29p-1};
+    const double dk[3] = {0x1.b74fb2bdbf1eap-8, 0x1.2afe1ed48d2fcp-8, 0x1.57a08a1870c12p-8};
+    double y1[3], J[9] = {0}, sm;
+    pf_status st = pf_bend_branch_step(&b, h, c, y0, kw, dk, y1, J, &sm);
+    assert_int_equal(st.code, PF_OK);
+    double m[3], n2 = 0.0;
+    for (int k = 0; k < 3; k++)
+        m[k] = 0.5 * (y0[k] + y1[k]), n2 += m[k] * m[k] * (k == 2 ? 2.0 : 1.0);
+    assert_true(sm > 0.0 && fabs(sm - c * sqrt(n2)) <= 1e-13 * sm);
+    for (int k = 0; k < 9; k++)
+        assert_true(isfinite(J[k]));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -364,6 +389,7 @@ int main(void)
         cmocka_unit_test(test_sinh_negative_n_vs_cvode),
         cmocka_unit_test(test_sinh_positive_n_vs_cvode),
         cmocka_unit_test(test_kernel_near_zero_stress),
+        cmocka_unit_test(test_sinh_s_shaped_residual),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

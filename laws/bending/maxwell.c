@@ -172,6 +172,7 @@ pf_status pf_bend_branch_step(const pf_bend_branch *b, double h, double c, const
         ymid[k] = y0[k] + 0.5 * q[k];
     double sigma = fmin(c * norm(ymid), hi), R = 0.0, dR = 0.0, ny = 0.0, rho = 0.0;
     int it = 0, done = 0;
+    double step = hi - lo;
     for (; it < 300 && !done; it++) {
         rho = branch_eval(b, h, lae, sigma, y0, q, y1, dy1);
         for (int k = 0; k < 3; k++)
@@ -186,8 +187,16 @@ pf_status pf_bend_branch_step(const pf_bend_branch *b, double h, double c, const
         else
             hi = sigma;
         double next = (sigma > 0.0 && isfinite(dR) && dR != 0.0) ? sigma - R / dR : lo;
-        if (!(next > lo && next < hi))
+        /* Where R is S-shaped, Newton from either flat end lands near the
+         * other one, inside the bracket, which then shrinks by about 1 % a
+         * step (seen at a flange corner at 7,400 times the characterised
+         * curvature rate).  From the 20th iteration a step that does not
+         * halve the one before is replaced by bisection, so the bracket
+         * halves at least every other iteration; before that the iterates
+         * are Newton's alone, which every ordinary increment needs. */
+        if (!(next > lo && next < hi) || (it >= 20 && fabs(next - sigma) > 0.5 * step))
             next = 0.5 * (lo + hi);
+        step = fabs(next - sigma);
         done = fabs(next - sigma) <= tol || hi - lo <= tol;
         sigma = next;
         if (done) {
