@@ -64,8 +64,7 @@ typedef struct {
 
 typedef struct {
     double shrink, lo, hi;
-    double neff;            /* curves carrying the effect's held-out error: its pivot's
-                               degrees of freedom (gap_interval.c) */
+    double neff;            /* curves carrying the held-out error (gap_interval.c) */
     const char *verdict;    /* per regime: "accepted", "worse" or "-" */
 } pf_gap_interval;
 

@@ -1,20 +1,20 @@
 /* The shrink factor's 90 % interval: a bootstrap over the held-out curves
- * (clusters), the fitted models held fixed, or (INTERVAL=T) a bootstrap-t
- * on log S with a jackknife standard error, which holds when a few curves
- * carry the pooled error.  It holds the test-data sampling of the shrink
- * only, not the refits' (docs/gap.md, "Intervals").  The percentile
- * interval resamples the reference's part of log S (widened by the
- * cross-fold factor: with one curve held out at a time the held-out curves
- * trained the other folds, a coupling the resampling does not see) and
- * draws the judged effect's part from a chi-square pivot (its curves'
- * errors are the specimens' own deviations, whose spread the few curves
- * estimate too poorly to resample; see pivot).  Fewer than PF_GAP_PCT_MIN
- * curves give no interval (NaN: nothing is accepted on it, and the
- * effect's note says why); the bootstrap-t needs PF_GAP_T_MIN curves (with
- * fewer, a twentieth of the resamples or more hold one or two distinct
- * curves, whose jackknife error is near zero, so the t* tails run off:
- * [0.44, 32043] on four or five curves) and below that bounds nothing
- * either. */
+ * (clusters), the fitted models held fixed, as percentiles of the resampled
+ * shrinks or (INTERVAL=T) as a bootstrap-t on log S with a jackknife
+ * standard error, which holds when a few curves carry the pooled error.  It
+ * holds the test-data sampling of the shrink only, not the refits'
+ * (docs/gap.md, "Intervals").  With one curve held out at a time the
+ * held-out curves trained the other folds, a coupling the resampling does
+ * not see: the percentile interval's spread of log S is widened by the
+ * factor the curves' leverages give (cross_factor).  Its spread is an
+ * estimate from the few curves that carry the pooled error, so its
+ * quantiles are Student's at their effective count less one, not the
+ * normal's (few_cluster_factor).  Fewer than PF_GAP_PCT_MIN curves give no
+ * interval (NaN: nothing is accepted on it, and the effect's note says
+ * why); the bootstrap-t needs PF_GAP_T_MIN curves (with fewer, a twentieth
+ * of the resamples or more hold one or two distinct curves, whose
+ * jackknife error is near zero, so the t* tails run off: [0.44, 32043] on
+ * four or five curves) and below that bounds nothing either. */
 #include "calib/gap_int.h"
 
 #include <gsl/gsl_cdf.h>
@@ -108,8 +108,8 @@ static void boot_t(const double *c, int nc, int B, unsigned long long st, double
     out->lo = exp(l0 - thi * se0), out->hi = exp(l0 - tlo * se0);
 }
 
-/* HOLDOUT=SPECIMEN: the factor by which the resampled spread of log S
- * falls short (applied to the reference's part, see percentile).  Curve k, of leverage h (the share of its residual the fit
+/* HOLDOUT=SPECIMEN: the factor by which the percentile spread of log S
+ * falls short.  Curve k, of leverage h (the share of its residual the fit
  * follows), carries e^2 + 2 e d of error, d the fold's error from the other
  * curves' scatter.  The cross terms of two curves are correlated (each
  * trained the other's fold), which the resampling misses: in a linear
@@ -135,19 +135,17 @@ static double cross_factor(const pf_gap_fitted *ref, const pf_gap_fitted *eff, c
     return sqrt(g2 * nc / (nc - 1.0));
 }
 
-/* The effective number of curves behind a model's held-out error c (nc
- * curves, idx into cs), Satterthwaite's: a curve's squared error is about a
- * chi-square term of scale a_k, variance 2 a_k^2, so their sum is about a
- * scaled chi-square of (sum a_k)^2 / sum a_k^2 degrees of freedom (*sum),
- * and the spread estimated from them has (sum a_k^2)^2 / sum a_k^4
- * (*spread): nc for equal curves, about one when one dominates.
+/* The effective number of curves behind the spread of a model's held-out
+ * error c (nc curves, idx into cs): a curve's squared error is about a
+ * chi-square term of scale a_k, variance 2 a_k^2, so the spread estimated
+ * from them has (sum a_k^2)^2 / sum a_k^4 degrees of freedom
+ * (Satterthwaite): nc for equal curves, about one when one dominates.
  * a_k, the curve's expected error, is the mean of c over its replicates
  * (the curves sharing every condition): c_k alone is one chi-square draw,
  * whose scatter would make the count look smaller than the design's. */
-static void effective_curves(const pf_curves *cs, const int *idx, const double *c, int nc,
-                             double *sum, double *spread)
+static double effective_curves(const pf_curves *cs, const int *idx, const double *c, int nc)
 {
-    double s1 = 0, s2 = 0, s4 = 0;
+    double s2 = 0, s4 = 0;
     for (int k = 0; k < nc; k++) {
         double a = 0;
         int n = 0;
@@ -155,15 +153,13 @@ static void effective_curves(const pf_curves *cs, const int *idx, const double *
             if (pf_gap_replicates(cs, &cs->c[idx[k]], &cs->c[idx[j]]))
                 a += c[j], n++;
         a /= n;
-        s1 += a, s2 += a * a, s4 += a * a * a * a;
+        s2 += a * a, s4 += a * a * a * a;
     }
-    *sum = s2 > 0 ? s1 * s1 / s2 : 0.0;
-    *spread = s4 > 0 ? s2 * s2 / s4 : 0.0;
+    return s4 > 0 ? s2 * s2 / s4 : 0.0;
 }
 
-/* HOLDOUT=CONDITION or a validation set: the percentile interval reads the
- * bootstrap's spread of log S* as if it were known, i.e. with the normal's
- * quantiles.  It is an estimate: each
+/* The percentile interval reads the bootstrap's spread of log S* as if it
+ * were known, i.e. with the normal's quantiles.  It is an estimate: each
  * curve's squared error is about one chi-square term (its specimen's own
  * deviation), and the spread comes from the m curves that carry the pooled
  * error, m = the smaller effective count of the two models (about three at
@@ -180,84 +176,8 @@ static double few_cluster_factor(double m)
     return gsl_cdf_tdist_Pinv(0.95, fmax(m - 1.0, 1.0)) / gsl_cdf_ugaussian_Pinv(0.95);
 }
 
-/* A chi-square variate of nu >= 1 degrees of freedom: twice a gamma of
- * shape nu / 2 (Marsaglia & Tsang, "A simple method for generating gamma
- * variables", ACM TOMS 2000; below shape 1, one of shape + 1 times
- * U^(1/shape)). */
-static double chisq(double nu, unsigned long long *st)
-{
-    double a = 0.5 * nu, boost = 1.0;
-    if (a < 1.0)
-        boost = pow(pf_fit_uniform(st), 1.0 / a), a += 1.0;
-    double d = a - 1.0 / 3, c = 1.0 / sqrt(9 * d);
-    for (;;) {
-        double z = pf_fit_normal(st), v = 1 + c * z;
-        if (v <= 0)
-            continue;
-        v = v * v * v;
-        if (log(pf_fit_uniform(st)) < 0.5 * z * z + d - d * v + d * log(v))
-            return 2 * d * v * boost;
-    }
-}
-
-/* HOLDOUT=SPECIMEN, the percentile interval.  log S_pop - log S = u - v, u = log(B_pop/B) / 2
- * and v = log(E_pop/E) / 2, B the reference's held-out error and E the
- * judged effect's, _pop on new specimens.  u is resampled: a model that
- * misses an effect carries its bias, and its spread, the bias times each
- * specimen's deviation, is what the curves show (widened by f, the
- * cross-fold factor).  v is a pivot: when the effect is right its curves'
- * errors are the specimens' own deviations, curve k's about a_k
- * chi-square(1) (one deviation per specimen, the noise averaging out over
- * its points), and its fitted params carry the sample's mean deviation into
- * every prediction (a common-mode error that raises E_pop and that no
- * held-out residual shows; held out one at a time, E's expectation is
- * E_pop's).  E / E_pop is then about chi-square(nu) / nu with nu = (sum
- * a)^2 / sum a^2 (Satterthwaite), a_k the mean over curve k's replicates
- * (effective_curves): the shape known, the spread set by the count.
- * Resampling the curves instead estimates that spread from the same few
- * chi-square draws (a fourth moment: nine draws of chi-square(1) give it
- * about as well as one or two normal ones), so a sample whose draws were all
- * low by chance, E a third of E_pop, got an interval too narrow exactly when
- * it was wrong (the readings zero offset: 80 % coverage).  The two models
- * share the specimens: u moves with v by the resamples' regression slope
- * beta (1 for two models of the same predictions, whose interval stays a
- * point), so a draw is f (u* - beta v*) + (beta - 1) v_pivot, the part of u
- * that does not move with v kept as resampled.  An effect that leaves a
- * bias has a noncentral error of smaller relative spread: the interval is
- * then wider than needed, never narrower.  Only with one specimen out: its
- * folds see every condition, so a right effect leaves the specimens'
- * deviations alone; a held-out condition adds its extrapolation's bias (the
- * shipped bending plan's sinh branch, accepted at [1.31, 4.43], was not
- * with the pivot: [0.97, 2.96]).  s: 2 B doubles. */
-static void pivot(const double *c, int nc, int B, unsigned long long st, double S, double f,
-                  double nu, double *s, pf_gap_interval *out)
-{
-    double br0 = 0, be0 = 0, *u = s + B, mu = 0, mv = 0, cuv = 0, cvv = 0;
-    for (int k = 0; k < nc; k++)
-        br0 += c[k], be0 += c[nc + k];
-    for (int b = 0; b < B; b++) {
-        double br, be;
-        draw(c, nc, &st, NULL, NULL, &br, &be);
-        u[b] = br > 0 ? 0.5 * log(br / br0) : -HUGE_VAL;
-        s[b] = be > 0 ? 0.5 * log(be / be0) : -HUGE_VAL;
-        if (!isfinite(u[b]) || !isfinite(s[b])) {   /* a resample of error-free curves */
-            u[b] = s[b] = 0;
-            continue;
-        }
-        mu += u[b] / B, mv += s[b] / B;
-    }
-    for (int b = 0; b < B; b++)
-        cuv += (u[b] - mu) * (s[b] - mv), cvv += (s[b] - mv) * (s[b] - mv);
-    double beta = cvv > 0 ? cuv / cvv : 0.0;
-    for (int b = 0; b < B; b++) {
-        double vp = -0.5 * log(chisq(nu, &st) / nu);
-        s[b] = S * exp(f * (u[b] - beta * s[b]) + (beta - 1) * vp);
-    }
-    pf_gap_percentiles(s, B, &out->lo, &out->hi);
-}
-
-/* The percentile interval otherwise: B resamples of the curves, each
- * resampled shrink's deviation from S in log widened by f. */
+/* The percentile interval: B resamples of the curves, each resampled
+ * shrink's deviation from S in log widened by f. */
 static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
                        double *s, pf_gap_interval *out)
 {
@@ -276,7 +196,7 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
                     const int *idx, int nc, pf_gap_interval *out)
 {
     /* the clusters' squared errors (ref, then eff), then the workspace */
-    double *c = malloc((size_t)(5 * nc + 2 * B) * sizeof *c);
+    double *c = malloc((size_t)(5 * nc + B) * sizeof *c);
     if (!c)
         return;
     for (int k = 0; k < nc; k++) {
@@ -285,19 +205,13 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
         c[k] = sse_in(ref->pred[idx[k]], &ref->hc->c[idx[k]], wk, q->lo, q->hi, &n);
         c[nc + k] = sse_in(eff->pred[idx[k]], &eff->hc->c[idx[k]], wk, q->lo, q->hi, &n);
     }
-    double sr, pr, se, pe;   /* the counts (effective_curves) of ref and eff */
-    effective_curves(ref->hc, idx, c, nc, &sr, &pr);
-    effective_curves(ref->hc, idx, c + nc, nc, &se, &pe);
-    int by_pivot = eff->by_specimen && !eff->validate;
-    out->neff = by_pivot ? se : fmin(pr, pe);
+    out->neff = fmin(effective_curves(ref->hc, idx, c, nc),
+                     effective_curves(ref->hc, idx, c + nc, nc));
     if (nc < (t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN))
         out->lo = out->hi = NAN;
     else if (t_interval)
         boot_t(c, nc, B, st, c + 2 * nc, out);
-    else if (by_pivot && isfinite(out->shrink))
-        pivot(c, nc, B, st, out->shrink, cross_factor(ref, eff, c, idx, nc),
-              fmax(out->neff, 1.0), c + 2 * nc, out);
-    else if (!by_pivot)
+    else
         percentile(c, nc, B, st, out->shrink,
                    cross_factor(ref, eff, c, idx, nc) * few_cluster_factor(out->neff),
                    c + 2 * nc, out);

@@ -38,7 +38,6 @@
 #include "driver/rigs/rotation_bending.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -206,21 +205,11 @@ static int population_shrink(const pf_entries *e, const rtwin *tw, const pf_gap_
             nominal_close(&n);
             return -1;
         }
-        for (int k = 0; k < NREP; k++) {
-            double b1 = 0, e1 = 0;
-            pf_gap_cubic_rows(s, RPM[i], 1, &n.all, &n.law, &WINDOW, THICK_SD, NOISE, &row, &b1,
-                              &e1);
-            sb += b1, se += e1;
-            if (getenv("PF_GO_DEBUG"))
-                fprintf(stderr, "GODBG pop %d %.6g %.6g\n", i * NREP + k, b1, e1);
-        }
+        pf_gap_cubic_rows(s, RPM[i], NREP, &n.all, &n.law, &WINDOW, THICK_SD, NOISE, &row, &sb,
+                          &se);
         nominal_close(&n);
     }
-    int rc = pf_gap_twin_truth("readings", row, s, sb, se, shrink, err, errlen);
-    if (getenv("PF_GO_DEBUG"))
-        fprintf(stderr, "GODBG truth kind %d phi0 %.6g mdrift %.6g size %.4g S %.6g lo %.6g hi %.6g truth %.6g\n",
-                tw->kind, tw->phi0, tw->mdrift, tw->size, s->shrink[0], s->lo[0], s->hi[0], *shrink);
-    return rc;
+    return pf_gap_twin_truth("readings", row, s, sb, se, shrink, err, errlen);
 }
 
 _Static_assert(RD_KINDS <= PF_GAP_TALLY_KINDS, "the readings twins' kinds fit a tally");
