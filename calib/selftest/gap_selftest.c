@@ -664,27 +664,36 @@ int pf_gap_twin_score(const pf_entries *e, pf_gap_twin_writer write, pf_gap_twin
                : 0;
 }
 
+/* Closes f (when it opened) and says whether the file is good: a write
+ * that failed or a close that failed (the last buffer) both count. */
+static int sizes_close(FILE *f, int wrote, const char *path, char *err, size_t errlen)
+{
+    int bad = !f || !wrote;
+    if (f && fclose(f) != 0)
+        bad = 1;
+    if (bad)
+        pf_errbuf(err, errlen, "cannot write %s", path);
+    return bad ? -1 : 0;
+}
+
 int pf_gap_sizes_begin(const pf_gap_selftest_opts *o, char *err, size_t errlen)
 {
-    FILE *f = o->sizes ? fopen(o->sizes, "w") : NULL;
-    if (o->sizes && (!f || ((fputs("kind,size,size_over_noise,verdict,top\n", f) < 0) |
-                               (fclose(f) != 0)))) {
-        pf_errbuf(err, errlen, "cannot write %s", o->sizes);
-        return -1;
-    }
-    return 0;
+    if (!o->sizes)
+        return 0;
+    FILE *f = fopen(o->sizes, "w");
+    int wrote = f && fputs("kind,size,size_over_noise,verdict,top\n", f) >= 0;
+    return sizes_close(f, wrote, o->sizes, err, errlen);
 }
 
 int pf_gap_sizes_add(const pf_gap_selftest_opts *o, const char *kind, double size,
                      const pf_gap_summary *s, int top, char *err, size_t errlen)
 {
-    FILE *f = o->sizes ? fopen(o->sizes, "a") : NULL;
-    if (o->sizes && (!f || ((fprintf(f, "%s,%.6g,%.6g,%s,%d\n", kind, size, s->size[0],
-                                    s->verdict[0], top == 0) < 0) | (fclose(f) != 0)))) {
-        pf_errbuf(err, errlen, "cannot write %s", o->sizes);
-        return -1;
-    }
-    return 0;
+    if (!o->sizes)
+        return 0;
+    FILE *f = fopen(o->sizes, "a");
+    int wrote = f && fprintf(f, "%s,%.6g,%.6g,%s,%d\n", kind, size, s->size[0], s->verdict[0],
+                             top == 0) >= 0;
+    return sizes_close(f, wrote, o->sizes, err, errlen);
 }
 
 int pf_gap_only(const pf_gap_selftest_opts *o, const char *const *names, int n, int kind,

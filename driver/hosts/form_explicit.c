@@ -64,7 +64,9 @@ struct pf_form_run {
     int nth;
     meeting meet;
     atomic_int next_chunk;  /* the nodal update: the next chunk of nodes to claim */
-    atomic_int next_block;  /* the element pass: the next block to claim */
+    /* The element pass: the blocks not yet claimed, [lo, hi) packed as
+     * lo << 32 | hi (the main thread takes them from the top). */
+    _Atomic unsigned long long unclaimed;
     int quit;
     /* The workers wait at this gate until every one has started (gate 1),
      * so that when one cannot start the others are told to quit (gate 2)
@@ -176,17 +178,37 @@ static void meet(worker *w, void (*serial)(pf_form_run *))
 
 /* ---- the element pass, on nth threads (blocks dealt out in turn) ---- */
 
-/* Each thread claims the next block until none is left (a block's answer
- * does not depend on the thread that computes it); one that fails stops,
- * after every lower block was claimed, so the lowest failing block is
- * always among those computed. */
+/* The next block for thread tid, or -1 when none is left.  The main thread
+ * takes them from the top, the others from the bottom: each increment's
+ * split lands near the last one's, so a block runs on the same core as
+ * before and finds its state (stress, SDVs, frames) in that core's cache,
+ * where blocks dealt out in turn move between the cores every increment. */
+static int claim_block(pf_form_run *r, int tid)
+{
+    unsigned long long c = atomic_load(&r->unclaimed), n;
+    int b;
+    do {
+        unsigned lo = (unsigned)(c >> 32), hi = (unsigned)c;
+        if (lo >= hi)
+            return -1;
+        b = (int)(tid == 0 ? hi - 1 : lo);
+        n = tid == 0 ? (c & ~0xffffffffull) | (hi - 1) : c + (1ull << 32);
+    } while (!atomic_compare_exchange_weak(&r->unclaimed, &c, n));
+    return b;
+}
+
+/* Each thread claims blocks until none is left (a block's answer does not
+ * depend on the thread that computes it); one that fails stops.  The others
+ * go on claiming from their end to the meeting point, so every block below
+ * the lowest failing one is computed, and that one is always among those
+ * computed: its error is the one reported. */
 static void pass_blocks(worker *w)
 {
     pf_form_run *r = w->r;
     pf_form_shell *sh = r->job->step.sh;
-    const int nm = r->mb->nblocks, nb = nm + (sh ? sh->nblocks : 0);
+    const int nm = r->mb->nblocks;
     w->failed_block = -1;
-    for (int b; (b = atomic_fetch_add(&r->next_block, 1)) < nb;)   /* the shells' after */
+    for (int b; (b = claim_block(r, w->tid)) >= 0;)   /* the shells' after */
         if (b < nm ? pf_form_membrane_block(r->mb, b, &w->w, r->x, r->v, r->t, r->dt, w->err,
                                             sizeof w->err)
                    : pf_form_shell_block(sh, b - nm, w->tid, r->x, r->v, r->t, r->dt,
@@ -635,7 +657,10 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
         return -1;
     r->lands = r->dt == t_out - r->t, r->t_out = t_out;
     atomic_store(&r->next_chunk, 0);
-    atomic_store(&r->next_block, 0);
+    {
+        pf_form_shell *sh = r->job->step.sh;
+        atomic_store(&r->unclaimed, (unsigned long long)(r->mb->nblocks + (sh ? sh->nblocks : 0)));
+    }
     meet(&r->wk[0], NULL);      /* the workers start */
     pass_nodes(&r->wk[0]);
     meet(&r->wk[0], advance_clock);
