@@ -73,6 +73,12 @@ static void test_mesh_errors(void **state)
            (const char *const[]){"element 7", "node 2 appears twice", NULL});
     expect(SQUARE "*ELEMENT, TYPE=M3D4R, ELSET=B\n 7, 1, 2, 3, 9\n" MATERIAL STEP,
            (const char *const[]){"element 7", "node 9 is not defined", NULL});
+    /* A ply of S4R alone beside a membrane ply: the reason, not only the node. */
+    expect(SQUARE " 11, 0, 0, 1\n 12, 10, 0, 1\n 13, 10, 10, 1\n 14, 0, 10, 1\n"
+           "*ELEMENT, TYPE=M3D4R, ELSET=B\n 1, 1, 2, 3, 4\n"
+           "*ELEMENT, TYPE=S4R, ELSET=PF_BEND_ELASTIC_A\n 201, 11, 12, 13, 14\n" MATERIAL STEP,
+           (const char *const[]){"node 11 is in no element", "S4R alone beside overlaid plies",
+                                 "not supported", NULL});
 }
 
 static void test_tool_inside(void **state)
