@@ -412,17 +412,6 @@ static int read_blank(pf_form_mesh *m, const pf_inp_kw *kw, char *err, size_t er
     return 0;
 }
 
-/* Whether the case has S4R elements: in a case with membranes they go
- * onto the membranes' nodes, so the nodes of a ply of S4R alone are in no
- * element of the mesh (a mixed stack, which the host does not build). */
-static int has_s4r(const pf_inp *inp)
-{
-    for (int i = 0; i < pf_inp_count(inp); i++)
-        if (pf_form_shell_is_s4r(pf_inp_kw_at(inp, i)))
-            return 1;
-    return 0;
-}
-
 static int read_mesh(pf_form_case *fc, const pf_inp *inp, char *err, size_t errlen)
 {
     for (int i = 0; i < pf_inp_count(inp); i++) {
@@ -446,7 +435,7 @@ static int read_mesh(pf_form_case *fc, const pf_inp *inp, char *err, size_t errl
         char msg[600];
         snprintf(msg, sizeof msg, "%s", err);
         snprintf(err, errlen, "%s: %s%s", pf_inp_file(pf_inp_kw_at(inp, 0)), msg,
-                 !fc->alone && has_s4r(inp) ? " (with membrane elements in the case, S4R "
+                 !fc->alone && pf_form_shell_any(inp) ? " (with membrane elements in the case, S4R "
                  "elements overlay them: a ply of S4R alone beside overlaid plies is not "
                  "supported)" : "");
         return -1;

@@ -16,17 +16,24 @@ int pf_form_shell_is_s4r(const pf_inp_kw *kw)
     return strcmp(pf_inp_keyword(kw), "ELEMENT") == 0 && t && strcasecmp(t, "S4R") == 0;
 }
 
+int pf_form_shell_any(const pf_inp *inp)
+{
+    for (int i = 0; i < pf_inp_count(inp); i++)
+        if (pf_form_shell_is_s4r(pf_inp_kw_at(inp, i)))
+            return 1;
+    return 0;
+}
+
 int pf_form_shell_alone(const pf_inp *inp)
 {
-    int s4r = 0, membranes = pf_inp_find(inp, "BLANK", -1) >= 0;
+    if (!pf_form_shell_any(inp) || pf_inp_find(inp, "BLANK", -1) >= 0)
+        return 0;
     for (int i = 0; i < pf_inp_count(inp); i++) {
         const pf_inp_kw *kw = pf_inp_kw_at(inp, i);
-        if (pf_form_shell_is_s4r(kw))
-            s4r = 1;
-        else if (strcmp(pf_inp_keyword(kw), "ELEMENT") == 0)
-            membranes = 1;
+        if (strcmp(pf_inp_keyword(kw), "ELEMENT") == 0 && !pf_form_shell_is_s4r(kw))
+            return 0;   /* a membrane element */
     }
-    return s4r && !membranes;
+    return 1;
 }
 
 static int grow(int **p, size_t n)

@@ -29,6 +29,9 @@ int pf_form_shell_is_s4r(const pf_inp_kw *kw);
  * and no *BLANK): shells alone (driver/cases/form_alone_case.h). */
 int pf_form_shell_alone(const pf_inp *inp);
 
+/* Whether the case has S4R elements at all (alone or overlaid). */
+int pf_form_shell_any(const pf_inp *inp);
+
 /* Fills d (empty when the file has no S4R); 0, or -1 with "file:line: ...". */
 int pf_form_shell_case_read(const pf_inp *inp, const pf_form_mesh *mesh, pf_form_shell_def *d,
                             char *err, size_t errlen);

@@ -176,7 +176,14 @@ static void meet(worker *w, void (*serial)(pf_form_run *))
     pthread_mutex_unlock(&m->mu);
 }
 
-/* ---- the element pass, on nth threads (blocks dealt out in turn) ---- */
+/* ---- the element pass, on nth threads (blocks claimed from both ends) ---- */
+
+/* The element pass's blocks: the membranes', then the shells'. */
+static int all_blocks(const pf_form_run *r)
+{
+    const pf_form_shell *sh = r->job->step.sh;
+    return r->mb->nblocks + (sh ? sh->nblocks : 0);
+}
 
 /* The next block for thread tid, or -1 when none is left.  The main thread
  * takes them from the top, the others from the bottom: each increment's
@@ -657,10 +664,7 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
         return -1;
     r->lands = r->dt == t_out - r->t, r->t_out = t_out;
     atomic_store(&r->next_chunk, 0);
-    {
-        pf_form_shell *sh = r->job->step.sh;
-        atomic_store(&r->unclaimed, (unsigned long long)(r->mb->nblocks + (sh ? sh->nblocks : 0)));
-    }
+    atomic_store(&r->unclaimed, (unsigned long long)all_blocks(r));   /* [0, all) */
     meet(&r->wk[0], NULL);      /* the workers start */
     pass_nodes(&r->wk[0]);
     meet(&r->wk[0], advance_clock);
