@@ -19,7 +19,16 @@ pf_status pf_polar_decompose(const double F[9], double R[9], double U[9]);
  * entry of U is a sum of positive terms but U12 (no cancellation), so it
  * agrees with pf_polar_decompose to a few ulp of |U| (tests/test_polar.c),
  * at about a tenth of its cost.  PF_ERR_SINGULAR if the in-plane det or F33
- * is <= 0 (or not finite). */
+ * is <= 0 (or not finite).
+ *
+ * A twin, not a copy: the Explicit hosts have their own in-plane closed
+ * form (driver/hosts/xblock.c, polar_plane: R first, its scale by hypot,
+ * U = sym(R^T F)), which rounds differently.  Each one's bits are fixed by
+ * what is built on them: this one by the bending laws' answers (laws/
+ * bending/bend.c), which may call only core/; the hosts' by every point
+ * and rig output and by the forming host and `plyform replay`, which
+ * rebuild R with it.  One formula for both would move the last digits of
+ * one side's outputs, so both stay. */
 pf_status pf_polar_decompose_plane(const double F[9], double R[9], double U[9]);
 
 #endif

@@ -16,10 +16,11 @@
  * the other claims more, and a spin in vain counts as work
  * (docs/bench.md).
  *
- * bench_form [CASE.inp [STEP_TIME]]: the case's step shortened to STEP_TIME
- * (default: both hemispheres, 0.02 s: 4000 increments of the coarse one's
- * 5e-6 s, 8000 of the fine one's 2.5e-6 s, the punch on the blank from
- * 0.007 s). */
+ * bench_form [CASE.inp [STEP_TIME [NBLOCK]]]: the case's step shortened to
+ * STEP_TIME (default: both hemispheres, 0.02 s: 4000 increments of the
+ * coarse one's 5e-6 s, 8000 of the fine one's 2.5e-6 s, the punch on the
+ * blank from 0.007 s), NBLOCK elements a vumat_ call (default 256, `plyform
+ * form`'s): more blocks balance the two threads' shares more finely. */
 #include <plyform/abaqus.h>
 
 #include <stdio.h>
@@ -50,13 +51,13 @@ static int count_increments(void *ctx, const pf_form_run *r)
 }
 
 /* One run of the case on nth threads: its clocks (differences) and increments. */
-static int run(pf_form_case *fc, int nth, int enhanced, clocks *c, long *ninc)
+static int run(pf_form_case *fc, int nth, int nblock, int enhanced, clocks *c, long *ninc)
 {
     char err[2048];
     for (int e = 0; e < fc->mesh.nelem; e++)
         fc->sec[e].hg.enhanced = enhanced;
     pf_form_membrane mb;
-    if (pf_form_membrane_open(&mb, &fc->mesh, fc->sec, fc->matl, fc->nmat, 256, err,
+    if (pf_form_membrane_open(&mb, &fc->mesh, fc->sec, fc->matl, fc->nmat, nblock, err,
                               sizeof err)) {
         fprintf(stderr, "bench_form: %s\n", err);
         return -1;
@@ -78,7 +79,7 @@ static int run(pf_form_case *fc, int nth, int enhanced, clocks *c, long *ninc)
     return 0;
 }
 
-static int bench_case(const char *path, double step_time)
+static int bench_case(const char *path, double step_time, int nblock)
 {
     pf_form_case fc;
     char err[2048];
@@ -94,7 +95,7 @@ static int bench_case(const char *path, double step_time)
     for (int enh = 0; rc == 0 && enh < 2; enh++) {
         clocks c1, c2;
         long n1 = 0, n2 = 0;
-        rc = run(&fc, 1, enh, &c1, &n1) || run(&fc, 2, enh, &c2, &n2);
+        rc = run(&fc, 1, nblock, enh, &c1, &n1) || run(&fc, 2, nblock, enh, &c2, &n2);
         if (rc)
             break;
         double us = 1e6 * c1.process / ((double)n1 * fc.mesh.nelem);
@@ -114,14 +115,15 @@ int main(int argc, char **argv)
     static const char *const cases[] = {"fixtures/forming/hemisphere_woven_coarse.inp",
                                         "fixtures/forming/hemisphere_woven.inp"};
     double step_time = argc > 2 ? atof(argv[2]) : 0.02;
-    printf("forming host, PF_WOVEN hemisphere, step %g s: us per membrane element-increment "
-           "(CPU time,\nmembrane + contact + update); 2-thread speed-up = 1-thread CPU / "
-           "2-thread critical-path CPU\n", step_time);
+    int nblock = argc > 3 ? atoi(argv[3]) : 256;
+    printf("forming host, PF_WOVEN hemisphere, step %g s, nblock %d: us per membrane "
+           "element-increment (CPU time,\nmembrane + contact + update); 2-thread speed-up = "
+           "1-thread CPU / 2-thread critical-path CPU\n", step_time, nblock);
     printf("%-32s %-9s %6s %6s %9s %9s %8s %8s\n", "case", "hourglass", "elems", "incs",
            "us 1 thr", "us 2 thr", "speedup", "wall x");
     int n = argc > 1 ? 1 : 2;
     for (int i = 0; i < n; i++)
-        if (bench_case(argc > 1 ? argv[1] : cases[i], step_time))
+        if (bench_case(argc > 1 ? argv[1] : cases[i], step_time, nblock))
             return 1;
     return 0;
 }

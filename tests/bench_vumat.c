@@ -13,9 +13,11 @@
  *   cache the same pass over one block again and again (cache-resident).
  * The law itself runs on the same distinct points.  `bench_vumat FILE`
  * also writes the figures as JSON; `bench_vumat --host [NINC]` runs the host
- * alone (host_only). */
+ * alone (host_only); `bench_vumat --help` says so (usage). */
 #include <plyform/abaqus.h>
 
+#include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -203,8 +205,9 @@ static int read_points(void *ctx, int inc, double time, int npoints, const pf_xh
 /* ns per point-increment of the explicit host around vumat (null_vumat:
  * the host's own cost), nincs increments of 136 points on picture-frame
  * paths, as `plyform point` runs them with *OUTPUT, FREQUENCY=100 (the host
- * forms the global stress and log strain for the increments written only). */
-static double host_cost(pf_vumat_fn vumat, const law *L, int nb, int nincs)
+ * forms the global stress and log strain for the increments written only);
+ * the median of `repeats` runs. */
+static double host_cost(pf_vumat_fn vumat, const law *L, int nb, int nincs, int repeats)
 {
     enum { NP = 136 };
     static pf_path paths[NP];
@@ -219,7 +222,7 @@ static double host_cost(pf_vumat_fn vumat, const law *L, int nb, int nincs)
                          .out_every = 100};
     double t[REPEATS], sum = 0.0;
     char err[512];
-    for (int r = 0; r < REPEATS; r++) {
+    for (int r = 0; r < repeats; r++) {
         double t0 = cpu();
         if (pf_xhost_run(&c, read_points, &sum, err, sizeof err)) {
             fprintf(stderr, "bench: host: %s\n", err);
@@ -231,18 +234,25 @@ static double host_cost(pf_vumat_fn vumat, const law *L, int nb, int nincs)
         fprintf(stderr, "bench: host: non-finite output\n");
         exit(1);
     }
-    return 1e9 * median(t, REPEATS);
+    return 1e9 * median(t, repeats);
 }
 
 /* The null VUMAT's law: six states, as PF_WOVEN's. */
 static const law null_law = {"NULL", {0}, 13, 6};
 
-/* bench_vumat --host [NINC]: the host alone, around the null VUMAT, PF_ISO
- * and PF_WOVEN (the laws' time included), nblock 1, 16, 136, 512; NINC
- * increments (default 2000; callgrind: two runs, NINC apart, cancel the
+/* bench_vumat --host [NINC [NBLOCK]]: the host alone, around the null
+ * VUMAT, PF_ISO and PF_WOVEN (the laws' time included), nblock 1, 16, 136,
+ * 512; NINC increments (default 2000).  With NBLOCK: one run of the null
+ * VUMAT's at that nblock, for callgrind (two runs, NINC apart, cancel the
  * start-up). */
-static int host_only(const int sizes[4], int nincs)
+static int host_only(const int sizes[4], int nincs, int nblock)
 {
+    if (nblock > 0) {
+        printf("explicit host alone, 136 points, nblock %d, %d increments: %.1f ns per "
+               "point-increment, CPU time, one run\n", nblock, nincs,
+               host_cost(null_vumat, &null_law, nblock, nincs, 1));
+        return 0;
+    }
     printf("explicit host, 136 points, %d increments, output every 100th: ns per "
            "point-increment, CPU time, median of %d\n%-18s", nincs, REPEATS, "vumat");
     for (int i = 0; i < 4; i++)
@@ -252,7 +262,7 @@ static int host_only(const int sizes[4], int nincs)
         const law *L = l < 0 ? &null_law : &laws[l];
         printf("%-18s", l < 0 ? "null (host alone)" : L->name);
         for (int i = 0; i < 4; i++)
-            printf(" %13.1f", host_cost(l < 0 ? null_vumat : vumat_, L, sizes[i], nincs));
+            printf(" %13.1f", host_cost(l < 0 ? null_vumat : vumat_, L, sizes[i], nincs, REPEATS));
         printf("\n");
     }
     return 0;
@@ -270,17 +280,71 @@ static long mem_points(void)
     return (long)(fmin(bytes, cap) / ((NIN + NOUT) * sizeof(double)));
 }
 
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: bench_vumat [FILE [POINTS]]   the laws, the references and the host;\n"
+               "                                     FILE: the figures as JSON too, POINTS:\n"
+               "                                     distinct points (default: 4 x the\n"
+               "                                     last-level cache, at most 1/4 of free\n"
+               "                                     memory)\n"
+               "       bench_vumat --host [NINC [NBLOCK]]\n"
+               "                                     the explicit host alone, NINC\n"
+               "                                     increments (default 2000); NBLOCK: one\n"
+               "                                     run at that nblock (for callgrind)\n"
+               "       bench_vumat --help\n");
+}
+
+/* 0 and *value set when argv[i] is a whole number in 1..max, or is not
+ * there (*value kept); else 2, having said why. */
+static int count_arg(int argc, char **argv, int i, long max, long *value)
+{
+    if (i >= argc)
+        return 0;
+    char *end;
+    errno = 0;
+    long v = strtol(argv[i], &end, 10);
+    if (end != argv[i] && *end == '\0' && errno == 0 && v > 0 && v <= max) {
+        *value = v;
+        return 0;
+    }
+    fprintf(stderr, "bench_vumat: '%s' is not a whole number from 1 to %ld\n", argv[i], max);
+    usage(stderr);
+    return 2;
+}
+
 int main(int argc, char **argv)
 {
     static const int sizes[4] = {1, 16, 136, 512};
-    if (argc > 1 && strcmp(argv[1], "--host") == 0)
-        return host_only(sizes, argc > 2 ? atoi(argv[2]) : 2000);
+    int host = argc > 1 && strcmp(argv[1], "--host") == 0;
+    if (argc > 1 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+        usage(stdout);
+        return 0;
+    }
+    if (argc > 1 && argv[1][0] == '-' && !host) {
+        fprintf(stderr, "bench_vumat: unknown option %s\n", argv[1]);
+        usage(stderr);
+        return 2;
+    }
+    if (argc > (host ? 4 : 3)) {
+        fprintf(stderr, "bench_vumat: too many arguments\n");
+        usage(stderr);
+        return 2;
+    }
+    long nincs = 2000, nblock = 0, points = 0;
+    if (host) {
+        if (count_arg(argc, argv, 2, INT_MAX, &nincs) || count_arg(argc, argv, 3, 100000, &nblock))
+            return 2;
+        return host_only(sizes, (int)nincs, (int)nblock);
+    }
+    if (count_arg(argc, argv, 2, LONG_MAX, &points))
+        return 2;
     FILE *js = argc > 1 ? fopen(argv[1], "w") : NULL;
     if (argc > 1 && !js) {
         fprintf(stderr, "bench: cannot write %s\n", argv[1]);
         return 1;
     }
-    long points = argc > 2 ? atol(argv[2]) : mem_points();
+    if (points == 0)
+        points = mem_points();
     printf("vumat_, plane stress, double: ns per point-increment, CPU time, median of %d;\n"
            "%ld distinct points (%.0f MB, last-level cache %ld MB)\n", REPEATS, points,
            points * (NIN + NOUT) * 8e-6, sysconf(_SC_LEVEL3_CACHE_SIZE) >> 20);
@@ -326,7 +390,7 @@ int main(int argc, char **argv)
     if (js)
         fprintf(js, "\n], \"host\": [");
     for (int i = 0; i < 4; i++) {
-        double h = host_cost(null_vumat, &null_law, sizes[i], 2000);
+        double h = host_cost(null_vumat, &null_law, sizes[i], 2000, REPEATS);
         printf("  nblock %4d: %8.1f ns per point-increment\n", sizes[i], h);
         if (js)
             fprintf(js, "%s{\"nblock\": %d, \"ns\": %.4g}", i ? ", " : "", sizes[i], h);

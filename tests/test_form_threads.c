@@ -10,6 +10,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -91,10 +92,68 @@ static void test_threads_bits(void **state)
     drop(&ref);
 }
 
+/* The loop over every element's dte that the smallest increment was
+ * (strict <: the first, lowest element of equal ones). */
+static double loop_min(const pf_form_membrane *mb, int *elem)
+{
+    double d = INFINITY;
+    for (int e = 0; e < mb->nelem; e++)
+        if (mb->dte[e] < d)
+            d = mb->dte[e], *elem = e;
+    return d;
+}
+
+/* The blocks' minima (pf_form_membrane_stable, what the time loop takes the
+ * stable increment from) against that loop, after a pass of every block of
+ * 37 elements: at the reference, where the blank's equal squares tie, and
+ * with the nodes moved apart so that no two increments are alike. */
+static void test_stable_from_blocks(void **state)
+{
+    (void)state;
+    pf_form_case fc;
+    pf_form_membrane mb;
+    form_test_read("fixtures/forming/hemisphere_woven_coarse.inp", NULL, &fc);
+    form_test_open(&fc, &mb, 37);
+    assert_true(mb.nblocks > 10);
+    pf_xblock w;
+    assert_int_equal(pf_form_membrane_work(&mb, &w), 0);
+    size_t n3 = 3 * (size_t)fc.mesh.nnode;
+    double *x = malloc(n3 * sizeof(double)), *v = calloc(n3, sizeof(double));
+    assert_non_null(x);
+    assert_non_null(v);
+    for (int moved = 0; moved < 2; moved++) {
+        for (size_t q = 0; q < n3; q++)   /* 0.01 mm at most: the elements stay whole */
+            x[q] = fc.mesh.X[q] + (moved ? 0.01 * sin(1.7 * (double)q) : 0.0);
+        char err[1024];
+        for (int b = 0; b < mb.nblocks; b++)
+            assert_int_equal(pf_form_membrane_block(&mb, b, &w, x, v, 1e-6, 1e-6, err,
+                                                    sizeof err), 0);
+        int e_loop = -1, e_blocks = -1;
+        double d_loop = loop_min(&mb, &e_loop), d_blocks = pf_form_membrane_stable(&mb,
+                                                                                   &e_blocks);
+        assert_memory_equal(&d_blocks, &d_loop, sizeof d_loop);
+        assert_int_equal(e_blocks, e_loop);
+        int ties = 0;
+        for (int e = 0; e < mb.nelem; e++)
+            ties += mb.dte[e] == d_loop;
+        if (moved == 0) {   /* ties across blocks: the lowest element's */
+            assert_true(ties > 37);
+            assert_int_equal(e_loop, 0);
+        } else {
+            assert_int_equal(ties, 1);
+        }
+    }
+    free(x), free(v);
+    pf_xblock_free(&w);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_threads_bits),
+        cmocka_unit_test(test_stable_from_blocks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,5 +1,6 @@
 #include "driver/hosts/explicit_host.h"
 
+#include "core/clones.h"
 #include "core/tensor.h"
 #include "vumat/layout.h"
 #include "driver/hosts/abqerr.h"
@@ -284,16 +285,17 @@ static int unstage_point(xhost *h, pf_xblock *w, int nb, int i, int k, double t1
 
 /* The block loops below go by chunks of LANES points (loops of a constant
  * count, over copies in local arrays, vectorise at -O2) and the rest one
- * at a time, through the same inline lane function. */
+ * at a time, through the same inline lane function; each built per vector
+ * width (core/clones.h: the same bits from each). */
 enum { LANES = 8 };
 
 /* The sentinel in place of a +0 in strainInc(k,3) (stage_point's test). */
-static inline double sentinel_of(double e)
+PF_CLONE_INLINE double sentinel_of(double e)
 {
     return ((e == 0.0) & (copysign(1.0, e) > 0.0)) ? THICK_SENTINEL : e;
 }
 
-static void arm_thickness(double *e33, int n)
+PF_CLONES static void arm_thickness(double *e33, int n)
 {
     int i = 0;
     for (; i + LANES <= n; i += LANES) {
@@ -328,7 +330,7 @@ static int stage_lanes(xhost *h, pf_xblock *w, int first, int n, double t1)
 
 /* Whether every value of a stressNew block is finite: x - x is +0 for a
  * finite x, NaN otherwise, and a sum of them +0 only when all are. */
-static int all_finite(const double *a, size_t len)
+PF_CLONES static int all_finite(const double *a, size_t len)
 {
     double z[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     size_t i = 0;
@@ -349,8 +351,8 @@ static int all_finite(const double *a, size_t len)
  * would stop the loop vectorising), since 0.5 e rounds to +0 (half the
  * smallest subnormal, a tie, to even) and the rule and its test give what
  * they give for 0, to the bit. */
-static inline void thickness_lane(double e, double F33_old, double *F33, double *untouched,
-                                  double *bad)
+PF_CLONE_INLINE void thickness_lane(double e, double F33_old, double *F33, double *untouched,
+                                    double *bad)
 {
     *F33 = pf_xblock_thickness_of(F33_old, e);
     *bad = fabs(e) < 2.0 ? 0.0 : 1.0;   /* pf_xblock_thickness's test */
@@ -362,7 +364,8 @@ static inline void thickness_lane(double e, double F33_old, double *F33, double 
  * points' F and U are formed from them when read).  0 when a strain
  * increment is out of range (nothing counted, nothing said: unstage_point
  * then says it, having counted the points before). */
-static int unstage_lanes(xhost *h, const pf_xblock *w, int first, int n, long thick[2])
+PF_CLONES static int unstage_lanes(xhost *h, const pf_xblock *w, int first, int n,
+                                   long thick[2])
 {
     ximage m0 = image_of(h, h->cur, first), m1 = image_of(h, 1 - h->cur, first);
     const double *e = w->strain + 2 * n, *f0 = m0.F + 2 * n;

@@ -177,8 +177,10 @@ static inline void add_force(step *s, int k, const double n[3], double fn, const
 }
 
 /* An open node has fn = ft = 0 (only this sets PF_FORM_OPEN, and calloc
- * starts every node so): most nodes stay open, and are not written again. */
-static void open_node(pf_form_contact *c, int k)
+ * starts every node so): most nodes stay open, and are not written again.
+ * Inline: the first pass calls it for most nodes of every tool, and the
+ * call cost more than its test. */
+static inline __attribute__((always_inline)) void open_node(pf_form_contact *c, int k)
 {
     if (c->status[k] == PF_FORM_OPEN)
         return;

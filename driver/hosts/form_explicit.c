@@ -60,14 +60,19 @@ struct pf_form_run {
     double t, dt, dt_prev, t_end;
     double t_out;           /* the time the increment lands on when lands */
     int lands;
+    /* 1: the membrane blocks' minima of dte hold the smallest (they hold
+     * every element, and a pass has run since the last mass scaling) */
+    int dte_blocks, blocks_all;
     worker *wk;
     int nth;
-    meeting meet;
-    atomic_int next_chunk;  /* the nodal update: the next chunk of nodes to claim */
-    /* The element pass: the blocks not yet claimed, [lo, hi) packed as
-     * lo << 32 | hi (the main thread takes them from the top). */
-    _Atomic unsigned long long unclaimed;
-    int quit;
+    /* The meeting and the claims each on cache lines of their own: a
+     * thread spinning at the meeting would otherwise pull in the line of
+     * fields the other writes (the clock, the energies) at every store. */
+    _Alignas(64) meeting meet;
+    /* What is not yet claimed, [lo, hi) packed as lo << 32 | hi (claim):
+     * the nodal update's chunks of nodes and the element pass's blocks. */
+    _Alignas(64) _Atomic unsigned long long chunks, unclaimed;
+    _Alignas(64) int quit;
     /* The workers wait at this gate until every one has started (gate 1),
      * so that when one cannot start the others are told to quit (gate 2)
      * before they reach a barrier sized for all of them. */
@@ -185,14 +190,18 @@ static int all_blocks(const pf_form_run *r)
     return r->mb->nblocks + (sh ? sh->nblocks : 0);
 }
 
-/* The next block for thread tid, or -1 when none is left.  The main thread
- * takes them from the top, the others from the bottom: each increment's
- * split lands near the last one's, so a block runs on the same core as
- * before and finds its state (stress, SDVs, frames) in that core's cache,
- * where blocks dealt out in turn move between the cores every increment. */
-static int claim_block(pf_form_run *r, int tid)
+/* The next item of range u for thread tid, or -1 when none is left.  The
+ * main thread takes them from the top, the others from the bottom: each
+ * increment's split lands near the last one's, so a block runs on the same
+ * core as before and finds its state (stress, SDVs, frames) in that core's
+ * cache, where blocks dealt out in turn move between the cores every
+ * increment.  The nodal update's chunks are claimed alike: the nodes of a
+ * block's elements are then mostly moved by the core that reads them in
+ * the element pass, and the element forces they gather were mostly written
+ * there (blocks and chunks both follow the mesh's numbering). */
+static int claim(_Atomic unsigned long long *u, int tid)
 {
-    unsigned long long c = atomic_load(&r->unclaimed), n;
+    unsigned long long c = atomic_load(u), n;
     int b;
     do {
         unsigned lo = (unsigned)(c >> 32), hi = (unsigned)c;
@@ -200,7 +209,7 @@ static int claim_block(pf_form_run *r, int tid)
             return -1;
         b = (int)(tid == 0 ? hi - 1 : lo);
         n = tid == 0 ? (c & ~0xffffffffull) | (hi - 1) : c + (1ull << 32);
-    } while (!atomic_compare_exchange_weak(&r->unclaimed, &c, n));
+    } while (!atomic_compare_exchange_weak(u, &c, n));
     return b;
 }
 
@@ -215,7 +224,7 @@ static void pass_blocks(worker *w)
     pf_form_shell *sh = r->job->step.sh;
     const int nm = r->mb->nblocks;
     w->failed_block = -1;
-    for (int b; (b = claim_block(r, w->tid)) >= 0;)   /* the shells' after */
+    for (int b; (b = claim(&r->unclaimed, w->tid)) >= 0;)   /* the shells' after */
         if (b < nm ? pf_form_membrane_block(r->mb, b, &w->w, r->x, r->v, r->t, r->dt, w->err,
                                             sizeof w->err)
                    : pf_form_shell_block(sh, b - nm, w->tid, r->x, r->v, r->t, r->dt,
@@ -228,8 +237,8 @@ static void pass_blocks(worker *w)
 static void pass_nodes(worker *w);
 static void advance_clock(pf_form_run *r);
 
-/* An increment on every thread: the nodes moved (chunks dealt out in
- * turn), the clock advanced, the element pass; the main thread's share
+/* An increment on every thread: the nodes moved (chunks claimed from
+ * both ends), the clock advanced, the element pass; the main thread's share
  * (increment) meets them at the same three points. */
 static void *worker_main(void *arg)
 {
@@ -429,12 +438,18 @@ static int want_mass_scaling(const pf_form_run *r)
 
 /* ---- the increment ---- */
 
+/* The smallest dte from the blocks' minima where they hold it: the
+ * element pass worked them out on each block's core, where this loop on
+ * one thread would read every dte again while the others wait. */
 static double stable_dt(const pf_form_run *r, int *elem)
 {
     double d = INFINITY;
-    for (int e = 0; e < r->mb->nelem; e++)
-        if (r->mb->dte[e] < d)
-            d = r->mb->dte[e], *elem = e;
+    if (r->dte_blocks)
+        d = pf_form_membrane_stable(r->mb, elem);
+    else
+        for (int e = 0; e < r->mb->nelem; e++)
+            if (r->mb->dte[e] < d)
+                d = r->mb->dte[e], *elem = e;
     if (r->job->step.sh)     /* rotary inertia, then the shells' frequencies added */
         d = pf_form_shell_stable(r->job->step.sh, r->m, d);
     if (r->job->step.pl)     /* the user interface laws' own penalties */
@@ -496,7 +511,7 @@ static double move_rotations(pf_form_run *r, double dta, double t0, double t1)
     return wk;
 }
 
-/* ---- the nodal update, on nth threads (chunks of nodes dealt out in turn) ---- */
+/* ---- the nodal update, on nth threads (chunks of nodes claimed from both ends) ---- */
 
 /* Nodes per chunk of the nodal update.  A node's internal force, velocity,
  * reaction and position depend on that node alone, and the work of the
@@ -536,8 +551,9 @@ static void move_nodes(pf_form_run *r, int k0, int k1)
 {
     const int first = r->en.inc == 0, nn = r->nn, *presc = r->presc;
     const double dt = r->dt, dtp = r->dt_prev, dta = mid_dt(r);
-    const double *fext = r->fext, *fint = r->fint, *fload = r->fload, *m = r->m;
+    const double *fint = r->fint, *m = r->m;
     double *x = r->x, *v = r->v, *react = r->react, *wterm = r->wterm;
+    double *fext = r->fext, *fload = r->fload;
     double t0 = r->t, t1 = r->t + dt;
     for (int k = k0; k < k1; k++)
         for (int i = 0; i < 3; i++) {
@@ -552,6 +568,7 @@ static void move_nodes(pf_form_run *r, int k0, int k1)
             }
             double dxc = 0.5 * ((first ? 0.0 : dtp * vold) + dt * vnew);
             wterm[q] = (fload[q] + react[q]) * dxc;   /* contact is inside the system */
+            fext[q] = fload[q] = 0.0;   /* for external_forces: see there */
             v[q] = vnew;
             x[q] += dt * vnew;
         }
@@ -576,8 +593,7 @@ static void pass_nodes(worker *w)
         r->wk_rot = move_rotations(r, mid_dt(r), r->t, r->t + r->dt);
         return;
     }
-    const int nc = (ntot + NODE_CHUNK - 1) / NODE_CHUNK;
-    for (int c; (c = atomic_fetch_add(&r->next_chunk, 1)) < nc;) {
+    for (int c; (c = claim(&r->chunks, w->tid)) >= 0;) {
         int k0 = c * NODE_CHUNK, k1 = k0 + NODE_CHUNK < ntot ? k0 + NODE_CHUNK : ntot;
         if (!first)
             gather_fint(r, k0, k1 < nn ? k1 : nn);
@@ -599,17 +615,19 @@ static int tool_is_free(const pf_form_run *r, int k)
     return p[0] < 0 || p[1] < 0 || p[2] < 0;
 }
 
-/* Concentrated loads and contact at the new positions: f_ext^{n+1}. */
+/* Concentrated loads and contact at the new positions: f_ext^{n+1}, onto
+ * the zeros the nodal update left in fext and fload (each node's by the
+ * thread that moved it, in its cache, rather than this thread clearing
+ * them all); fload gets the loads alone, the same sums. */
 static int external_forces(pf_form_run *r, char *err, size_t errlen)
 {
     const pf_form_job *j = r->job;
-    memset(r->fext, 0, 3 * (size_t)r->ntot * sizeof(double));
     for (int c = 0; c < j->ncl; c++) {
         const pf_form_cload *cl = &j->cl[c];
-        r->fext[3 * node_of(r, cl->node, cl->tool) + cl->dof] +=
-            cl->value * pf_form_amp_value(cl->amp, r->t);
+        int q = 3 * node_of(r, cl->node, cl->tool) + cl->dof;
+        double f = cl->value * pf_form_amp_value(cl->amp, r->t);
+        r->fext[q] += f, r->fload[q] += f;
     }
-    memcpy(r->fload, r->fext, 3 * (size_t)r->ntot * sizeof(double));
     for (int k = 0; k < r->nt; k++) {
         pf_form_tool *t = &r->tool[k];
         for (int i = 0; i < 3; i++)
@@ -659,17 +677,18 @@ static void energies(pf_form_run *r)
 static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
 {
     if (want_mass_scaling(r))
-        mass_scale(r);
+        mass_scale(r), r->dte_blocks = 0;
     if (next_dt(r, t_out, err, errlen))
         return -1;
     r->lands = r->dt == t_out - r->t, r->t_out = t_out;
-    atomic_store(&r->next_chunk, 0);
+    atomic_store(&r->chunks, (unsigned long long)((r->ntot + NODE_CHUNK - 1) / NODE_CHUNK));
     atomic_store(&r->unclaimed, (unsigned long long)all_blocks(r));   /* [0, all) */
     meet(&r->wk[0], NULL);      /* the workers start */
     pass_nodes(&r->wk[0]);
     meet(&r->wk[0], advance_clock);
     if (element_pass(r, err, errlen))
         return -1;
+    r->dte_blocks = r->blocks_all;
     r->dt_prev = r->dt;
     return 0;
 }
@@ -801,6 +820,10 @@ static int setup(pf_form_run *r, char *err, size_t errlen)
                                     : 0.0;
     }
     build_slots(r);
+    int in_blocks = 0;
+    for (int b = 0; b < r->mb->nblocks; b++)
+        in_blocks += r->mb->blk_n[b];
+    r->blocks_all = in_blocks == r->mb->nelem;
     r->mb->bulk_b1 = j->step.bulk_b1;
     pf_form_membrane_init_dt(r->mb);
     lump_masses(r);

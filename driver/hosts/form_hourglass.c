@@ -32,12 +32,19 @@ double pf_form_hg_enhanced_fibres(const double G[2][3], const double q[3], const
         double c = G[J][0] * q[0] + G[J][1] * q[1] + G[J][2] * q[2];
         Kc[J] = k[J] * c, W += 0.5 * Kc[J] * c;
     }
+    /* sum_J Kc_J G_J and q in locals, worked out once: f may alias the
+     * inputs as far as the compiler knows, which would reload them for
+     * every component (the same operations on the same values) */
+    double KG[3], ql[3] = {q[0], q[1], q[2]};
+    PF_UNROLL(3)
+    for (int i = 0; i < 3; i++)
+        KG[i] = Kc[0] * G[0][i] + Kc[1] * G[1][i];
     PF_UNROLL(4)
     for (int a = 0; a < 4; a++) {
-        double s = dn[2 * a] * Kc[0] + dn[2 * a + 1] * Kc[1];
+        double s = dn[2 * a] * Kc[0] + dn[2 * a + 1] * Kc[1], ga = gamma[a];
         PF_UNROLL(3)
         for (int i = 0; i < 3; i++)
-            f[a][i] = s * q[i] + gamma[a] * (Kc[0] * G[0][i] + Kc[1] * G[1][i]);
+            f[a][i] = s * ql[i] + ga * KG[i];
     }
     return W;
 }

@@ -205,7 +205,10 @@ static int make_blocks(pf_form_membrane *mb)
     mb->blk_first = malloc((size_t)cap * sizeof(int));
     mb->blk_n = malloc((size_t)cap * sizeof(int));
     mb->blk_mat = malloc((size_t)cap * sizeof(int));
-    if (!mb->order || !mb->blk_first || !mb->blk_n || !mb->blk_mat)
+    mb->blk_dte = malloc((size_t)cap * sizeof(double));
+    mb->blk_dte_e = malloc((size_t)cap * sizeof(int));
+    if (!mb->order || !mb->blk_first || !mb->blk_n || !mb->blk_mat || !mb->blk_dte ||
+        !mb->blk_dte_e)
         return -1;
     for (int mat = 0; mat < mb->nmat; mat++) {
         int start = k;
@@ -248,6 +251,7 @@ void pf_form_membrane_close(pf_form_membrane *mb)
         free(a[i]);
     free(mb->geom);
     free(mb->order), free(mb->blk_first), free(mb->blk_n), free(mb->blk_mat);
+    free(mb->blk_dte), free(mb->blk_dte_e);
     memset(mb, 0, sizeof *mb);
 }
 
@@ -688,10 +692,31 @@ int pf_form_membrane_block(pf_form_membrane *mb, int b, pf_xblock *w, const doub
                  ml->mat->name, t, pf_abqerr_message());
         return -1;
     }
-    for (int i = 0; i < n; i++)
-        if (unstage(mb, w, n, i, mb->order[first + i], v, dt, err, errlen))
+    double dmin = INFINITY;
+    int emin = -1;
+    for (int i = 0; i < n; i++) {
+        int e = mb->order[first + i];   /* increasing within a block */
+        if (unstage(mb, w, n, i, e, v, dt, err, errlen))
             return -1;
+        if (mb->dte[e] < dmin)
+            dmin = mb->dte[e], emin = e;
+    }
+    mb->blk_dte[b] = dmin, mb->blk_dte_e[b] = emin;
     return 0;
+}
+
+double pf_form_membrane_stable(const pf_form_membrane *mb, int *elem)
+{
+    double d = INFINITY;
+    for (int b = 0; b < mb->nblocks; b++) {
+        /* blocks are by material, not in element order: of equal minima the
+         * lowest element's, as the loop over the elements keeps the first */
+        double db = mb->blk_dte[b];
+        int eb = mb->blk_dte_e[b];
+        if (db < d || (db == d && eb >= 0 && eb < *elem))
+            d = db, *elem = eb;
+    }
+    return d;
 }
 
 double pf_form_membrane_hg_energy(const pf_form_membrane *mb, int e)

@@ -150,6 +150,10 @@ typedef struct {
     pf_form_warp_geom *geom;     /* the warp measure (M3D4R) */
     /* blocks: elements grouped by material, nblock at most per block */
     int nblocks, *blk_first, *blk_n, *blk_mat, *order;
+    /* each block's smallest dte after its last pass and its lowest element
+     * attaining it (pf_form_membrane_stable) */
+    double *blk_dte;
+    int *blk_dte_e;
     int nblock;
     double bulk_b1;         /* linear bulk viscosity (the time loop sets it) */
 } pf_form_membrane;
@@ -173,6 +177,13 @@ int pf_form_membrane_work(const pf_form_membrane *mb, pf_xblock *w);
  * fe, stable increments dte, energies.  -1 with a message naming the element. */
 int pf_form_membrane_block(pf_form_membrane *mb, int b, pf_xblock *w, const double *x,
                            const double *v, double t, double dt, char *err, size_t errlen);
+
+/* The smallest dte and (*elem) the lowest element attaining it, from the
+ * blocks' minima of their last pass: the answer of one loop over the
+ * elements with strict <, without reading every element's dte again.
+ * Only when the blocks hold every element and every dte is that of the
+ * last pass (not after init_dt or a mass scaling). */
+double pf_form_membrane_stable(const pf_form_membrane *mb, int *elem);
 
 /* Characteristic lengths and stable increments (dte, with the current mass
  * scaling) of the reference configuration, before the first increment. */

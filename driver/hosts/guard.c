@@ -1,5 +1,7 @@
 #include "driver/hosts/guard.h"
 
+#include "core/clones.h"
+
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -96,8 +98,63 @@ static int guard_changed(const pf_guard *g, int m, size_t nw0)
     return changed(guard_end(&g[m]), nw / 4) != 0;
 }
 
+#if PF_CLONES_ON
+/* Where the CPU has AVX-512: all the guards' words in one pass, 8 words a
+ * vector against counters (canary(i) is CANARY_BITS + i below 2^32 words,
+ * its low 32 bits being 0), no branch on a word: a vpternlog and an add
+ * per 8 words, about half of what memcmp takes (the vumat_ call checks 19
+ * guards of 4 words a point after every call).  Without AVX-512 gcc splits
+ * the 64-byte vectors through memory, so the other CPUs keep memcmp. */
+typedef uint64_t guard_vec __attribute__((vector_size(64)));
+
+__attribute__((target("avx512f"))) static uint64_t changed_wide(const double *end, size_t nw)
+{
+    const uint64_t C = CANARY_BITS;
+    const guard_vec step = {8, 8, 8, 8, 8, 8, 8, 8};
+    guard_vec d = {0}, e = {C, C + 1, C + 2, C + 3, C + 4, C + 5, C + 6, C + 7}, x;
+    size_t i = 0, len = nw < ((size_t)1 << 32) ? nw : 0;
+    for (; i + 8 <= len; i += 8) {
+        memcpy(&x, end + i, sizeof x);
+        d |= x ^ e, e += step;
+    }
+    uint64_t diff = 0;
+    for (; i < nw; i++) {
+        uint64_t bits;
+        memcpy(&bits, end + i, sizeof bits);
+        diff |= bits ^ (CANARY_BITS | (uint64_t)(i & 0xFFFFFFFFu));
+    }
+    for (int j = 0; j < 8; j++)
+        diff |= d[j];
+    return diff;
+}
+
+__attribute__((target("avx512f"))) static int any_changed_wide(const pf_guard *g, int ng)
+{
+    uint64_t diff = 0;
+    for (int m = 0; m < ng; m++)
+        diff |= changed_wide(guard_end(&g[m]), pf_guard_words(g[m].nb));
+    return diff != 0;
+}
+#endif
+
+/* Whether any of the ng guards changed. */
+static int any_changed(const pf_guard *g, int ng)
+{
+#if PF_CLONES_ON
+    if (__builtin_cpu_supports("avx512f"))
+        return any_changed_wide(g, ng);
+#endif
+    size_t nw0 = ng > 0 ? pf_guard_words(g[0].nb) : 0;
+    for (int m = 0; m < ng; m++)
+        if (guard_changed(g, m, nw0))
+            return 1;
+    return 0;
+}
+
 int pf_guard_check(const pf_guard *g, int ng, const char *entry, char *err, size_t errlen)
 {
+    if (!any_changed(g, ng))
+        return 0;
     size_t nw0 = ng > 0 ? pf_guard_words(g[0].nb) : 0;
     for (int m = 0; m < ng; m++) {
         const double *end = guard_end(&g[m]);

@@ -1,5 +1,6 @@
 #include "driver/hosts/xblock.h"
 
+#include "core/clones.h"
 #include "core/msg.h"
 #include "core/polar.h"
 #include "core/tensor.h"
@@ -116,22 +117,38 @@ static pf_status increments(const double U0[9], const double U1[9], double D[9],
  * functions below chain them, and pf_xblock_kinematics_lanes runs each
  * stage over a chunk of lanes (loops that vectorise) with the libm calls
  * between them (hypot, sqrt) one lane at a time: the same operations, so
- * the same bits.  Failures are flags (selects, no branches). */
+ * the same bits.  Failures are flags (selects, no branches).
+ *
+ * Not core/polar.c's pf_polar_decompose_plane, its twin (U from C = F^T F,
+ * the scale by sqrt), which rounds differently: that one's bits are the
+ * bending laws' (laws/bending/bend.c, which may call only core/), these
+ * the hosts' (every point and rig output, the forming host, the R that
+ * `plyform replay` rebuilds); one formula for both would move the last
+ * digits of one side's outputs. */
 
 /* polar_plane's test of F (1: det F > 0, F33 > 0, finite) and the sum and
  * difference whose hypot scales the rotation. */
-static inline int plane_start(double f11, double f12, double f21, double f22, double f33,
-                              double *det, double *a, double *b)
+PF_CLONE_INLINE int plane_start(double f11, double f12, double f21, double f22, double f33,
+                                double *det, double *a, double *b)
 {
     double d = f11 * f22 - f12 * f21;
     *det = d, *a = f11 + f22, *b = f21 - f12;
     return (d > 0.0) & (f33 > 0.0) & (fabs(d * f33) <= DBL_MAX);
 }
 
+/* hypot(a, b), the rotation's scale: |a| where b = 0 (a symmetric F:
+ * picture frame, uniaxial, biaxial), which is hypot's answer to the bit
+ * (the true value is a double, and glibc's hypot, faithful, returns it; it
+ * returns ax + ay there), for a tenth of its cost. */
+PF_CLONE_INLINE double plane_norm(double a, double b)
+{
+    return b == 0.0 ? fabs(a) : hypot(a, b);
+}
+
 /* R1 = [c -s; s c] and the in-plane stretch U1 = sym(R1^T F1), n = hypot(a, b). */
-static inline void plane_rotation(double f11, double f12, double f21, double f22, double a,
-                                  double b, double n, double *c, double *s, double *u11,
-                                  double *u22, double *u12)
+PF_CLONE_INLINE void plane_rotation(double f11, double f12, double f21, double f22, double a,
+                                    double b, double n, double *c, double *s, double *u11,
+                                    double *u22, double *u12)
 {
     double cc = a / n, ss = b / n;
     double p = cc * f12 + ss * f22, q = -ss * f11 + cc * f21;
@@ -156,9 +173,9 @@ typedef struct {
     double c0, c1, c3, c4, c8, det; /* of Um = (U0 + U1) / 2 */
 } plane_rates;
 
-static inline double plane_rates_start(double a0, double a1, double a3, double a4, double a8,
-                                       double b0, double b1, double b3, double b4, double b8,
-                                       plane_rates *r)
+PF_CLONE_INLINE double plane_rates_start(double a0, double a1, double a3, double a4, double a8,
+                                         double b0, double b1, double b3, double b4, double b8,
+                                         plane_rates *r)
 {
     /* pf_mat3_axpby's operations, U0 = a, U1 = b */
     r->d0 = 1.0 * b0 + -1.0 * a0, r->d1 = 1.0 * b1 + -1.0 * a1, r->d3 = 1.0 * b3 + -1.0 * a3;
@@ -172,7 +189,7 @@ static inline double plane_rates_start(double a0, double a1, double a3, double a
 }
 
 /* 1 unless Um is singular (n = |Um|, the general inverse's test). */
-static inline int plane_rates_ok(double det, double n)
+PF_CLONE_INLINE int plane_rates_ok(double det, double n)
 {
     return (fabs(det) > 1e-300 * n * n * n) & (fabs(det) <= DBL_MAX);
 }
@@ -181,14 +198,14 @@ static inline int plane_rates_ok(double det, double n)
  * for |Um|^2 <= 1e4, |Um| <= 100 and the test's 1e-300 |Um|^3 rounds to at
  * most 1.0000000000000002e-294 (no product leaves the normal range), less
  * than 1e-293.  Where it fails, plane_rates_ok decides. */
-static inline int plane_rates_surely_ok(double det, double nn)
+PF_CLONE_INLINE int plane_rates_surely_ok(double det, double nn)
 {
     return (nn <= 1e4) & (fabs(det) > 1e-293) & (fabs(det) <= DBL_MAX);
 }
 
 /* Second stage: D (11, 22, 33, 12 = 21) and the spin's 3 component. */
-static inline void plane_rates_end(const plane_rates *r, double *D0, double *D4, double *D8,
-                                   double *D1, double *S2)
+PF_CLONE_INLINE void plane_rates_end(const plane_rates *r, double *D0, double *D4, double *D8,
+                                     double *D1, double *S2)
 {
     double det = r->det;
     double i0 = r->c0 / det, i1 = r->c1 / det, i3 = r->c3 / det, i4 = r->c4 / det;
@@ -220,12 +237,13 @@ static pf_status increments_plane(const double U0[9], const double U1[9], double
 
 /* R1, U1 of an in-plane F1 in closed form (pf_xblock_kinematics_plane);
  * inline in each of its callers, the fast paths. */
-static inline __attribute__((always_inline)) pf_status polar_plane(const double F1[9], double R1[9], double U1[9])
+PF_CLONE_INLINE pf_status polar_plane(const double F1[9], double R1[9], double U1[9])
 {
     double det, a, b, c, s, u11, u22, u12;
     if (!plane_start(F1[0], F1[1], F1[3], F1[4], F1[8], &det, &a, &b))
         return pf_status_make(PF_ERR_SINGULAR, 0, det * F1[8], "det F <= 0");
-    plane_rotation(F1[0], F1[1], F1[3], F1[4], a, b, hypot(a, b), &c, &s, &u11, &u22, &u12);
+    plane_rotation(F1[0], F1[1], F1[3], F1[4], a, b, plane_norm(a, b), &c, &s, &u11, &u22,
+                   &u12);
     pf_mat3_identity(R1);
     R1[0] = c, R1[1] = -s, R1[3] = s, R1[4] = c;
     memset(U1, 0, 9 * sizeof(double));
@@ -297,18 +315,22 @@ static inline __attribute__((always_inline)) void lane_end(
 #endif
 
 /* Points i0 .. i0 + XL - 1 (restrict: the loops over the lanes
- * vectorise); *bad counts those whose closed form failed. */
-static void lanes_chunk(int nb, const double *restrict F1, const double *restrict U0,
-                        double *restrict strain, double *restrict spin,
-                        double *restrict stretch, double *restrict defgrad,
-                        double *restrict U1, int i0, double *bad)
+ * vectorise); *bad counts those whose closed form failed.  hypot is a
+ * call: taken only in the lanes where plane_norm needs it. */
+PF_CLONE_INLINE void lanes_chunk(int nb, const double *restrict F1, const double *restrict U0,
+                                 double *restrict strain, double *restrict spin,
+                                 double *restrict stretch, double *restrict defgrad,
+                                 double *restrict U1, int i0, double *bad)
 {
     double a[XL], b[XL], n[XL], det[XL], nn[XL], ok[XL];
     XL_INDEPENDENT
     for (int j = 0; j < XL; j++)
         ok[j] = lane_start(nb, F1, i0 + j, &a[j], &b[j]) ? 1.0 : 0.0;
+    double skew = 0.0;
     for (int j = 0; j < XL; j++)
-        n[j] = hypot(a[j], b[j]);
+        n[j] = fabs(a[j]), skew += b[j] == 0.0 ? 0.0 : 1.0;
+    for (int j = 0; skew > 0.0 && j < XL; j++)
+        n[j] = plane_norm(a[j], b[j]);
     XL_INDEPENDENT
     for (int j = 0; j < XL; j++)
         lane_end(nb, F1, U0, strain, spin, stretch, defgrad, U1, i0 + j, a[j], b[j], n[j],
@@ -320,8 +342,9 @@ static void lanes_chunk(int nb, const double *restrict F1, const double *restric
         *bad += ok[j] == 1.0 && plane_rates_ok(det[j], sqrt(nn[j])) ? 0.0 : 1.0;
 }
 
-int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1, const double *U0,
-                               double *U1)
+/* Built per vector width (core/clones.h): at AVX-512 a chunk is a vector. */
+PF_CLONES int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1,
+                                         const double *U0, double *U1)
 {
     double bad = 0.0, a, b, det, nn;
     int i = 0;
@@ -330,7 +353,7 @@ int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1, const doub
     for (; i < n; i++) {
         int ok = lane_start(n, F1, i, &a, &b);
         lane_end(n, F1, U0, w->strain, w->spin, w->stretch1, w->defgrad1, U1, i, a, b,
-                 hypot(a, b), &det, &nn);
+                 plane_norm(a, b), &det, &nn);
         bad += ok && plane_rates_ok(det, sqrt(nn)) ? 0.0 : 1.0;
     }
     return bad == 0.0 ? 0 : -1;

@@ -118,7 +118,7 @@ static void ud_prepare_chunk(const double *props, int nprops, pf_xprep *w)
 }
 
 /* e_2 = g_2 - (g_2.g_1) g_1 normalised (orthogonalise of core/frames.c). */
-static void chunk_orthogonalise(pf_xchunk_frame *f)
+PF_XCHUNK_INLINE void chunk_orthogonalise(pf_xchunk_frame *f)
 {
     double m[PF_XCHUNK];
     for (int i = 0; i < PF_XCHUNK; i++) {
@@ -134,9 +134,10 @@ static void chunk_orthogonalise(pf_xchunk_frame *f)
 }
 
 /* The frame strains, the viscosity's rate (gd) and, by a libm pow, eta. */
-static void chunk_rates(const pf_xprep *restrict pr, const pf_xchunk_frame *restrict m,
-                        const pf_xchunk *restrict c, double dt, double e[restrict 4][PF_XCHUNK],
-                        double gd[restrict PF_XCHUNK], double eta[restrict PF_XCHUNK])
+PF_XCHUNK_INLINE void chunk_rates(const pf_xprep *restrict pr,
+                                  const pf_xchunk_frame *restrict m, const pf_xchunk *restrict c,
+                                  double dt, double e[restrict 4][PF_XCHUNK],
+                                  double gd[restrict PF_XCHUNK], double eta[restrict PF_XCHUNK])
 {
     for (int i = 0; i < PF_XCHUNK; i++) {
         double d0 = c->de[0][i], d1 = c->de[1][i], d3 = c->de[3][i];
@@ -157,8 +158,9 @@ static void chunk_rates(const pf_xprep *restrict pr, const pf_xchunk_frame *rest
     }
 }
 
-/* ud_update on a chunk (outside the packaging call, dt > 0). */
-static void ud_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
+/* ud_update on a chunk (outside the packaging call, dt > 0), built per
+ * vector width (xchunk.h). */
+PF_XCHUNK_CLONES static void ud_chunk(const pf_xprep *pr, double dt, pf_xchunk *c)
 {
     const double *v = pr->v;
     double um[4][PF_XCHUNK], e[4][PF_XCHUNK], gd[PF_XCHUNK], eta[PF_XCHUNK];

@@ -12,26 +12,17 @@
 #ifndef PF_LAWS_MEMBRANE_XCHUNK_H
 #define PF_LAWS_MEMBRANE_XCHUNK_H
 
+#include "core/clones.h"
 #include "laws/membrane/xlaw.h"
 
 #include <math.h>
 
 /* The chunk path's entry functions (the kernels, vumat_'s copies and
- * checks) are built three times where gcc makes ifunc clones (x86-64 ELF),
- * the loader choosing one for the CPU: AVX-512 (64-byte vectors, a whole
- * chunk in one), AVX2 (32 bytes, four lanes) and the baseline (16-byte
- * SSE2).  The same bits from each: an IEEE add, mul, div or sqrt rounds
- * alike in any lane width, and no clone contracts (-ffp-contract=off).
- * What an entry calls must be PF_XCHUNK_INLINE: gcc does not inline an
- * ordinary function into a clone, which would leave its body baseline.
- * PF_NO_CLONES, or another compiler: the baseline build alone. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
-    !defined(PF_NO_CLONES)
-#define PF_XCHUNK_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define PF_XCHUNK_CLONES
-#endif
-#define PF_XCHUNK_INLINE static inline __attribute__((always_inline))
+ * checks) are built once per vector width (core/clones.h): AVX-512 (a whole
+ * chunk in one vector), AVX2 (four lanes) and the baseline (16-byte SSE2),
+ * to the bit the same.  What an entry calls must be PF_XCHUNK_INLINE. */
+#define PF_XCHUNK_CLONES PF_CLONES
+#define PF_XCHUNK_INLINE PF_CLONE_INLINE
 
 /* A chunk's frame g_i = U a_i / |U a_i| (pf_frame_nonortho_unit). */
 typedef struct {
