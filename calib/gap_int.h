@@ -163,6 +163,25 @@ void pf_gap_shrink_in(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B,
                       unsigned long seed, const pf_gap_regime *q, double *const *w,
                       pf_gap_interval *out);
 
+/* gap_pivot.c, HOLDOUT=SPECIMEN: the judged effect's part of the interval
+ * as a noncentral chi-square pivot.  A replicate group of a regime's
+ * curves: the effect's summed held-out error c there, the count n, the
+ * noncentrality lambda of the group's mean residual (0: the specimens'
+ * scatter alone, or not established at 90 %; 0 for one curve). */
+typedef struct {
+    double c, lambda;
+    int n;
+} pf_gap_pivot_group;
+/* The groups of the nc curves idx (into eff->hc) with the effect's errors
+ * ce, on [q->lo, q->hi), weighted by w (NULL: none); g: nc entries.  Their
+ * number. */
+int pf_gap_pivot_groups(const pf_gap_fitted *eff, const int *idx, const double *ce, int nc,
+                        const pf_gap_regime *q, double *const *w, pf_gap_pivot_group *g);
+/* One draw of E / E_pop: group k's error c_k / (n_k + lambda_k) times
+ * chi-square(n_k - 1) (the scatter about the replicates' mean) plus
+ * (z + sqrt(lambda_k))^2 (the mean residual), its expectation c_k. */
+double pf_gap_pivot_draw(const pf_gap_pivot_group *g, int ng, unsigned long long *st);
+
 /* HOLDOUT=SPECIMEN, once m's fits are done: each held-out curve's leverage
  * on the fit to every curve (m->lev), for the curve bootstrap's cross-fold
  * correction; none (m->nlev = 0) when a prediction fails. */

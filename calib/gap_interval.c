@@ -6,10 +6,12 @@
  * (docs/gap.md, "Intervals").  With one curve held out at a time the
  * held-out curves trained the other folds, a coupling the resampling does
  * not see: the percentile interval's spread of log S is widened by the
- * factor the curves' leverages give (cross_factor).  Its spread is an
- * estimate from the few curves that carry the pooled error, so its
- * quantiles are Student's at their effective count less one, not the
- * normal's (few_cluster_factor).  Fewer than PF_GAP_PCT_MIN curves give no
+ * factor the curves' leverages give (cross_factor), and the judged
+ * effect's part of log S is drawn from a noncentral chi-square pivot
+ * instead (gap_pivot.c, and pivot below).  Otherwise the percentile
+ * interval's spread is an estimate from the few curves that carry the
+ * pooled error, so its quantiles are Student's at their effective count
+ * less one, not the normal's (few_cluster_factor).  Fewer than PF_GAP_PCT_MIN curves give no
  * interval (NaN: nothing is accepted on it, and the effect's note says
  * why); the bootstrap-t needs PF_GAP_T_MIN curves (with fewer, a twentieth
  * of the resamples or more hold one or two distinct curves, whose
@@ -176,8 +178,46 @@ static double few_cluster_factor(double m)
     return gsl_cdf_tdist_Pinv(0.95, fmax(m - 1.0, 1.0)) / gsl_cdf_ugaussian_Pinv(0.95);
 }
 
-/* The percentile interval: B resamples of the curves, each resampled
- * shrink's deviation from S in log widened by f. */
+/* HOLDOUT=SPECIMEN, the percentile interval.  log S_pop - log S = u - v,
+ * u = log(B_pop / B) / 2 for the reference and v = log(E_pop / E) / 2 for
+ * the judged effect, _pop on new specimens.  u is resampled: a model that
+ * misses an effect carries its bias, and its spread, the bias times each
+ * specimen's deviation, is what the curves show (widened by f, the
+ * cross-fold factor).  v is drawn from the pivot (g, ng groups;
+ * gap_pivot.c).  The two models share the specimens: u moves with v by the
+ * resamples' regression slope beta (1 for two models of the same
+ * predictions, whose interval stays a point), so a draw is
+ * f (u* - beta v*) + (beta - 1) v_pivot, the part of u that does not move
+ * with v kept as resampled.  s: 2 B doubles. */
+static void pivot(const double *c, int nc, int B, unsigned long long st, double S, double f,
+                  const pf_gap_pivot_group *g, int ng, double *s, pf_gap_interval *out)
+{
+    double br0 = 0, be0 = 0, *u = s + B, mu = 0, mv = 0, cuv = 0, cvv = 0;
+    for (int k = 0; k < nc; k++)
+        br0 += c[k], be0 += c[nc + k];
+    for (int b = 0; b < B; b++) {
+        double br, be;
+        draw(c, nc, &st, NULL, NULL, &br, &be);
+        u[b] = br > 0 ? 0.5 * log(br / br0) : -HUGE_VAL;
+        s[b] = be > 0 ? 0.5 * log(be / be0) : -HUGE_VAL;
+        if (!isfinite(u[b]) || !isfinite(s[b])) {   /* a resample of error-free curves */
+            u[b] = s[b] = 0;
+            continue;
+        }
+        mu += u[b] / B, mv += s[b] / B;
+    }
+    for (int b = 0; b < B; b++)
+        cuv += (u[b] - mu) * (s[b] - mv), cvv += (s[b] - mv) * (s[b] - mv);
+    double beta = cvv > 0 ? cuv / cvv : 0.0;
+    for (int b = 0; b < B; b++) {
+        double vp = -0.5 * log(pf_gap_pivot_draw(g, ng, &st));
+        s[b] = S * exp(f * (u[b] - beta * s[b]) + (beta - 1) * vp);
+    }
+    pf_gap_percentiles(s, B, &out->lo, &out->hi);
+}
+
+/* The percentile interval otherwise: B resamples of the curves, each
+ * resampled shrink's deviation from S in log widened by f. */
 static void percentile(const double *c, int nc, int B, unsigned long long st, double S, double f,
                        double *s, pf_gap_interval *out)
 {
@@ -196,7 +236,7 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
                     const int *idx, int nc, pf_gap_interval *out)
 {
     /* the clusters' squared errors (ref, then eff), then the workspace */
-    double *c = malloc((size_t)(5 * nc + B) * sizeof *c);
+    double *c = malloc((size_t)(5 * nc + 2 * B) * sizeof *c);
     if (!c)
         return;
     for (int k = 0; k < nc; k++) {
@@ -207,10 +247,15 @@ static void cluster(const pf_gap_fitted *ref, const pf_gap_fitted *eff, int B, i
     }
     out->neff = fmin(effective_curves(ref->hc, idx, c, nc),
                      effective_curves(ref->hc, idx, c + nc, nc));
+    pf_gap_pivot_group g[PF_GAP_MAX_FOLDS];
+    int by_pivot = eff->by_specimen && !eff->validate && nc <= PF_GAP_MAX_FOLDS;
     if (nc < (t_interval ? PF_GAP_T_MIN : PF_GAP_PCT_MIN))
         out->lo = out->hi = NAN;
     else if (t_interval)
         boot_t(c, nc, B, st, c + 2 * nc, out);
+    else if (by_pivot && isfinite(out->shrink))
+        pivot(c, nc, B, st, out->shrink, cross_factor(ref, eff, c, idx, nc), g,
+              pf_gap_pivot_groups(eff, idx, c + nc, nc, q, w, g), c + 2 * nc, out);
     else
         percentile(c, nc, B, st, out->shrink,
                    cross_factor(ref, eff, c, idx, nc) * few_cluster_factor(out->neff),

@@ -77,6 +77,9 @@ static int gap_run(const pf_cli_args *a)
         return 2;
     if (!plan_path && !selftest)
         return pf_cli_fail(a->cmd, "missing PLAN.inp (or --selftest)");
+    if (plan_path && selftest)   /* "--selftest readings" meant --menu: say so, run nothing */
+        return pf_cli_fail(a->cmd, "--selftest takes no PLAN.inp (the twins are its plans; "
+                                   "pick them with --menu)");
     char err[2048] = "";
     pf_entries e;
     pf_gap_plan plan;
@@ -141,8 +144,9 @@ const pf_cli_cmd pf_cli_gap = {
                                              "percentile or bootstrap-t (default: the menu's)"},
         {"--fixtures", NULL, "DIR", "with --selftest: the folder of cases/gap_woven_*.inp "
                                     "(default fixtures)"},
-        {"--only", NULL, "SCENARIO", "with --selftest (interface, woven): that scenario's "
-                                     "twins alone (viscous, stribeck, friction, ...)"},
+        {"--only", NULL, "SCENARIO", "with --selftest (interface, woven, readings, startup): "
+                                     "that scenario's twins alone (viscous, stribeck, "
+                                     "friction, zero, drift, inertia, ...)"},
         {"--sizes", NULL, "OUT.csv", "with --selftest (interface, woven): every hidden twin's "
                                      "size, its size in the report, verdict and whether it "
                                      "tops the ladder (the detectable sizes, docs/gap.md)"},

@@ -385,7 +385,8 @@ static void test_selftest_interface(void **state)
     family_recovered(buf, "temperature", 2, "Arrhenius temperature dependence of mu");
 }
 
-/* A count the self-test cannot use is refused, naming the flag and value. */
+/* A count the self-test cannot use is refused, naming the flag and value; so is a
+ * plan beside --selftest. */
 static void test_selftest_bad_counts(void **state)
 {
     (void)state;
@@ -394,6 +395,9 @@ static void test_selftest_bad_counts(void **state)
     assert_non_null(strstr(err, "--twins '0': expected a whole number >= 1"));
     assert_int_equal(cli_plyform("gap --selftest --refit x2 > %s/b.txt", err, sizeof err), 2);
     assert_non_null(strstr(err, "--refit 'x2': expected a whole number >= 0"));
+    /* a menu's name where --menu was meant: refused, not run as the bending twins */
+    assert_int_equal(cli_plyform("gap --selftest readings > %s/b.txt", err, sizeof err), 2);
+    assert_non_null(strstr(err, "--selftest takes no PLAN.inp"));
     assert_int_equal(cli_plyform("gap --selftest --interval bca > %s/b.txt", err, sizeof err), 2);
     assert_non_null(strstr(err, "--interval 'bca': expected percentile or t"));
     assert_int_equal(cli_plyform("gap --selftest --menu woven --refit 5 > %s/b.txt", err,

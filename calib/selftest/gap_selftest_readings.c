@@ -59,6 +59,9 @@ static const pf_window WINDOW = {-HUGE_VAL, 0.5, 0.05};
 
 typedef enum { RD_ZERO, RD_DRIFT, RD_NONE, RD_OFFMENU, RD_KINDS } rkind;
 
+/* Every kind's name (--only). */
+static const char *const KIND_NAME[RD_KINDS] = {"zero", "drift", "none", "offmenu"};
+
 typedef struct {
     rkind kind;
     double phi0, mdrift;
@@ -277,6 +280,10 @@ int pf_gap_selftest_readings(const pf_entries *e, const pf_gap_selftest_opts *o,
     int rc = 0;
     for (int k = 0; rc == 0 && k < o->ntwins; k++)
         for (int kind = 0; rc == 0 && kind < RD_KINDS; kind++) {
+            if ((rc = pf_gap_only(o, KIND_NAME, RD_KINDS, kind, err, errlen)) != 0) {
+                rc = rc < 0 ? rc : 0;
+                continue;
+            }
             rtwin tw = {(rkind)kind, 0, 0,
                         0x94D049BB133111EBULL * (unsigned long long)(RD_KINDS * k + kind + 1),
                         NAN};

@@ -56,6 +56,9 @@ static const double RPM[3] = {0.1, 1, 10};
 
 typedef enum { ST_INERTIA, ST_NONE, ST_OFFMENU, ST_KINDS } skind;
 
+/* Every kind's name (--only). */
+static const char *const KIND_NAME[ST_KINDS] = {"inertia", "none", "offmenu"};
+
 typedef struct {
     skind kind;
     double J;
@@ -257,6 +260,10 @@ int pf_gap_selftest_startup(const pf_entries *e, const pf_gap_selftest_opts *o, 
     int rc = 0;
     for (int k = 0; rc == 0 && k < o->ntwins; k++)
         for (int kind = 0; rc == 0 && kind < ST_KINDS; kind++) {
+            if ((rc = pf_gap_only(o, KIND_NAME, ST_KINDS, kind, err, errlen)) != 0) {
+                rc = rc < 0 ? rc : 0;
+                continue;
+            }
             stwin tw = {(skind)kind, 0, 0xBF58476D1CE4E5B9ULL * (unsigned long long)(3 * k + kind
                                                                                   + 1), NAN};
             double u = pf_fit_uniform(&tw.rng);
