@@ -10,6 +10,10 @@
  *     uniform 0.25 MPa on the upper ply, the lower clamped: CPRESS = force /
  *     area at every node, the total normal force the load; then dragged
  *     along x: the friction force mu N.
+ *   A slave node over a convex kink of the master: the overclosure of the
+ *     farther facet plane, continuous across the kink.
+ *   A slave node round the master's rim: the overclosure it arrives with
+ *     stress free.
  *   A user law against a tool named from the case file (*SURFACE
  *     INTERACTION, USER: PF_FRIC through vfriction_): in slip the holder's
  *     friction of fixtures/forming/press_plate.inp is its Coulomb one.
@@ -512,12 +516,162 @@ static void test_bad_stacks(void **state)
                 "*SURFACE, TYPE=ELEMENT");
 }
 
+/* ---- a slave node over a convex kink of the master ---- */
+
+/* Two plies of 20 x 20 mm, 10 mm elements, 0.2 mm apart, PF_FRIC (KN =
+ * 1000 MPa/mm) between them, opened for positions given (no run). */
+static pf_form_plies *given_plies(const char *name, pf_form_case *fc, pf_form_membrane *mb)
+{
+    char text[4096], err[1024];
+    pf_form_plies *pl = NULL;
+    stack_case(text, sizeof text, 20, 20, 10, 0.5,
+               "*SURFACE INTERACTION, NAME=PF_FRIC_PLY, USER, PROPERTIES=7, DEPVAR=8\n"
+               " 1000., 100., 0.2, 0.01, 0.005, 0., 0.\n", REST);
+    form_test_read(name, text, fc);
+    fc->pairs[0].law.user.vuinteraction = vuinteraction_;
+    form_test_open(fc, mb, 64);
+    int rc = pf_form_plies_open(&pl, mb, fc->pairs, fc->npairs, err, sizeof err);
+    if (rc)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    return pl;
+}
+
+#define KINK_A 0.1      /* the master's slope on either side of its ridge */
+#define KINK_Z 0.29     /* the slave ply's height above the ridge (offset 0.3) */
+
+/* The lower ply (20 x 20 mm, 10 mm elements) folded along its middle row
+ * of nodes x = xc into a ridge z = -KINK_A |x - xc| (two flat facets a
+ * side), the upper ply flat at KINK_Z, slid along x by s across the
+ * ridge in steps of 1 um (PF_FRIC, KN = 1000 MPa/mm, positions given, no
+ * run).  Over the ridge the slave's middle nodes lie in neither facet
+ * (for |s| < KINK_Z sin(theta), theta = atan KINK_A), only in both
+ * facets' extension zones; the overclosure is then the smaller of the
+ * two facets' (the farther plane), continuous with each facet's own
+ * where the node enters it: h = 0.3 - (KINK_Z + KINK_A |s|) / sqrt(1 +
+ * KINK_A^2) > 0 for every s, so p = KN h.  Before, the nearer plane was
+ * taken there: h jumped by 2 KINK_A |s| / sqrt(1 + KINK_A^2) (up to 5.7
+ * um; p off by 5.6 MPa against 8.6-11.4) each time a node crossed the
+ * zone's border, a penalty compressed from nothing: on the UD
+ * hemisphere's plies over the die's edge, the energy gain of
+ * docs/forming.md (UD stacks). */
+static void test_over_a_kink(void **state)
+{
+    (void)state;
+    char err[1024];
+    pf_form_case fc;
+    pf_form_membrane mb;
+    pf_form_plies *pl = given_plies("kink.inp", &fc, &mb);
+    const pf_form_mesh *m = mb.mesh;
+    const int nn = m->nnode;
+    double *x = calloc(3 * (size_t)nn, sizeof(double)), *v = calloc(3 * (size_t)nn, sizeof(double));
+    double *mass = malloc((size_t)nn * sizeof(double)), *f = calloc(3 * (size_t)nn, sizeof(double));
+    assert_true(x && v && mass && f);
+    double xc = 0.0, worst = 0.0, pmax = 0.0;
+    for (int k = 0; k < nn; k++)
+        xc += m->X[3 * k] / nn, mass[k] = 1e-9;
+    int nmid = 0;
+    for (int i = -100; i <= 100; i++) {
+        double s = 1e-3 * i;
+        for (int k = 0; k < nn; k++) {
+            const double *X = m->X + 3 * k;
+            int up = m->node_id[k] >= 1001;
+            x[3 * k] = X[0] + (up ? s : 0.0), x[3 * k + 1] = X[1];
+            x[3 * k + 2] = up ? KINK_Z : -KINK_A * fabs(X[0] - xc);
+        }
+        assert_int_equal(pf_form_plies_apply(pl, x, v, mass, 1e-3, f, err, sizeof err), 0);
+        double h = 0.3 - (KINK_Z + KINK_A * fabs(s)) / sqrt(1.0 + KINK_A * KINK_A);
+        for (int j = 0; j < pf_form_plies_nslave(pl, 0); j++) {
+            int k = pf_form_plies_slave_node(pl, 0, j);
+            if (fabs(m->X[3 * k] - xc) > 1e-9)
+                continue;   /* the others are far from the sunken master */
+            double p = pf_form_plies_cpress(pl, 0, j);
+            worst = fmax(worst, fabs(p - 1000.0 * h)), pmax = fmax(pmax, p), nmid += i == 0;
+        }
+    }
+    print_message("over a kink: the middle slave nodes' pressure against 1000 h of the "
+                  "farther plane: largest difference %.3g MPa (pressures up to %.4g MPa)\n",
+                  worst, pmax);
+    assert_int_equal(nmid, 3);
+    assert_true(pmax > 1.0);
+    assert_true(worst < 1e-9 * pmax);
+    free(x), free(v), free(mass), free(f);
+    pf_form_plies_close(pl);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
+/* ---- a slave node round the master's rim ---- */
+
+/* The pressure at the middle node of the upper ply's right column after
+ * that column is put at (xr, zr) (x from the plies' right edge), the rest
+ * of the upper ply at z = 0.5, the lower at 0; *k_edge its slave index. */
+static double rim_step(pf_form_plies *pl, const pf_form_mesh *m, double *x, double xr, double zr,
+                       int *k_edge)
+{
+    static double v[3 * 32], mass[32], f[3 * 32];
+    char err[1024];
+    double right = -INFINITY, mid = 0.0;
+    assert_true(m->nnode <= 32);
+    for (int k = 0; k < m->nnode; k++)
+        right = fmax(right, m->X[3 * k]), mid += m->X[3 * k + 1] / m->nnode;
+    for (int k = 0; k < m->nnode; k++) {
+        const double *X = m->X + 3 * k;
+        int up = m->node_id[k] >= 1001, edge = up && X[0] > right - 1e-9;
+        mass[k] = 1e-9;
+        x[3 * k] = edge ? right + xr : X[0], x[3 * k + 1] = X[1];
+        x[3 * k + 2] = edge ? zr : up ? 0.5 : 0.0;
+    }
+    assert_int_equal(pf_form_plies_apply(pl, x, v, mass, 1e-3, f, err, sizeof err), 0);
+    for (int j = 0; j < pf_form_plies_nslave(pl, 0); j++) {
+        const double *X = m->X + 3 * pf_form_plies_slave_node(pl, 0, j);
+        if (X[0] > right - 1e-9 && fabs(X[1] - mid) < 1e-9)
+            *k_edge = j;
+    }
+    return pf_form_plies_cpress(pl, 0, *k_edge);
+}
+
+/* Two plies of one size (20 x 20 mm, 10 mm elements, PF_FRIC, KN = 1000
+ * MPa/mm), positions given: the upper ply's right column moved 3 mm off
+ * the lower's rim (beyond the extension zone's 1 mm: no facet), down to
+ * z = 0.1, then back to 0.5 mm off the rim (in the extension zone)
+ * 0.2 mm overclosed: it came round the rim, stress free (before: p = 200
+ * MPa, a spring of 0.5 KN A h^2 from nothing); pushed 0.05 mm further, p
+ * = KN 0.05; lifted to z = 0.35 (open) and lowered to 0.25 at the same
+ * place, it touches through the face: p = KN 0.05. */
+static void test_round_the_rim(void **state)
+{
+    (void)state;
+    pf_form_case fc;
+    pf_form_membrane mb;
+    pf_form_plies *pl = given_plies("rim.inp", &fc, &mb);
+    double x[3 * 32], p[6];
+    int k = -1;
+    p[0] = rim_step(pl, mb.mesh, x, 3.0, 0.5, &k);
+    p[1] = rim_step(pl, mb.mesh, x, 3.0, 0.1, &k);
+    p[2] = rim_step(pl, mb.mesh, x, 0.5, 0.1, &k);
+    p[3] = rim_step(pl, mb.mesh, x, 0.5, 0.05, &k);
+    p[4] = rim_step(pl, mb.mesh, x, 0.5, 0.35, &k);
+    p[5] = rim_step(pl, mb.mesh, x, 0.5, 0.25, &k);
+    print_message("round the rim: the edge node's pressure off the rim %g, %g; back over it "
+                  "0.2 mm overclosed %g; 0.05 mm further %.15g; lifted %g; lowered 0.05 mm "
+                  "into it %.15g MPa\n", p[0], p[1], p[2], p[3], p[4], p[5]);
+    assert_true(k >= 0);
+    assert_true(p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0 && p[4] == 0.0);
+    assert_true(fabs(p[3] - 50.0) < 1e-9 && fabs(p[5] - 50.0) < 1e-9);
+    pf_form_plies_close(pl);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sliding_against_contact_host),
         cmocka_unit_test(test_pressed_and_dragged),
         cmocka_unit_test(test_parted_under_shear),
+        cmocka_unit_test(test_over_a_kink),
+        cmocka_unit_test(test_round_the_rim),
         cmocka_unit_test(test_user_law_on_a_tool),
         cmocka_unit_test(test_bad_stacks),
     };

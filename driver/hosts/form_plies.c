@@ -20,6 +20,7 @@
  * same with the upper ply 6 mm smaller: 0.0016). */
 #define EXT 0.2
 #define MAXIT 12            /* Gauss-Newton iterations of the closest point */
+#define JUMP 0.1            /* an overclosure's growth beyond the motion, of the offset */
 
 /* The closest point of a facet: its parameters, shape functions, position,
  * unit normal (the facet's own orientation) and first tangent x_xi. */
@@ -44,6 +45,7 @@ typedef struct {
     /* per slave node */
     foot *ft_at;            /* the facet point of the last apply */
     double *ft, *fn, *h, *s, *stress, *sed, *state;
+    double *h0;             /* the overclosure it arrived with not through the face: stress free */
     unsigned char *status;
     double fsum[4];         /* the master's force on the slave ply: normal, tangential (3) */
     double kmax;            /* user law: its stiffness per area, the probe's or the largest
@@ -232,14 +234,28 @@ static void build_hash(pair_rt *q, const pf_form_mesh *m, const double *x)
 }
 
 /* The facet nearest to p (in |d|, the lowest index on a tie) among those
- * whose box holds p and that hold p, or else among those whose extension
- * zone holds it; 1 and *best, or 0. */
+ * whose box holds p and that hold p, or else the farthest on the slave's
+ * side (the largest side d; |d| before the side is known) among those
+ * whose extension zone holds it; 1 and *best, or 0.
+ * Why the farthest: a node over a convex kink of the master (a ply bent
+ * over the die's edge or a wrinkle's crest, seen from the slave) lies in
+ * no facet, in the extension zones of both, and each facet's d falls
+ * short of the distance to the kink.  Where it leaves facet A's interior,
+ * d_A >= d_B: the largest d is continuous there, the nearest jumped
+ * by about 2 d theta^2 (theta the kink's half angle) into a compressed
+ * penalty, an energy gain every time a vibrating node crossed the border.
+ * On the [0/90]s UD hemisphere of docs/forming.md (8 x 8 per ply, the
+ * plies alone, no shells) the interface gave the plies 7.6 N mm more than
+ * it took by 5,000 increments, and ETOTAL reached the order of ALLWK by
+ * 8 mm; now 0.2 % of ALLWK to 13.75 mm, with the shells.  Signed: of a
+ * node touching one extrapolated facet (d = +off) and through another (d
+ * = -off, a warped facet's corner zone) |d| cannot tell. */
 static int find_foot(const pair_rt *q, const pf_form_mesh *m, const double *x,
                      const double p[3], foot *best)
 {
     unsigned h = cell_hash(cell_of(p[0], q->cell), cell_of(p[1], q->cell),
                            cell_of(p[2], q->cell), q->nbucket);
-    double dbest = INFINITY;
+    double dbest = 0.0;
     int found = 0;      /* the best's inside() */
     for (int j = q->bstart[h]; j < q->bstart[h + 1]; j++) {
         int f = q->bitem[j];
@@ -251,8 +267,10 @@ static int find_foot(const pair_rt *q, const pf_form_mesh *m, const double *x,
         int in = project(m, q->def->me[f], x, p, &t);
         if (in < found || in == 0)
             continue;
-        double d[3] = {p[0] - t.x[0], p[1] - t.x[1], p[2] - t.x[2]}, ad = fabs(dot3(d, t.n));
-        if (in > found || ad < dbest) {   /* the buckets hold the facets in ascending order */
+        double d[3] = {p[0] - t.x[0], p[1] - t.x[1], p[2] - t.x[2]}, sd = dot3(d, t.n);
+        double ad = in == 2 || q->side == 0 ? fabs(sd) : q->side * sd;
+        /* the buckets hold the facets in ascending order: ties keep the lowest */
+        if (in > found || (in == 2 ? ad < dbest : ad > dbest)) {
             dbest = ad, *best = t, best->e = f;     /* e: the facet's index in the pair */
             found = in;
         }
@@ -274,11 +292,12 @@ static int alloc_pair(pair_rt *q, int nsv)
     q->ft_at = calloc(n, sizeof *q->ft_at);
     q->ft = calloc(3 * n, sizeof(double)), q->fn = calloc(n, sizeof(double));
     q->h = calloc(n, sizeof(double)), q->s = calloc(2 * n, sizeof(double));
+    q->h0 = calloc(n, sizeof(double));
     q->stress = calloc(3 * n, sizeof(double)), q->sed = calloc(n, sizeof(double));
     q->state = calloc(n * (size_t)nsv + 1, sizeof(double));
     q->status = calloc(n, 1), q->slot = calloc((size_t)cap, sizeof(int));
     return q->soff && q->sarea && q->foff && q->fbox && q->bstart && q->bitem && q->ft_at &&
-           q->ft && q->fn && q->h && q->s && q->stress && q->sed && q->state &&
+           q->ft && q->fn && q->h && q->s && q->h0 && q->stress && q->sed && q->state &&
            q->status && q->slot && pf_cwork_alloc(&q->w, cap, 3, nsv);
 }
 
@@ -286,7 +305,7 @@ static void free_pair(pair_rt *q)
 {
     free(q->snode), free(q->soff), free(q->sarea), free(q->foff), free(q->fbox);
     free(q->bstart), free(q->bitem), free(q->ft_at), free(q->ft), free(q->fn), free(q->h);
-    free(q->s), free(q->stress), free(q->sed), free(q->state), free(q->status);
+    free(q->s), free(q->h0), free(q->stress), free(q->sed), free(q->state), free(q->status);
     free(q->slot);
     pf_cwork_free(&q->w);
 }
@@ -651,6 +670,34 @@ static int flush(pair_rt *q, const step *s, int nb, char *err, size_t errlen)
     return 0;
 }
 
+/* Node j's overclosure h (raw, along n) less what it arrived with not
+ * through the master's face, h0, which is stress free: an overclosure that
+ * appears in one increment beyond the node's relative normal motion
+ * |dx . n| (and JUMP of the offset off for the facets' own turning) came
+ * from a change of facet (a fold's far side, a warped facet's corner
+ * zone) or round the rim (no facet the increment before); h0 then falls
+ * with h, so the node parts stress free, and further overclosure is
+ * resisted as usual.  Why: on the UD hemisphere of docs/forming.md a
+ * slave edge node that had sunk below the master's plane off its rim came
+ * back into the extension zone 0.67 mm overclosed (16 x 16, [45/0/-45],
+ * 13.5 mm: PF_FRIC's spring held 175 N mm from nothing at once), and on
+ * 8 x 8 an edge node switched to a fold's facet 1.32 mm overclosed (2,724
+ * N mm).  Through the face a node comes from a facet found with h <= 0
+ * (the facets' boxes are grown by reach = twice the offsets, so out of
+ * reach in z is h <= -off, not NaN) and h grows by its motion. */
+static double arrival(pair_rt *q, const step *s, int j, const foot *ft, const double n[3],
+                      double h, double off)
+{
+    double dx[3], dv[3], hp = isnan(q->h[j]) ? 0.0 : fmax(q->h[j] + q->h0[j], 0.0);
+    relative(s, q, j, ft, dx, dv);
+    if (isnan(q->h[j]))
+        q->h0[j] = 0.0;
+    if (h > 0.0 && h - hp > JUMP * off + fabs(dot3(dx, n)))
+        q->h0[j] += h - hp;
+    q->h0[j] = fmin(q->h0[j], fmax(h, 0.0));
+    return h - q->h0[j];
+}
+
 /* Slave node j: its facet, side, overclosure; then the law.  *nb counts
  * the user law's staged slots. */
 static int node_apply(pair_rt *q, const step *s, int j, int *nb, char *err, size_t errlen)
@@ -664,9 +711,10 @@ static int node_apply(pair_rt *q, const step *s, int j, int *nb, char *err, size
     }
     if (q->side == 0)
         q->side = dist < 0.0 ? -1 : 1;
-    double n[3], off = q->soff[j] + q->foff[ft.e], h = off - q->side * dist;
+    double n[3], off = q->soff[j] + q->foff[ft.e];
     for (int r = 0; r < 3; r++)
         n[r] = q->side * ft.n[r];
+    double h = arrival(q, s, j, &ft, n, off - q->side * dist, off);
     if (q->law.kind == PF_FORM_LAW_COULOMB) {
         q->ft_at[j] = ft;
         if (h <= 0.0)

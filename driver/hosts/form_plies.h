@@ -14,9 +14,15 @@
  * the distance, h = (t_s + t_m) / 2 - d the overclosure (> 0: the plies
  * overlap).  Of the candidates the facet nearest in |d| (the lowest index
  * on a tie): a node sliding across a facet edge changes facet without a
- * search order showing.  Candidates come from a spatial hash of the facets'
- * bounding boxes (grown by the offsets and a margin) rebuilt each increment:
- * no allocation after open, O(1) per node.
+ * search order showing; of the extension zones' (a node in no facet: off
+ * the master's perimeter, or over a convex kink of it) the farthest on the
+ * slave's side (the largest signed d), which keeps h continuous where the
+ * node leaves a facet over a kink.  An overclosure that appears in one
+ * increment beyond the node's relative normal motion (round the master's
+ * rim, or by a change of facet) is stress free: the law gets h less it
+ * (form_plies.c, arrival).  Candidates come from a spatial hash of the
+ * facets' bounding boxes (grown by the offsets and a margin) rebuilt each
+ * increment: no allocation after open, O(1) per node.
  *
  * Forces: the slave node gets F = fn n + ft, the master facet's nodes
  * -N_a F (momentum is conserved, the work of F on the relative motion is
