@@ -11,7 +11,22 @@
  *   end shear P, two elements across: PL^3/3EI + PL/(kappa G A)
  *     (Timoshenko, kappa = 5/6), converging as the mesh is refined;
  *   the forces are the gradient of the energy W (a finite-difference check
- *     on a distorted element). */
+ *     on a distorted element).
+ * And the element's axes (form_hourglass.h), ENHANCED's assumed strain taken
+ * along the element's own axes, not the section's, so that fibres along an
+ * element's diagonals do not lock its trellis shear:
+ *   a square under a 45 deg orientation: its axes at 45 deg from the
+ *     section's, Ebar along them 1 / S'_KK (the woven fabric's 4 / (2 / E +
+ *     1 / G), the UD tape's 1.6 MPa, not their fibre moduli), k_K = (4/3)
+ *     Ebar_K h0 A0 sum_a (dN_a/dX_K)^2, and the host's energy of the mode
+ *     along each element axis 1/2 k_K d^2;
+ *   the turned forces against central differences of the turned energy on
+ *     a distorted, sheared, warped, tilted element at 30 deg, and equal to
+ *     the untouched kernel's with the gradients along the element's axes;
+ *   an element along the section's axes (to rounding, or turned by 90 deg)
+ *     keeps them bit for bit: axes, gradients, moduli, k, forces, energy;
+ *   no positive modulus along the element's axes (a negative G) is an error
+ *     naming the element. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -245,33 +260,60 @@ static void test_end_shear(void **state)
     assert_true(err[2] < err[1] && err[1] < err[0] && err[2] < 0.01);
 }
 
+static const double SX[4] = {-1, 1, 1, -1}, SY[4] = {-1, -1, 1, 1}, H[4] = {1, -1, 1, -1};
+
+/* Reference gradients and gamma of the quadrilateral X (section axes), as
+ * form_membrane.c builds them. */
+static void reference(const double X[4][2], double dn[8], double gam[4])
+{
+    double J[2][2] = {{0, 0}, {0, 0}}, hx = 0, hy = 0;
+    for (int a = 0; a < 4; a++)
+        for (int i = 0; i < 2; i++)
+            J[i][0] += X[a][i] * 0.25 * SX[a], J[i][1] += X[a][i] * 0.25 * SY[a];
+    double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    for (int a = 0; a < 4; a++) {
+        dn[2 * a] = (J[1][1] * 0.25 * SX[a] - J[1][0] * 0.25 * SY[a]) / det;
+        dn[2 * a + 1] = (-J[0][1] * 0.25 * SX[a] + J[0][0] * 0.25 * SY[a]) / det;
+        hx += H[a] * X[a][0], hy += H[a] * X[a][1];
+    }
+    for (int a = 0; a < 4; a++)
+        gam[a] = 0.25 * (H[a] - hx * dn[2 * a] - hy * dn[2 * a + 1]);
+}
+
+/* The turned energy and forces at x, G and q from the section's gradients
+ * dn as the warp measure forms them. */
+static double turned(const double x[4][3], const double dn[8], const double gam[4],
+                     const double cs[2], const double dnr[8], const double k[2], double f[4][3])
+{
+    double G[2][3] = {{0, 0, 0}, {0, 0, 0}}, q[3] = {0, 0, 0};
+    for (int a = 0; a < 4; a++)
+        for (int i = 0; i < 3; i++) {
+            G[0][i] += x[a][i] * dn[2 * a], G[1][i] += x[a][i] * dn[2 * a + 1];
+            q[i] += x[a][i] * gam[a];
+        }
+    return pf_form_hg_enhanced_turned((const double (*)[3])G, cs, q, gam, dnr, k, f);
+}
+
+/* A distorted element (section axes), deformed by F3 plus an hourglass
+ * displacement with a normal part. */
+static void deformed(const double X[4][2], double x[4][3])
+{
+    const double F3[3][2] = {{1.2, 0.3}, {-0.1, 0.9}, {0.4, 0.2}};
+    const double hgv[3] = {0.7, -0.4, 0.9};
+    for (int a = 0; a < 4; a++)
+        for (int i = 0; i < 3; i++)
+            x[a][i] = F3[i][0] * X[a][0] + F3[i][1] * X[a][1] + hgv[i] * H[a];
+}
+
 /* The forces are the gradient of W: central differences on a distorted
  * element, stretched, sheared, warped and tilted out of its plane. */
 static void test_force_gradient(void **state)
 {
     (void)state;
     const double X[4][2] = {{0, 0}, {12, 1}, {11, 9}, {-1, 8}};
-    /* reference gradients and gamma, as form_membrane.c builds them */
-    double J[2][2] = {{0, 0}, {0, 0}}, dn[8], gam[4];
-    static const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1}, h[4] = {1, -1, 1, -1};
-    for (int a = 0; a < 4; a++)
-        for (int i = 0; i < 2; i++)
-            J[i][0] += X[a][i] * 0.25 * sx[a], J[i][1] += X[a][i] * 0.25 * sy[a];
-    double det = J[0][0] * J[1][1] - J[0][1] * J[1][0], hx = 0, hy = 0;
-    for (int a = 0; a < 4; a++) {
-        dn[2 * a] = (J[1][1] * 0.25 * sx[a] - J[1][0] * 0.25 * sy[a]) / det;
-        dn[2 * a + 1] = (-J[0][1] * 0.25 * sx[a] + J[0][0] * 0.25 * sy[a]) / det;
-        hx += h[a] * X[a][0], hy += h[a] * X[a][1];
-    }
-    for (int a = 0; a < 4; a++)
-        gam[a] = 0.25 * (h[a] - hx * dn[2 * a] - hy * dn[2 * a + 1]);
-    /* x = F3 X + hourglass (in plane and along the normal z of F3's plane) */
-    const double F3[3][2] = {{1.2, 0.3}, {-0.1, 0.9}, {0.4, 0.2}};
-    const double hgv[3] = {0.7, -0.4, 0.9};
-    double k[2] = {3.0, 5.0}, x[4][3], f[4][3], g[4][3];
-    for (int a = 0; a < 4; a++)
-        for (int i = 0; i < 3; i++)
-            x[a][i] = F3[i][0] * X[a][0] + F3[i][1] * X[a][1] + hgv[i] * h[a];
+    double dn[8], gam[4], k[2] = {3.0, 5.0}, x[4][3], f[4][3], g[4][3];
+    reference(X, dn, gam);
+    deformed(X, x);
     double worst = 0.0, fmaxabs = 0.0;
     pf_form_hg_enhanced_force(x, gam, dn, k, f);
     for (int a = 0; a < 4; a++)
@@ -322,6 +364,233 @@ static void test_enhanced_input(void **state)
     pf_form_case_free(&fc);
 }
 
+static void test_turned_gradient(void **state)
+{
+    (void)state;
+    /* a distorted element whose xi direction is x, turned by 30 deg in the
+     * section's axes */
+    const double X0[4][2] = {{0, 0}, {12, -1}, {11, 9}, {-1, 8}};
+    double X[4][2], c30 = cos(M_PI / 6.0), s30 = sin(M_PI / 6.0);
+    for (int a = 0; a < 4; a++)
+        X[a][0] = c30 * X0[a][0] - s30 * X0[a][1], X[a][1] = s30 * X0[a][0] + c30 * X0[a][1];
+    double dn[8], gam[4], cs[2], dnr[8], dn0[8], gam0[4];
+    reference(X, dn, gam);
+    reference(X0, dn0, gam0);
+    pf_form_hg_axes(dn, cs, dnr);
+    /* the axes found are its xi direction's, so dnr is X0's gradients */
+    double th = atan2(cs[1], cs[0]) * 180.0 / M_PI, dd = 0;
+    for (int j = 0; j < 8; j++)
+        dd = fmax(dd, fabs(dnr[j] - dn0[j]));
+    print_message("axes of the element at 30 deg: theta = %.15g deg, gradients along them "
+                  "%.1e off the unturned element's\n", th, dd);
+    assert_float_equal(th, 30.0, 1e-12);
+    assert_true(dd < 1e-15);
+    double k[2] = {3.0, 5.0}, x[4][3], f[4][3], g[4][3], y[4][3];
+    deformed(X, x);
+    double W = turned((const double (*)[3])x, dn, gam, cs, dnr, k, f), worst = 0, fmaxabs = 0;
+    for (int a = 0; a < 4; a++)
+        for (int i = 0; i < 3; i++) {
+            double e = 1e-6, w[2];
+            for (int s = 0; s < 2; s++) {
+                memcpy(y, x, sizeof y);
+                y[a][i] += s ? e : -e;
+                w[s] = turned((const double (*)[3])y, dn, gam, cs, dnr, k, g);
+            }
+            worst = fmax(worst, fabs((w[1] - w[0]) / (2.0 * e) - f[a][i]));
+            fmaxabs = fmax(fmaxabs, fabs(f[a][i]));
+        }
+    /* the turned G is the G of the gradients along the element's axes */
+    double W2 = pf_form_hg_enhanced_force((const double (*)[3])x, gam, dnr, k, g), df = 0;
+    for (int a = 0; a < 4; a++)
+        for (int i = 0; i < 3; i++)
+            df = fmax(df, fabs(g[a][i] - f[a][i]));
+    print_message("turned forces vs dW/dx by central differences: %.2e of %.3g; against the "
+                  "kernel on the turned gradients: W %.2e of %.4g, f %.2e\n", worst, fmaxabs,
+                  fabs(W2 - W), W, df);
+    assert_true(worst < 1e-7 * fmaxabs);
+    assert_true(fabs(W2 - W) < 1e-12 * W && df < 1e-12 * fmaxabs);
+}
+
+/* Along the section's axes to rounding, or turned by exactly 90 deg (eta
+ * along the section's 1): the section's axes, and every answer the same
+ * bits as the kernel without the turn. */
+static void test_aligned_unchanged(void **state)
+{
+    (void)state;
+    const double R[2][4][2] = {{{0, 0}, {12, 1e-12}, {12, 8}, {0, 8}},
+                               {{0, 0}, {0, 12}, {-8, 12}, {-8, 0}}};
+    for (int r = 0; r < 2; r++) {
+        double dn[8], gam[4], cs[2], dnr[8], k[2] = {3.0, 5.0}, x[4][3], f0[4][3], f1[4][3];
+        reference(R[r], dn, gam);
+        pf_form_hg_axes(dn, cs, dnr);
+        assert_true(cs[0] == 1.0 && cs[1] == 0.0);
+        assert_memory_equal(dnr, dn, sizeof dn);
+        const double C[2][2] = {{50002.0, 1.0}, {1.0, 2.0}}, ebar[2] = {50001.5, 1.99998};
+        double eax[2];
+        assert_int_equal(pf_form_hg_axis_moduli(C, 0.5, ebar, cs, eax), 0);
+        assert_memory_equal(eax, ebar, sizeof eax);
+        deformed(R[r], x);
+        double G[2][3] = {{0, 0, 0}, {0, 0, 0}}, q[3] = {0, 0, 0};
+        for (int a = 0; a < 4; a++)
+            for (int i = 0; i < 3; i++) {
+                G[0][i] += x[a][i] * dn[2 * a], G[1][i] += x[a][i] * dn[2 * a + 1];
+                q[i] += x[a][i] * gam[a];
+            }
+        double W0 = pf_form_hg_enhanced_fibres((const double (*)[3])G, q, gam, dn, k, f0);
+        double W1 = pf_form_hg_enhanced_turned((const double (*)[3])G, cs, q, gam, dnr, k, f1);
+        assert_memory_equal(&W0, &W1, sizeof W0);
+        assert_memory_equal(f0, f1, sizeof f0);
+    }
+    print_message("along the section's axes (a node 1e-12 off, and turned by 90 deg): the "
+                  "section's axes, gradients, moduli, W and forces bit for bit\n");
+}
+
+/* Three 10 x 10 squares, h0 = 1: the woven fabric and the UD tape under a
+ * 45 deg orientation, the fabric without one. */
+static const char *const CASE =
+    "*NODE\n 1, 0, 0\n 2, 10, 0\n 3, 10, 10\n 4, 0, 10\n"
+    " 5, 20, 0\n 6, 30, 0\n 7, 30, 10\n 8, 20, 10\n"
+    " 9, 40, 0\n 10, 50, 0\n 11, 50, 10\n 12, 40, 10\n"
+    "*ELEMENT, TYPE=M3D4R, ELSET=W45\n 1, 1, 2, 3, 4\n"
+    "*ELEMENT, TYPE=M3D4R, ELSET=U45\n 2, 5, 6, 7, 8\n"
+    "*ELEMENT, TYPE=M3D4R, ELSET=W0\n 3, 9, 10, 11, 12\n"
+    "*ORIENTATION, NAME=O45, SYSTEM=RECTANGULAR, DEFINITION=COORDINATES\n"
+    " 1., 0., 0., 0., 1., 0.\n 3, 45.\n"
+    "*SECTION CONTROLS, NAME=HG, HOURGLASS=ENHANCED\n"
+    "*MEMBRANE SECTION, ELSET=W45, MATERIAL=PF_WOVEN_GLASS_PP, ORIENTATION=O45, CONTROLS=HG\n"
+    " 1.0\n"
+    "*MEMBRANE SECTION, ELSET=U45, MATERIAL=PF_UD_TAPE, ORIENTATION=O45, CONTROLS=HG\n 1.0\n"
+    "*MEMBRANE SECTION, ELSET=W0, MATERIAL=PF_WOVEN_GLASS_PP, CONTROLS=HG\n 1.0\n"
+    "*MATERIAL, NAME=PF_WOVEN_GLASS_PP\n*DENSITY\n 2.53e-09,\n*USER MATERIAL, CONSTANTS=13\n"
+    " 35400., 35400., 0., 1., 1., 0., 90., 0.051,\n -0.83, 6.1275, -12.0972, 8.48, 0.\n"
+    "*DEPVAR\n 6,\n"
+    "*MATERIAL, NAME=PF_UD_TAPE\n*DENSITY\n 1.5e-09,\n*USER MATERIAL, CONSTANTS=7\n"
+    " 50000., 0.5, 0.01, 0.001, 2., 0.4, 0.\n*DEPVAR\n 8,\n"
+    "*STEP\n*DYNAMIC, EXPLICIT\n , 1e-4\n*END STEP\n";
+
+/* 1 / S'(45 deg) = 4 / (S11 + S22 + 2 S12 + 1 / G) from the packaging call's
+ * moduli (S11 = 1 / Ebar_1, S22 = 1 / Ebar_2 for any C). */
+static double ebar45(const pf_form_matl *ml)
+{
+    const double (*C)[2] = (const double (*)[2])ml->tangent;
+    double s12 = -0.5 * (C[0][1] + C[1][0]) / (C[0][0] * C[1][1] - C[0][1] * C[1][0]);
+    return 4.0 / (1.0 / ml->ebar[0] + 1.0 / ml->ebar[1] + 2.0 * s12 + 1.0 / ml->shear);
+}
+
+/* The host's W of element e with its nodes moved by d h_a along u (global). */
+static double mode_energy(pf_form_case *fc, pf_form_membrane *mb, pf_xblock *w, int e,
+                          const double u[3], double d)
+{
+    int nn = fc->mesh.nnode;
+    double x[36], v[36] = {0};
+    assert_true(nn == 12);
+    memcpy(x, fc->mesh.X, 3 * (size_t)nn * sizeof(double));
+    for (int a = 0; a < 4; a++)
+        for (int i = 0; i < 3; i++)
+            x[3 * fc->mesh.conn[4 * e + a] + i] += d * H[a] * u[i];
+    char err[1024];
+    for (int b = 0; b < mb->nblocks; b++)
+        assert_int_equal(pf_form_membrane_block(mb, b, w, x, v, 1e-6, 1e-6, err, sizeof err), 0);
+    return mb->wenh[e];
+}
+
+static void test_host_45(void **state)
+{
+    (void)state;
+    pf_form_case fc;
+    form_test_read("axes.inp", CASE, &fc);
+    pf_form_membrane mb;
+    form_test_open(&fc, &mb, 4);
+    pf_xblock w;
+    assert_int_equal(pf_form_membrane_work(&mb, &w), 0);
+    /* nominal: the fabric's 4 / (1/E1 + 1/E2 + 1/c0) (nu12 = 0); the tape's
+     * C = [[Ef + 4G, 2G], [2G, 4G]] (incompressible matrix, G) */
+    double Ef = 50000.0, G = 0.5, Cu[2][2] = {{Ef + 4 * G, 2 * G}, {2 * G, 4 * G}};
+    double du = Cu[0][0] * Cu[1][1] - Cu[0][1] * Cu[1][0];
+    double nominal[2] = {4.0 / (2.0 / 35400.0 + 1.0 / 0.051),
+                         4.0 / ((Cu[1][1] + Cu[0][0] - 2.0 * Cu[0][1]) / du + 1.0 / G)};
+    for (int e = 0; e < 2; e++) {
+        const pf_form_matl *ml = &fc.matl[fc.sec[e].mat];
+        const double *cs = mb.hgax + 2 * e, *E = mb.E + 9 * e;
+        double th = atan2(cs[1], cs[0]) * 180.0 / M_PI, eb = ebar45(ml);
+        double want = 4.0 / 3.0 * eb * 1.0 * 100.0 * 0.01;     /* sum_a (dN/dX_K)^2 = 4 / 400 */
+        /* the element's axes, global: the section's turned by theta */
+        double u[2][3];
+        for (int i = 0; i < 3; i++) {
+            u[0][i] = cs[0] * E[i] + cs[1] * E[3 + i];
+            u[1][i] = -cs[1] * E[i] + cs[0] * E[3 + i];
+        }
+        double d = 1e-3, W[2];
+        for (int K = 0; K < 2; K++)
+            W[K] = mode_energy(&fc, &mb, &w, e, u[K], d);
+        print_message("%s at 45 deg: axes at theta = %.12g deg; Ebar along them %.9g (nominal "
+                      "%.9g, fibre %.9g); k %.9g %.9g (want %.9g); W of d = 1e-3 along each "
+                      "%.9e %.9e (1/2 k d^2 %.9e)\n", ml->mat->name, th, eb, nominal[e],
+                      ml->ebar[0], mb.kenh[2 * e], mb.kenh[2 * e + 1], want, W[0], W[1],
+                      0.5 * want * d * d);
+        assert_float_equal(fabs(th), 45.0, 1e-9);
+        assert_float_equal(eb, nominal[e], 1e-4 * nominal[e]);
+        for (int K = 0; K < 2; K++) {
+            assert_float_equal(mb.kenh[2 * e + K], want, 1e-12 * want);
+            assert_float_equal(W[K], 0.5 * want * d * d, 1e-9 * 0.5 * want * d * d);
+        }
+    }
+    assert_float_equal(ebar45(&fc.matl[fc.sec[1].mat]), 1.6, 1e-4);
+    /* without the orientation: the section's axes and moduli, k as before */
+    const pf_form_matl *ml = &fc.matl[fc.sec[2].mat];
+    double k0[2];
+    pf_form_hg_enhanced_k(mb.dn + 16, 1.0, mb.area0[2], ml->ebar, 1.0, k0);
+    assert_true(mb.hgax[4] == 1.0 && mb.hgax[5] == 0.0);
+    assert_memory_equal(mb.kenh + 4, k0, sizeof k0);
+    print_message("%s along the axes: k %.9g %.9g, the section's as before, bit for bit\n",
+                  ml->mat->name, mb.kenh[4], mb.kenh[5]);
+    pf_xblock_free(&w);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
+/* A material whose packaging call shows a negative shear stiffness (the
+ * fabric with G12 = c0 = -0.01 MPa, *HOURGLASS STIFFNESS given) has no
+ * positive modulus across the fibres: along the section's axes ENHANCED
+ * still has its Ebar, at 45 deg it is an error naming the element, the
+ * material and the angle. */
+static void test_axes_no_shear(void **state)
+{
+    (void)state;
+    char text[2048], err[1024];
+    for (int turned = 0; turned < 2; turned++) {
+        snprintf(text, sizeof text,
+                 "*NODE\n 1, 0, 0\n 2, 10, 0\n 3, 10, 10\n 4, 0, 10\n"
+                 "*ELEMENT, TYPE=M3D4R, ELSET=B\n 7, 1, 2, 3, 4\n"
+                 "*ORIENTATION, NAME=O45, SYSTEM=RECTANGULAR, DEFINITION=COORDINATES\n"
+                 " 1., 0., 0., 0., 1., 0.\n 3, 45.\n"
+                 "*SECTION CONTROLS, NAME=HG, HOURGLASS=ENHANCED\n"
+                 "*MEMBRANE SECTION, ELSET=B, MATERIAL=PF_WOVEN_NEG_G, CONTROLS=HG%s\n 1.0\n"
+                 "*HOURGLASS STIFFNESS\n 1.\n"
+                 "*MATERIAL, NAME=PF_WOVEN_NEG_G\n*DENSITY\n 2.53e-09,\n"
+                 "*USER MATERIAL, CONSTANTS=13\n 35400., 35400., 0., 1., 1., 0., 90., -0.01,\n"
+                 " 0., 0., 0., 0., 0.\n*DEPVAR\n 6,\n"
+                 "*STEP\n*DYNAMIC, EXPLICIT\n , 1e-4\n*END STEP\n",
+                 turned ? ", ORIENTATION=O45" : "");
+        pf_form_case fc;
+        form_test_read("negative_g.inp", text, &fc);
+        pf_form_membrane mb;
+        int rc = pf_form_membrane_open(&mb, &fc.mesh, fc.sec, fc.matl, fc.nmat, 4, err,
+                                       sizeof err);
+        print_message("%s: %s\n", turned ? "at 45 deg" : "along the axes", rc ? err : "opens");
+        if (turned) {
+            assert_int_not_equal(rc, 0);
+            assert_non_null(strstr(err, "element 7"));
+            assert_non_null(strstr(err, "PF_WOVEN_NEG_G"));
+            assert_non_null(strstr(err, "along the element's axes"));
+        } else {
+            assert_int_equal(rc, 0);
+            pf_form_membrane_close(&mb);
+        }
+        pf_form_case_free(&fc);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -330,6 +599,10 @@ int main(void)
         cmocka_unit_test(test_pure_moment_rectangles),
         cmocka_unit_test(test_pure_moment_trapezoids),
         cmocka_unit_test(test_end_shear),
+        cmocka_unit_test(test_turned_gradient),
+        cmocka_unit_test(test_aligned_unchanged),
+        cmocka_unit_test(test_host_45),
+        cmocka_unit_test(test_axes_no_shear),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -154,8 +154,19 @@ static int hg_coefficient(pf_form_membrane *mb, int e, char *err, size_t errlen)
                  "HOURGLASS=ENHANCED scales with", mb->mesh->elem_id[e], ml->mat->name);
         return -1;
     }
-    pf_form_hg_enhanced_k(mb->dn + 8 * e, sec->thickness, mb->area0[e], ml->ebar, s,
-                          mb->kenh + 2 * e);
+    /* the element's axes, not the section's: along fibres that cross the
+     * element the mode is its trellis shear, which Ebar_1 would lock */
+    double *cs = mb->hgax + 2 * e, *dnr = mb->dnax + 8 * e, eax[2];
+    pf_form_hg_axes(mb->dn + 8 * e, cs, dnr);
+    if (pf_form_hg_axis_moduli((const double (*)[2])ml->tangent, ml->shear, ml->ebar, cs, eax)) {
+        snprintf(err, errlen, "element %d: material %s shows no positive uniaxial stiffness "
+                 "along the element's axes (%.3g deg from the section's; G = %g in the "
+                 "packaging call), which HOURGLASS=ENHANCED scales with",
+                 mb->mesh->elem_id[e], ml->mat->name, atan2(cs[1], cs[0]) * 180.0 / M_PI,
+                 ml->shear);
+        return -1;
+    }
+    pf_form_hg_enhanced_k(dnr, sec->thickness, mb->area0[e], eax, s, mb->kenh + 2 * e);
     return 0;
 }
 
@@ -232,8 +243,8 @@ static int alloc_arrays(pf_form_membrane *mb)
         {&mb->mscale, 1}, {&mb->F, 9}, {&mb->U, 9}, {&mb->R, 9}, {&mb->frame, 9},
         {&mb->s, 4}, {&mb->sv, (size_t)mb->nsv}, {&mb->eint, 1}, {&mb->einel, 1},
         {&mb->Q, 3}, {&mb->whg, 1}, {&mb->fe, 12}, {&mb->dte, 1}, {&mb->lchar, 1}, {&mb->wse, 1},
-        {&mb->wvd, 1}, {&mb->kenh, 2}, {&mb->wenh, 1}, {&mb->kap, 2}, {&mb->sw, 2},
-        {&mb->grad, 8}};
+        {&mb->wvd, 1}, {&mb->kenh, 2}, {&mb->hgax, 2}, {&mb->dnax, 8}, {&mb->wenh, 1},
+        {&mb->kap, 2}, {&mb->sw, 2}, {&mb->grad, 8}};
     for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
         if (!(*a[i].p = calloc(ne * a[i].n + 1, sizeof(double))))
             return -1;
@@ -245,8 +256,8 @@ void pf_form_membrane_close(pf_form_membrane *mb)
 {
     double *a[] = {mb->dn, mb->hg, mb->E, mb->area0, mb->khg, mb->mscale, mb->F, mb->U,
                    mb->R, mb->frame, mb->s, mb->sv, mb->eint, mb->einel, mb->Q, mb->whg, mb->fe,
-                   mb->dte, mb->lchar, mb->wse, mb->wvd, mb->kenh, mb->wenh, mb->kap, mb->sw,
-                   mb->grad};
+                   mb->dte, mb->lchar, mb->wse, mb->wvd, mb->kenh, mb->hgax, mb->dnax, mb->wenh,
+                   mb->kap, mb->sw, mb->grad};
     for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
         free(a[i]);
     free(mb->geom);
@@ -304,6 +315,7 @@ static int package(pf_form_membrane *mb, int k, pf_xblock *w, char *err, size_t 
             C[I][J] = w->stress1[J + 4 * I] / probe[J][J];
     if (pf_form_hg_uniaxial(C, ml->ebar))
         ml->ebar[0] = ml->ebar[1] = 0.0;
+    memcpy(ml->tangent, C, sizeof C);
     double s_el[16];
     memcpy(s_el, w->stress1, sizeof s_el);
     return pf_form_viscous_time(w, ml->vumat, ml->mat->props, ml->mat->nprops,
@@ -562,12 +574,14 @@ static void hourglass(pf_form_membrane *mb, int e, const double *v, double dt)
 }
 
 /* ENHANCED's in-plane forces fh (global) of element e from the fibres and
- * hourglass vector its warp measure kept (form_hourglass.h); W into wenh. */
+ * hourglass vector its warp measure kept, turned to the element's axes
+ * (form_hourglass.h); W into wenh. */
 static void hourglass_enhanced(pf_form_membrane *mb, int e, double fh[4][3])
 {
     const pf_form_warp_geom *g = &mb->geom[e];
-    mb->wenh[e] = pf_form_hg_enhanced_fibres((const double (*)[3])g->G, g->q, mb->hg + 4 * e,
-                                             mb->dn + 8 * e, mb->kenh + 2 * e, fh);
+    mb->wenh[e] = pf_form_hg_enhanced_turned((const double (*)[3])g->G, mb->hgax + 2 * e, g->q,
+                                             mb->hg + 4 * e, mb->dnax + 8 * e,
+                                             mb->kenh + 2 * e, fh);
 }
 
 /* The warp's share of the nodal forces (form_warp.h), the stress work's

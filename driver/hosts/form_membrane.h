@@ -43,8 +43,9 @@
  *     is dissipated.
  *   ENHANCED: in the plane the assumed-strain control of
  *     driver/hosts/form_hourglass.h (k_J from the material's uniaxial
- *     moduli Ebar_J of the packaging call and the element's geometry, a
- *     total form in the reference); along the normal the STIFFNESS form's.
+ *     moduli Ebar_J of the packaging call along the element's own axes and
+ *     the element's geometry, a total form in the reference); along the
+ *     normal the STIFFNESS form's.
  * ALLAE is the stiffness form's energy plus the viscous form's work, or the
  * assumed field's strain energy plus the normal control's.
  *
@@ -58,7 +59,8 @@
  * point, stressNew(4, 4) / (2 strainInc(4, 4)) with strainInc(4, 4) = 1e-6
  * (gamma12 = 2e-6): PF_ISO's E / 2(1 + nu), PF_WOVEN's G12(0) = c0.
  * Uniaxial moduli Ebar_J (for ENHANCED): C_JJ - C_JK C_KJ / C_KK from the
- * points strained along 1 alone and 2 alone (form_hourglass.h).
+ * points strained along 1 alone and 2 alone, along an element's axes at
+ * theta to the section's 1 / S'_JJ from those and G (form_hourglass.h).
  *
  * Nothing here allocates after pf_form_membrane_open. */
 #ifndef PF_DRIVER_HOSTS_FORM_MEMBRANE_H
@@ -94,6 +96,7 @@ typedef struct {
     double shear;           /* G, from the packaging call */
     double vtime;           /* V / M, the viscous part's time (form_viscous.h; 0: none) */
     double ebar[2];         /* uniaxial moduli along 1 and 2 (0: none), packaging call */
+    double tangent[2][2];   /* d sigma_II / d eps_JJ there (ENHANCED's turned moduli) */
     /* 1: no law, the carrier of shells alone (driver/hosts/form_shell_alone.h):
      * its elements lump the shell section's mass, give the contact its
      * thickness and faces and M its in-plane wave speed, and are in no block
@@ -130,6 +133,8 @@ typedef struct {
     double *area0, *mscale; /* mscale: mass-scaling factor (1 = none) */
     double *khg;            /* hourglass k, or viscous c / sqrt(mscale) */
     double *kenh;           /* 2: ENHANCED's in-plane k_1, k_2 (form_hourglass.h) */
+    double *hgax;           /* 2: ENHANCED's element axes, cos and sin of theta */
+    double *dnax;           /* 8: dN_a/dX_K along them (dn when theta = 0) */
     double *kap;            /* 2: the warp's kappa_J (form_warp.h; M3D4R) */
     /* state, per element */
     double *F, *U, *R;      /* 9 each: F = R U in the current / GN bases */
@@ -162,9 +167,9 @@ typedef struct {
  * inverted or not convex, an orientation along the normal, an M3D4R with
  * the stiffness or enhanced form whose material shows no shear stiffness
  * and no *HOURGLASS STIFFNESS, or with the enhanced form and no positive
- * uniaxial stiffness), the blocks, and makes the packaging call of every
- * material.  w: one block buffer of
- * nblock points (max nstatev), used for the packaging call. */
+ * uniaxial stiffness along the section's or the element's axes), the
+ * blocks, and makes the packaging call of every material.  w: one block
+ * buffer of nblock points (max nstatev), used for the packaging call. */
 int pf_form_membrane_open(pf_form_membrane *mb, const pf_form_mesh *mesh,
                           const pf_form_section *sec, pf_form_matl *matl, int nmat, int nblock,
                           char *err, size_t errlen);
