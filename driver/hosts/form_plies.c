@@ -524,13 +524,18 @@ static void push(const step *s, const pair_rt *q, int j, const foot *ft, const d
     }
 }
 
-/* The motion of slave node j relative to its facet point over the
- * increment (dx) and now (dv), and the two-body mass. */
-static double relative(const step *s, const pair_rt *q, int j, const foot *ft, double dx[3],
-                       double dv[3])
+/* The motion of a slave node relative to its facet point: over the
+ * increment (dx) and now (dv), and the two-body mass M.  Worked out once a
+ * node and increment, for the arrival test and then the law. */
+typedef struct {
+    double dx[3], dv[3], M;
+} motion;
+
+static motion relative(const step *s, const pair_rt *q, int j, const foot *ft)
 {
     const int e = q->def->me[ft->e], nen = pf_form_mesh_nen(s->m, e), k = q->snode[j];
-    double mm = 0.0;
+    motion r;
+    double mm = 0.0, *dx = r.dx, *dv = r.dv;
     for (int i = 0; i < 3; i++) {
         dx[i] = s->x[3 * k + i] - s->xprev[3 * k + i];
         dv[i] = s->v[3 * k + i];
@@ -544,7 +549,8 @@ static double relative(const step *s, const pair_rt *q, int j, const foot *ft, d
         }
     }
     double ms = s->mass[k];
-    return ms * mm / (ms + mm);
+    r.M = ms * mm / (ms + mm);
+    return r;
 }
 
 static void open_node(pair_rt *q, int j)
@@ -558,10 +564,10 @@ static void open_node(pair_rt *q, int j)
 
 /* The host's penalty, normal damping and Coulomb friction at node j, whose
  * overclosure h > 0 along n. */
-static int coulomb(pair_rt *q, const step *s, int j, const foot *ft, const double n[3], double h,
-                   char *err, size_t errlen)
+static int coulomb(pair_rt *q, const step *s, int j, const foot *ft, const motion *r,
+                   const double n[3], double h, char *err, size_t errlen)
 {
-    double dx[3], dv[3], M = relative(s, q, j, ft, dx, dv);
+    const double *dx = r->dx, *dv = r->dv, M = r->M;
     if (!(M > 0.0)) {
         snprintf(err, errlen, "%s: node %d: two-body mass %g must be > 0", q->def->where,
                  s->m->node_id[q->snode[j]], M);
@@ -587,13 +593,12 @@ static int coulomb(pair_rt *q, const step *s, int j, const foot *ft, const doubl
 /* Block slot i <- slave node j, as the contact-point host stages
  * vuinteraction_: rdisp = (h, s1, s2), drdisp their increments, dircos
  * columns (n, t1, t2), the last stress and sed, the state. */
-static void stage(pair_rt *q, const step *s, int i, int j, const foot *ft, const double n[3],
-                  double h)
+static void stage(pair_rt *q, const step *s, int i, int j, const foot *ft, const double dx[3],
+                  const double n[3], double h)
 {
     pf_cwork *w = &q->w;
     const int nsv = q->user.nstatev, e = q->def->me[ft->e], nen = pf_form_mesh_nen(s->m, e);
-    double dx[3], dv[3], t1[3], t2[3], g = dot3(ft->g1, n);
-    relative(s, q, j, ft, dx, dv);
+    double t1[3], t2[3], g = dot3(ft->g1, n);
     for (int r = 0; r < 3; r++)
         t1[r] = ft->g1[r] - g * n[r];
     double l = sqrt(dot3(t1, t1)), dn = dot3(dx, n), ds[3];
@@ -685,11 +690,10 @@ static int flush(pair_rt *q, const step *s, int nb, char *err, size_t errlen)
  * N mm).  Through the face a node comes from a facet found with h <= 0
  * (the facets' boxes are grown by reach = twice the offsets, so out of
  * reach in z is h <= -off, not NaN) and h grows by its motion. */
-static double arrival(pair_rt *q, const step *s, int j, const foot *ft, const double n[3],
-                      double h, double off)
+static double arrival(pair_rt *q, int j, const double dx[3], const double n[3], double h,
+                      double off)
 {
-    double dx[3], dv[3], hp = isnan(q->h[j]) ? 0.0 : fmax(q->h[j] + q->h0[j], 0.0);
-    relative(s, q, j, ft, dx, dv);
+    double hp = isnan(q->h[j]) ? 0.0 : fmax(q->h[j] + q->h0[j], 0.0);
     if (isnan(q->h[j]))
         q->h0[j] = 0.0;
     if (h > 0.0 && h - hp > JUMP * off + fabs(dot3(dx, n)))
@@ -714,20 +718,21 @@ static int node_apply(pair_rt *q, const step *s, int j, int *nb, char *err, size
     double n[3], off = q->soff[j] + q->foff[ft.e];
     for (int r = 0; r < 3; r++)
         n[r] = q->side * ft.n[r];
-    double h = arrival(q, s, j, &ft, n, off - q->side * dist, off);
+    motion r = relative(s, q, j, &ft);
+    double h = arrival(q, j, r.dx, n, off - q->side * dist, off);
     if (q->law.kind == PF_FORM_LAW_COULOMB) {
         q->ft_at[j] = ft;
         if (h <= 0.0)
             open_node(q, j);
         q->h[j] = h;
-        return h > 0.0 ? coulomb(q, s, j, &ft, n, h, err, errlen) : 0;
+        return h > 0.0 ? coulomb(q, s, j, &ft, &r, n, h, err, errlen) : 0;
     }
     if (h <= -off) {    /* out of reach: not handed to the law */
         open_node(q, j);
         q->h[j] = h;
         return 0;
     }
-    stage(q, s, (*nb)++, j, &ft, n, h);
+    stage(q, s, (*nb)++, j, &ft, r.dx, n, h);
     if (*nb < q->w.cap)
         return 0;
     int rc = flush(q, s, *nb, err, errlen);
