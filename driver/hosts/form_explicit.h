@@ -37,19 +37,12 @@
 #include <stddef.h>
 
 #include "driver/hosts/form_contact.h"
+#include "driver/hosts/form_amp.h"
 #include "driver/hosts/form_membrane.h"
 #include "driver/hosts/form_plies.h"
 #include "driver/hosts/form_shell.h"
 #include "driver/hosts/form_tool.h"
 
-/* A tabular amplitude (linear between points, constant outside). */
-typedef struct {
-    char name[PF_FORM_NAME_MAX];
-    int n;
-    double *t, *a;
-} pf_form_amp;
-
-double pf_form_amp_value(const pf_form_amp *a, double t);
 
 /* A prescribed degree of freedom of a blank node (node >= 0) or of a tool's
  * reference point (tool >= 0): displacement value x amplitude(t), or
