@@ -143,7 +143,15 @@
  * state and corner forces, and the nodes gather their corners in a fixed
  * order afterwards: the same bits for any nblock and any thread count.
  * The forming host's workers claim the shell blocks after the membranes'
- * (form_explicit.c). */
+ * (form_explicit.c).
+ *
+ * Files (private headers of the same names, included by these alone):
+ * form_shell.c the set-up, the buffers and the pass's blocks;
+ * form_shell_kin.c the geometry and kinematics; form_shell_section.c the
+ * vugens_ blocks, the calls' checks, the packaging and probe calls;
+ * form_shell_forces.c the transverse shear, hourglass, drilling and nodal
+ * forces; form_shell_stable.c the stiffness bounds, rotary inertia and
+ * stable increment; form_shell_dashpot.c the rotations' dashpot. */
 #ifndef PF_DRIVER_HOSTS_FORM_SHELL_H
 #define PF_DRIVER_HOSTS_FORM_SHELL_H
 
@@ -168,6 +176,8 @@ typedef struct {
     double mrow;            /* packaging call: the membrane block's largest row sum */
     double visc[9];         /* probe calls: the viscous part C of ddndde's bending block
                              * (ddndde = K_e + C / dt; row-major, 0 for an elastic law) */
+    double wvisc[9];        /* W C + (W C)^T, W = diag(1, 1, 2): the section's part of the
+                             * rotations' dashpot (A / 2 of it an element), set with visc */
 } pf_form_shsec;
 
 /* The S4R elements of a case: numbers, nodes (indices), section. */
@@ -197,7 +207,7 @@ typedef struct {
                              * less C / dt) and membrane tangent, last call */
     double *kt, *kr;        /* translational and rotational stiffness bounds */
     double *fe;             /* 24: force and moment on each node (global) */
-    double *kin;            /* 36 per element: the pass's kinematics (see form_shell.c) */
+    double *kin;            /* PF_SHK_N per element: the pass's kinematics (form_shell_kin.h) */
     double *K, *Kdot;       /* 3: curvature k11, k22, k12 (tensor twist; the sum of the
                              * increments handed to vugens_) and its rate dk / dt of the
                              * last increment, in the current basis */
@@ -217,6 +227,9 @@ typedef struct {
     pf_skyline dash;        /* I / dta + P / 2 over the free rotational dofs */
     double *wbc;            /* 3 per node: the prescribed dofs' next velocities (the caller's) */
     double *dw, *db;        /* 3 per node: the velocity change; the system's right side */
+    int ndel, *del;         /* the elements of the viscous sections */
+    double *dmap;           /* 45 per listed element: its H (3 x 12) and A sym(W C) of the
+                             * last pass, worked out once an increment */
     int dash_bad;           /* a node whose pivot was not positive, -1 none */
     int carried;            /* shells alone: the carrier's increment holds the packaging
                              * call's membrane stiffness (form_shell_alone.h) */

@@ -1,0 +1,74 @@
+#include "driver/hosts/form_shell_stable.h"
+
+#include "driver/hosts/form_shell_forces.h"
+#include "driver/hosts/form_shell_kin.h"
+
+#include <math.h>
+
+/* The transverse shear stiffness's largest row sum. */
+static double kmax(const pf_form_shsec *s)
+{
+    return fmax(s->kts[0], s->kts[1]) + fabs(s->kts[2]);
+}
+
+void pf_form_shell_bounds(pf_form_shell *sh, int e, const double B[8], const double gam[4],
+                          double A, double k[4])
+{
+    const pf_form_shsec *sec = &sh->def->secs[sh->def->sec[e]];
+    double S, G, K = kmax(sec);
+    pf_form_shell_stiffness(sec, B, gam, A, k, &S, &G);
+    const double *tn = sh->tan + 2 * e;
+    double mem = sh->carried ? fmax(0.0, tn[1] - sec->mrow) : tn[1];
+    sh->kt[e] = A * K * S + k[0] * G + 2.0 * A * mem * S + k[2] * G + k[3] * S;
+    sh->kr[e] = 2.5 * A * tn[0] * S + 2.0 * k[1] * G + 0.5 * A * K + k[3];
+}
+
+void pf_form_shell_bound_all(pf_form_shell *sh)
+{
+    for (int e = 0; e < sh->nel; e++) {
+        double c[3], B[8], gam[4], k[4], xa[12];
+        pf_form_shell_corners(sh, e, sh->mesh->X, xa);
+        double A = pf_form_shell_plane(xa, sh->X0 + 9 * e, c, B, gam);
+        pf_form_shell_bounds(sh, e, B, gam, A, k);
+    }
+}
+
+void pf_form_shell_set_carried(pf_form_shell *sh)
+{
+    sh->carried = 1;
+    pf_form_shell_bound_all(sh);
+}
+
+/* The rotary inertia: I = max(m t^2 / 12, k d_m^2), k the sum of the
+ * node's shells' kr. */
+static void rotary_inertia(pf_form_shell *sh, const double *m, double d_m)
+{
+    const int *conn = sh->def->conn;
+    for (int k = 0; k < sh->nnode; k++)
+        sh->I[k] = 0.0;
+    for (int e = 0; e < sh->nel; e++)
+        for (int a = 0; a < 4; a++)
+            sh->I[conn[4 * e + a]] += sh->kr[e];
+    double dm2 = isfinite(d_m) ? d_m * d_m : 0.0;
+    for (int k = 0; k < sh->nnode; k++)
+        if (sh->on[k])
+            sh->I[k] = fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, sh->I[k] * dm2);
+}
+
+double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m)
+{
+    const int *conn = sh->def->conn;
+    rotary_inertia(sh, m, d_m);
+    double ds = INFINITY;
+    for (int e = 0; e < sh->nel; e++) {
+        double mmin = INFINITY, imin = INFINITY;
+        for (int a = 0; a < 4; a++)
+            mmin = fmin(mmin, m[conn[4 * e + a]]), imin = fmin(imin, sh->I[conn[4 * e + a]]);
+        double lam = sh->kt[e] / mmin + sh->kr[e] / imin;
+        if (lam > 0.0)
+            ds = fmin(ds, 2.0 / sqrt(lam));
+    }
+    if (!isfinite(d_m))
+        return ds;
+    return isfinite(ds) ? 1.0 / sqrt(1.0 / (d_m * d_m) + 1.0 / (ds * ds)) : d_m;
+}
