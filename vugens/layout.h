@@ -39,6 +39,15 @@
 static const int pf_vugens_def_ij[PF_VUGENS_NDEFGRAD][2] = {
     {0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 0}};
 
+/* An in-plane F (row-major 2x2) and the thickness stretch f33 into slot i
+ * of a defgradOld/New block of n points: the one packer both hosts use. */
+static inline void pf_vugens_pack_defgrad(double *a, int n, int i, const double F[4], double f33)
+{
+    const double F9[9] = {F[0], F[1], 0.0, F[2], F[3], 0.0, 0.0, 0.0, f33};
+    for (int j = 0; j < PF_VUGENS_NDEFGRAD; j++)
+        a[i + j * n] = F9[3 * pf_vugens_def_ij[j][0] + pf_vugens_def_ij[j][1]];
+}
+
 static inline int pf_ugens_layout_ok(int ndi, int nshr, int nsecv)
 {
     return ndi == 2 && nshr == 1 && nsecv == PF_GENS_NSECV;

@@ -30,13 +30,6 @@ void pf_form_shbuf_carve(double *p, int n, int nsv, pf_form_shbuf *b)
 #undef TAKE
 }
 
-static void pack_def(double *a, int n, int i, const double F[4], double f33)
-{
-    const double F9[9] = {F[0], F[1], 0.0, F[2], F[3], 0.0, 0.0, 0.0, f33};
-    for (int j = 0; j < PF_VUGENS_NDEFGRAD; j++)
-        a[i + j * n] = F9[3 * pf_vugens_def_ij[j][0] + pf_vugens_def_ij[j][1]];
-}
-
 void pf_form_shell_stage(const pf_form_shell *sh, const pf_form_shbuf *b, int n, int i, int e,
                          const double *c, const double de[4], const double dk[3],
                          const double Fn[4])
@@ -48,8 +41,8 @@ void pf_form_shell_stage(const pf_form_shell *sh, const pf_form_shbuf *b, int n,
     for (int j = 0; j < 4; j++)
         b->strain[i + j * n] = de[j];
     b->temp[i] = b->field[i] = 0.0;
-    pack_def(b->def0, n, i, sh->F + 4 * e, sh->f33[e]);
-    pack_def(b->def1, n, i, Fn, sh->f33[e]);
+    pf_vugens_pack_defgrad(b->def0, n, i, sh->F + 4 * e, sh->f33[e]);
+    pf_vugens_pack_defgrad(b->def1, n, i, Fn, sh->f33[e]);
     for (int j = 0; j < 9; j++)
         b->direct[i + j * n] = (j % 4 == 0) ? 1.0 : 0.0;
     b->thick[i] = sec->thickness * sh->f33[e];

@@ -207,14 +207,6 @@ static int vblock_alloc(vblock *b, int cap, int nsv)
     return 1;
 }
 
-/* F11, F22, F33, F12, F21 (layout.h) of in-plane F and f33 into slot i. */
-static void pack_defgrad(double *a, int nb, int i, const double F[4], double f33)
-{
-    const double F9[9] = {F[0], F[1], 0.0, F[2], F[3], 0.0, 0.0, 0.0, f33};
-    for (int j = 0; j < PF_VUGENS_NDEFGRAD; j++)
-        a[i + j * nb] = F9[3 * pf_vugens_def_ij[j][0] + pf_vugens_def_ij[j][1]];
-}
-
 /* The inputs of point k into slot i of a block of n; in1 NULL: packaging. */
 static void vstage(const shost *h, vblock *b, int n, int i, int k, const pf_shost_input *in1)
 {
@@ -236,8 +228,8 @@ static void vstage(const shost *h, vblock *b, int n, int i, int k, const pf_shos
     b->temp0[i] = p->in.temp;
     b->temp1[i] = in1 ? in1->temp : p->in.temp;
     b->field[i] = 0.0;
-    pack_defgrad(b->def0, n, i, in1 ? p->in.F : I2, in1 ? p->f33 : 1.0);
-    pack_defgrad(b->def1, n, i, in1 ? in1->F : I2, in1 ? p->f33 : 1.0);
+    pf_vugens_pack_defgrad(b->def0, n, i, in1 ? p->in.F : I2, in1 ? p->f33 : 1.0);
+    pf_vugens_pack_defgrad(b->def1, n, i, in1 ? in1->F : I2, in1 ? p->f33 : 1.0);
     for (int j = 0; j < 9; j++)
         b->direct[i + j * n] = (j % 4 == 0) ? 1.0 : 0.0;
     b->thick[i] = c->thickness * (in1 ? p->f33 : 1.0);
