@@ -4,7 +4,9 @@
 # "Measured guarantees"), each family's coverage checked against the 90-98 %
 # band widened by two binomial standard errors of its scored twins.  Too long
 # for make test (minutes of CPU); TWINS from the environment, and FAMILIES
-# (default: readings startup adhesion bending) to run some of them only.
+# (default: readings startup adhesion bending) to run some of them only,
+# or the woven ones, not in the default (about half a minute of CPU a twin):
+# rate (the matrix viscosity), locking (the locking angle's temperature).
 # Each family runs only its hidden scenario (--only): the coverage is
 # scored on those twins alone, and the others (nothing hidden, off the menu)
 # are the self-tests' own business.
@@ -31,8 +33,11 @@ for f in $families; do
         $p --menu interface --only adhesion --json "$out/adhesion.json" > "$out/adhesion.out" ;;
     bending)
         $p --refit 0 --procedure 0 --json "$out/bending.json" > "$out/bending.out" ;;
+    rate|locking)
+        $p --menu woven --only $f --json "$out/woven_$f.json" > "$out/woven_$f.out" ;;
     *)
-        echo "gap_coverage.sh: FAMILIES: '$f' is not readings, startup, adhesion or bending" >&2
+        echo "gap_coverage.sh: FAMILIES: '$f' is not readings, startup, adhesion, bending," \
+             "rate or locking" >&2
         exit 2 ;;
     esac
 done
@@ -56,6 +61,10 @@ if "adhesion" in families:
 if "bending" in families:
     b = load("bending")
     rows.append(("bending: Voigt-Kelvin, curve bootstrap", b["coverage"], b["hidden_scored"]))
+for f, name in (("rate", "woven: matrix viscosity"), ("locking", "woven: locking temperature")):
+    if f in families:
+        w = load(f"woven_{f}")
+        rows.append((name, w[f"coverage_{f}"], w[f"{f}_scored"]))
 bad = 0
 print(f"{'family':40s} coverage  (covered of scored)  2 SE   band (90-98 % -+ 2 SE)")
 for name, cov, n in rows:

@@ -311,7 +311,9 @@ static void test_selftest(void **state)
  * temperature dependence of the viscosity, and one of the shear stiffness
  * (QG), on the thermal design (every curve at 180, 200 and 220 C, base the
  * isothermal viscous law), where nothing hidden must not be answered
- * either; friction's small-angle mimic
+ * either, nor beside an isothermal locking (the locking angle's
+ * temperature on the menu; its 4 hidden twins here are all below size 3,
+ * scored by the large runs); friction's small-angle mimic
  * (fibre tension from misalignment) reported confounded with it, nothing
  * accepted when nothing is hidden, friction off the menu reported
  * unexplained. */
@@ -329,6 +331,7 @@ static void test_selftest_woven(void **state)
     family_recovered(buf, "stiffness", 1,
                      "shear-stiffness temperature (menu {stiffness, temperature, friction})");
     assert_true(key(buf, "false_positive_rate_three_temperatures") <= 0.1);
+    assert_true(key(buf, "false_positive_rate_locking") <= 0.1);
     double conf = key(buf, "misalignment_confounded_rate");
     print_message("  misalignment confounded with the hidden friction: %.2f\n", conf);
     assert_true(conf >= 0.9);
@@ -353,7 +356,8 @@ static void test_selftest_startup(void **state)
  * zero offset and a moment drift hidden in the rig's readings, each
  * recovered as the ladder's top (menu {the hidden one, the other, VK}, one
  * specimen out), nothing accepted when nothing is hidden, a fixture
- * friction off the menu reported unexplained. */
+ * friction off the menu reported unexplained, and nothing accepted for a
+ * hidden pivot offset (a scale of the curvature the elastic E takes up). */
 static void test_selftest_readings(void **state)
 {
     (void)state;
@@ -364,6 +368,10 @@ static void test_selftest_readings(void **state)
     assert_true(key(buf, "hidden_size_min") >= 3.0);
     family_recovered(buf, "zero", 2, "rotation zero offset");
     family_recovered(buf, "drift", 2, "moment drift");
+    double piv = key(buf, "false_positive_rate_pivot");
+    print_message("  hidden pivot offset, anything accepted %.2f of %g\n", piv,
+                  key(buf, "pivot_twins"));
+    assert_true(key(buf, "pivot_twins") >= 5 && piv <= 0.1);
 }
 
 /* The interface twins (calib/selftest/gap_selftest_interface.c) in a small

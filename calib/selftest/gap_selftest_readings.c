@@ -21,7 +21,12 @@
  *          any is accepted;
  *   offmenu a fixture friction (MF_OFF beyond PHIF_OFF), neither reading
  *          effect; menu {zero offset, drift, VK}: detected when the report
- *          says the gap is not explained.
+ *          says the gap is not explained;
+ *   pivot  a pivot offset (offset log-uniform): the bending length L_b +
+ *          offset, a pure scale of the curvature that the elastic law's E
+ *          takes up exactly (E L_b / (L_b + offset)), so its size is 0 and
+ *          nothing may be accepted; menu {pivot offset (OFFSET free), zero
+ *          offset, drift, VK}: a false positive when any is accepted.
  * Coverage: the hidden twins whose interval holds the shrink of the fitted
  * models on the twin's population, exactly (pf_gap_cubic_mse: the law's
  * moment, the zero offset's included, scales with the thickness cubed and
@@ -47,6 +52,8 @@
 #define PHI0_HI 0.8
 #define DRIFT_LO 5e-5      /* N mm/s: the hidden drifts, sizes about 0.3 to 38 */
 #define DRIFT_HI 5e-3
+#define OFFSET_LO 0.5      /* mm: the hidden pivot offsets, on L_b = 20 mm */
+#define OFFSET_HI 10.0
 #define MF_OFF 0.02        /* N mm beyond PHIF_OFF: the off-menu friction */
 #define PHIF_OFF 0.2
 #define THICK_SD 0.02
@@ -57,21 +64,21 @@
 static const double RPM[3] = {0.1, 1, 10};
 static const pf_window WINDOW = {-HUGE_VAL, 0.5, 0.05};
 
-typedef enum { RD_ZERO, RD_DRIFT, RD_NONE, RD_OFFMENU, RD_KINDS } rkind;
+typedef enum { RD_ZERO, RD_DRIFT, RD_NONE, RD_OFFMENU, RD_PIVOT, RD_KINDS } rkind;
 
 /* Every kind's name (--only). */
-static const char *const KIND_NAME[RD_KINDS] = {"zero", "drift", "none", "offmenu"};
+static const char *const KIND_NAME[RD_KINDS] = {"zero", "drift", "none", "offmenu", "pivot"};
 
 typedef struct {
     rkind kind;
-    double phi0, mdrift;
+    double phi0, mdrift, offset;
     unsigned long long rng;
     double size;
 } rtwin;
 
 /* One run at a speed with thickness t: the twin's zero offset when zero is
- * set, its drift or friction (what does not scale with the thickness) when
- * more is set, and the run long enough (ROTATION + extra) to share the
+ * set, its drift, friction (what does not scale with the thickness) or
+ * pivot offset when more is set, and the run long enough (ROTATION + extra) to share the
  * truth's time grid. */
 static int run(const pf_entries *e, const rtwin *tw, double rpm, double t, int zero, int more,
                double extra, pf_rig_table *tb, char *err, size_t errlen)
@@ -83,7 +90,8 @@ static int run(const pf_entries *e, const rtwin *tw, double rpm, double t, int z
                           .n = NINC, .every = 1, .entry = PF_SENTRY_UGENS, .zero = zero,
                           .phi0 = tw->phi0, .drift = more && tw->kind == RD_DRIFT,
                           .mdrift = tw->mdrift, .friction = more && tw->kind == RD_OFFMENU,
-                          .mf = MF_OFF, .phi_f = PHIF_OFF};
+                          .mf = MF_OFF, .phi_f = PHIF_OFF,
+                          .pivot = more && tw->kind == RD_PIVOT, .offset = tw->offset};
     return pf_rotbend_run(&sec, e, &s, tb, err, errlen);
 }
 
@@ -179,19 +187,22 @@ static int write_cases(const char *dir, const rtwin *tw, const pf_gap_selftest_o
 {
     static const char *const zero = "*EFFECT, NAME=zero offset, CASE=zero.inp, RIG\n";
     static const char *const drift = "*EFFECT, NAME=drift, CASE=drift.inp, RIG\n";
+    static const char *const pivot = "*EFFECT, NAME=pivot offset, CASE=pivot.inp, RIG\n";
     char plan[768];
     /* the hidden effect first on its menu (the tally reads effect 0) */
     snprintf(plan, sizeof plan, "*GAP, NAME=readings_twin, HOLDOUT=SPECIMEN\n"
-             "*BASE, CASE=elastic.inp\n%s%s*EFFECT, NAME=vk, CASE=vk.inp\n"
+             "*BASE, CASE=elastic.inp\n%s%s%s*EFFECT, NAME=vk, CASE=vk.inp\n"
              "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=200, SEED=5%s\n",
-             tw->kind == RD_DRIFT ? drift : zero, tw->kind == RD_DRIFT ? zero : drift,
-             pf_gap_selftest_interval(o, 0));
+             tw->kind == RD_PIVOT ? pivot : "", tw->kind == RD_DRIFT ? drift : zero,
+             tw->kind == RD_DRIFT ? zero : drift, pf_gap_selftest_interval(o, 0));
     return pf_gap_twin_text(dir, "elastic.inp", CASE_HEAD CASE_RIG CASE_TAIL) |
            pf_gap_twin_text(dir, "vk.inp", CASE_VK) |
            pf_gap_twin_text(dir, "zero.inp", CASE_HEAD CASE_RIG ", ZERO, PHI0=0." CASE_TAIL
                             "*FREE, RIG\n PHI0, -0.1, 1.\n") |
            pf_gap_twin_text(dir, "drift.inp", CASE_HEAD CASE_RIG ", DRIFT, MDRIFT=0." CASE_TAIL
                             "*FREE, RIG\n MDRIFT, -0.01, 0.01\n") |
+           pf_gap_twin_text(dir, "pivot.inp", CASE_HEAD CASE_RIG ", PIVOT, OFFSET=0." CASE_TAIL
+                            "*FREE, RIG\n OFFSET, -10., 20.\n") |
            pf_gap_twin_text(dir, "plan.inp", plan);
 }
 
@@ -241,7 +252,8 @@ static int one_twin(const pf_entries *e, rtwin *tw, const pf_gap_selftest_opts *
                     pf_gap_tally *t, char *err, size_t errlen)
 {
     rtwin_job j = {e, tw, o};
-    pf_gap_role role = tw->kind == RD_NONE      ? PF_GAP_NOTHING_HIDDEN
+    /* a pivot offset is nothing the elastic data can show (size 0) */
+    pf_gap_role role = tw->kind == RD_NONE || tw->kind == RD_PIVOT ? PF_GAP_NOTHING_HIDDEN
                        : tw->kind == RD_OFFMENU ? PF_GAP_OFF_MENU
                                                 : PF_GAP_HIDDEN;
     return pf_gap_twin_score(e, write_twin, twin_truth, &j, tw->kind, role, &tw->size, t, err,
@@ -266,6 +278,8 @@ static void report(const pf_gap_tally *t, const pf_gap_selftest_opts *o)
            PF_GAP_PCT(t->hits[RD_NONE], t->n[RD_NONE], 1));
     printf("  off-menu effect reported unexplained %7s\n",
            PF_GAP_PCT(t->hits[RD_OFFMENU], t->n[RD_OFFMENU], 1));
+    printf("  hidden pivot offset (taken up by E), anything accepted %7s  (target <= 10)\n",
+           PF_GAP_PCT(t->hits[RD_PIVOT], t->n[RD_PIVOT], 1));
 }
 
 int pf_gap_selftest_readings(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
@@ -284,14 +298,17 @@ int pf_gap_selftest_readings(const pf_entries *e, const pf_gap_selftest_opts *o,
                 rc = rc < 0 ? rc : 0;
                 continue;
             }
-            rtwin tw = {(rkind)kind, 0, 0,
-                        0x94D049BB133111EBULL * (unsigned long long)(RD_KINDS * k + kind + 1),
-                        NAN};
+            /* the first four kinds keep their seeds of before the pivot */
+            unsigned long long seed = kind < RD_PIVOT ? (unsigned long long)(RD_PIVOT * k + kind)
+                                                      : (unsigned long long)(RD_PIVOT * o->ntwins + k);
+            rtwin tw = {(rkind)kind, 0, 0, 0, 0x94D049BB133111EBULL * (seed + 1), NAN};
             double u = pf_fit_uniform(&tw.rng);
             if (kind == RD_ZERO)
                 tw.phi0 = PHI0_LO * pow(PHI0_HI / PHI0_LO, u);
             if (kind == RD_DRIFT)
                 tw.mdrift = DRIFT_LO * pow(DRIFT_HI / DRIFT_LO, u);
+            if (kind == RD_PIVOT)
+                tw.offset = OFFSET_LO * pow(OFFSET_HI / OFFSET_LO, u);
             pf_gap_selftest_step(o, k * RD_KINDS + kind, o->ntwins * RD_KINDS);
             rc = one_twin(e, &tw, o, &t, err, errlen);
         }
@@ -309,6 +326,8 @@ int pf_gap_selftest_readings(const pf_entries *e, const pf_gap_selftest_opts *o,
     pf_json_number(&j, "coverage",
                    pf_gap_rate(t.covered[RD_ZERO] + t.covered[RD_DRIFT], n));
     pf_json_number(&j, "offmenu_detected", pf_gap_rate(t.hits[RD_OFFMENU], t.n[RD_OFFMENU]));
+    pf_json_number(&j, "false_positive_rate_pivot", pf_gap_rate(t.hits[RD_PIVOT], t.n[RD_PIVOT]));
+    pf_json_number(&j, "pivot_twins", t.n[RD_PIVOT]);
     pf_gap_json_family(&j, "zero", t.hits[RD_ZERO], t.n[RD_ZERO], t.covered[RD_ZERO]);
     pf_gap_json_family(&j, "drift", t.hits[RD_DRIFT], t.n[RD_DRIFT], t.covered[RD_DRIFT]);
     return pf_gap_selftest_json_end(&j, o, err, errlen);

@@ -43,7 +43,15 @@
  * model layer's QG, calib/model_membrane.c) log-uniform in QG_LO..QG_HI
  * hidden beside an isothermal viscosity, menu {stiffness temperature (QG
  * free under *FREE, RIG), temperature of the viscosity, friction}; the
- * isothermal twins' menu has it too (a false positive there). */
+ * isothermal twins' menu has it too (a false positive there).  And the
+ * locking angle's temperature: on the same design with shear locking in the
+ * truth (GLOCK_T at TREF, KLOCK_T) and an isothermal viscosity, GLOCK +
+ * DGLOCK (T - TREF) (the model layer's DGLOCK) with DGLOCK log-uniform in
+ * DGLOCK_LO..DGLOCK_HI hidden, or DGLOCK = 0 (nothing hidden); base the
+ * isothermal locking and viscous law (GLOCK, KLOCK, ETA, NV free), menu
+ * {locking temperature (DGLOCK free under *FREE, RIG), stiffness
+ * temperature (QG), temperature of the viscosity (QV)}: the
+ * gap_woven_thermal_locking_*.inp cases. */
 #include "calib/gap_int.h"
 
 #include "driver/io/errbuf.h"
@@ -77,29 +85,37 @@
 #define QV_HI 25000.0   /* log-uniform (a_T(180 C) 1.15 to 10.3 about TREF 200 C) */
 #define QG_LO 300.0     /* K: the hidden activation temperature of G12, log-uniform */
 #define QG_HI 12000.0   /* (G12(180 C) / G12(200 C) 1.03 to 3.06) */
+#define GLOCK_T 30.0    /* deg at TREF: the locking twins' truth, */
+#define KLOCK_T 5.0     /* MPa (the locking fixture case's start) */
+#define DGLOCK_LO 0.02  /* deg/deg: the hidden temperature slope of GLOCK, */
+#define DGLOCK_HI 0.5   /* log-uniform (0.4 to 10 deg at 180 and 220 C) */
 
 /* Hidden friction, nothing, friction off the menu, hidden matrix viscosity;
  * on the force-displacement design: hidden intra-ply slip, nothing; on the
  * thermal design: a hidden temperature dependence of the viscosity,
- * nothing (an isothermal one), one of the shear stiffness. */
+ * nothing (an isothermal one), one of the shear stiffness, one of the
+ * locking angle, nothing beside an isothermal locking. */
 typedef enum {
     WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_SLIP, WT_NONE_FD, WT_THERMAL, WT_NONE_T,
-    WT_STIFF, WT_KINDS
+    WT_STIFF, WT_LOCKT, WT_NONE_L, WT_KINDS
 } wkind;
 
 /* Every kind's name (--only, the sizes' CSV). */
 static const char *const KIND_NAME[WT_KINDS] = {
-    "friction", "none", "offmenu", "rate", "slip", "none_fd", "temperature", "none_t", "stiffness"};
+    "friction", "none", "offmenu", "rate", "slip", "none_fd", "temperature", "none_t", "stiffness",
+    "locking", "none_l"};
 
 #define WT_FD(kind) ((kind) == WT_SLIP || (kind) == WT_NONE_FD)
 #define WT_T(kind) ((kind) >= WT_THERMAL)
-#define WT_NOTHING(kind) ((kind) == WT_NONE || (kind) == WT_NONE_FD || (kind) == WT_NONE_T)
+#define WT_L(kind) ((kind) == WT_LOCKT || (kind) == WT_NONE_L)
+#define WT_NOTHING(kind) \
+    ((kind) == WT_NONE || (kind) == WT_NONE_FD || (kind) == WT_NONE_T || (kind) == WT_NONE_L)
 
 /* What a twin hides: props idx[0..n-1] = v, or rig parameters rig[0..nrig-1]
  * = rv; idx[0] (or rig[0]) sizes it (0 = without). */
 typedef struct {
-    int n, idx[3];
-    double v[3];
+    int n, idx[5];
+    double v[5];
     int nrig;
     const char *rig[3];
     double rv[3];
@@ -236,6 +252,13 @@ static int write_case(const char *fixture, const char *data, const char *out)
 #define EFF_G "*EFFECT, NAME=stiffness temperature, CASE=thermal_stiffness_pf.inp, " \
               "VALIDATE=thermal_stiffness_be.inp\n"
 
+#define EFF_LD "*EFFECT, NAME=locking temperature, CASE=thermal_locking_dglock_pf.inp, " \
+               "VALIDATE=thermal_locking_dglock_be.inp\n"
+#define EFF_LG "*EFFECT, NAME=stiffness temperature, CASE=thermal_locking_qg_pf.inp, " \
+               "VALIDATE=thermal_locking_qg_be.inp\n"
+#define EFF_LV "*EFFECT, NAME=temperature, CASE=thermal_locking_qv_pf.inp, " \
+               "VALIDATE=thermal_locking_qv_be.inp\n"
+
 #define EFF_S "*EFFECT, NAME=slip, CASE=fd_slip.inp, RIG\n"
 #define EFF_SF "*EFFECT, NAME=friction, CASE=fd_friction.inp\n"
 #define EFF_FS "*EFFECT, NAME=friction + slip, CASE=fd_friction_slip.inp, AFTER=slip, " \
@@ -246,7 +269,8 @@ static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
                                             EFF_F EFF_L EFF_M EFF_FM EFF_R, EFF_L,
                                             EFF_R EFF_F EFF_L EFF_M EFF_FM,
                                             EFF_S EFF_SF EFF_FS, EFF_S EFF_SF EFF_FS,
-                                            EFF_T EFF_TF, EFF_T EFF_TF EFF_G, EFF_G EFF_T EFF_TF};
+                                            EFF_T EFF_TF, EFF_T EFF_TF EFF_G, EFF_G EFF_T EFF_TF,
+                                            EFF_LD EFF_LG EFF_LV, EFF_LD EFF_LG EFF_LV};
 
 /* One test's twin: dir/NAME.csv generated through the fixture case
  * gap_woven_PRE GEN SUF.inp, and the fixture cases gap_woven_PRE KIND
@@ -291,6 +315,8 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
     static const char *const kinds[6] = {"seed", "friction", "locking", "misalignment",
                                          "friction_misalignment", "rate"};
     static const char *const thermal[4] = {"rate", "temperature", "friction", "stiffness"};
+    static const char *const locking[4] = {"locking", "locking_dglock", "locking_qg",
+                                           "locking_qv"};
     static const char *const fd[4] = {"seed", "slip", "friction", "friction_slip"};
     static const char *const tests[2] = {"pf", "be"};
     const char *fx = o->fixtures, *iv = pf_gap_selftest_interval(o, 1);
@@ -306,7 +332,9 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
         return pf_gap_twin_text(dir, "plan.inp", plan);
     }
     design d = {"", kind == WT_RATE ? "rate" : "friction", 6, kinds};
-    if (WT_T(kind))
+    if (WT_L(kind))
+        d = (design){"thermal_", "locking_dglock", 4, locking};
+    else if (WT_T(kind))
         d = (design){"thermal_", "temperature", 4, thermal};
     sums zpf = {0};
     for (int t = 0; t < 2; t++) {
@@ -430,11 +458,18 @@ static hidden draw_hidden(wkind kind, unsigned long long *rng)
         h.v[0] = QV_LO * pow(QV_HI / QV_LO, pf_fit_uniform(rng));
         h.v[1] = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(rng));
         h.v[2] = NV_LO + (NV_HI - NV_LO) * pf_fit_uniform(rng);
-        if (kind == WT_NONE_T || kind == WT_STIFF)
+        if (kind != WT_THERMAL)
             h.v[0] = 0;   /* the same viscosity, isothermal */
         if (kind == WT_STIFF) {   /* QG sizes it (QV = 0 either way) */
             h.nrig = 1, h.rig[0] = "QG";
             h.rv[0] = QG_LO * pow(QG_HI / QG_LO, pf_fit_uniform(rng));
+        } else if (WT_L(kind)) {   /* DGLOCK sizes it, the locking kept without */
+            h.n = 5, h.idx[3] = PF_WOVEN_GLOCK, h.idx[4] = PF_WOVEN_KLOCK;
+            h.v[3] = GLOCK_T, h.v[4] = KLOCK_T;
+            h.nrig = 1, h.rig[0] = "DGLOCK";
+            h.rv[0] = kind == WT_LOCKT
+                          ? DGLOCK_LO * pow(DGLOCK_HI / DGLOCK_LO, pf_fit_uniform(rng))
+                          : 0.0;
         }
     } else if (WT_FD(kind)) {
         hidden fd = {.nrig = 3, .rig = {"ESLIP", "FSLIP", "DFSLIP"}};
@@ -449,9 +484,10 @@ static hidden draw_hidden(wkind kind, unsigned long long *rng)
     return h;
 }
 
-enum { NFAM = 5 };
-static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL, WT_STIFF};
-static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature", "stiffness"};
+enum { NFAM = 6 };
+static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL, WT_STIFF, WT_LOCKT};
+static const char *const fname[NFAM] = {"friction", "rate",      "slip",
+                                        "temperature", "stiffness", "locking"};
 
 /* The pooled rates of a tally.  The coverage is the angle designs' (Fig. 39
  * and thermal): with two specimens the slip twins get no interval, and
@@ -459,7 +495,7 @@ static const char *const fname[NFAM] = {"friction", "rate", "slip", "temperature
  * (slip_too_few_rate). */
 typedef struct {
     int nh, ns;
-    double rec, small, cov, fp, fp_fd, fp_t, off;
+    double rec, small, cov, fp, fp_fd, fp_t, fp_l, off;
 } wrates;
 
 static wrates pooled(const wtally *t)
@@ -479,6 +515,7 @@ static wrates pooled(const wtally *t)
     r.fp = pf_gap_rate(fp_hits, fp_n);
     r.fp_fd = pf_gap_rate(t->hits[WT_NONE_FD], t->n[WT_NONE_FD]);
     r.fp_t = pf_gap_rate(t->hits[WT_NONE_T], t->n[WT_NONE_T]);
+    r.fp_l = pf_gap_rate(t->hits[WT_NONE_L], t->n[WT_NONE_L]);
     r.off = pf_gap_rate(t->hits[WT_OFFMENU], t->n[WT_OFFMENU]);
     return r;
 }
@@ -509,8 +546,8 @@ static void print_rates(const wtally *t, const wrates *r, const pf_gap_selftest_
            PF_GAP_PCT(t->rival, t->n[WT_HIDDEN], 1),
            PF_GAP_PCT(t->confounded, t->n[WT_HIDDEN], 1));
     printf("  false positives, nothing hidden      %7s  (target <= 10; force-displacement "
-           "design %7s, three temperatures %7s)\n", PF_GAP_PCT_OF(r->fp, 1),
-           PF_GAP_PCT_OF(r->fp_fd, 1), PF_GAP_PCT_OF(r->fp_t, 1));
+           "design %7s, three temperatures %7s, with locking %7s)\n", PF_GAP_PCT_OF(r->fp, 1),
+           PF_GAP_PCT_OF(r->fp_fd, 1), PF_GAP_PCT_OF(r->fp_t, 1), PF_GAP_PCT_OF(r->fp_l, 1));
     printf("  shrink intervals holding the truth   %7s  (target 90-98; the angle designs: "
            "two specimens bound nothing)\n", PF_GAP_PCT_OF(r->cov, 1));
     printf("  off-menu friction (menu: locking) reported unexplained %7s\n",
@@ -535,6 +572,7 @@ static int write_rates(const wtally *t, const wrates *r, const pf_gap_selftest_o
     pf_json_number(&j, "false_positive_rate", r->fp);
     pf_json_number(&j, "false_positive_rate_force_displacement", r->fp_fd);
     pf_json_number(&j, "false_positive_rate_three_temperatures", r->fp_t);
+    pf_json_number(&j, "false_positive_rate_locking", r->fp_l);
     pf_json_number(&j, "coverage", r->cov);
     pf_json_number(&j, "slip_too_few_rate", pf_gap_rate(t->covered[WT_SLIP], t->n[WT_SLIP]));
     pf_json_number(&j, "offmenu_detected", r->off);
