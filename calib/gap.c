@@ -386,7 +386,11 @@ static const struct {
     {NULL, "MF", "a fixture friction", PF_GAP_DETECT_FRICTION},
     {NULL, "CDRIVE", "a drive compliance", PF_GAP_DETECT_COMPLIANCE},
     {NULL, "QG", "a shear-stiffness temperature", PF_GAP_DETECT_WOVEN_STIFFNESS},
+    {NULL, "DGLOCK", "a locking-angle temperature", PF_GAP_DETECT_WOVEN_LOCKING},
+    {NULL, "OFFSET", "a pivot offset", PF_GAP_DETECT_NEVER},
     {"PF_WOVEN", "tauf", "an inter-yarn friction", PF_GAP_DETECT_WOVEN_FRICTION},
+    {"PF_WOVEN", "eta", "a matrix viscosity", PF_GAP_DETECT_WOVEN_RATE},
+    {"PF_WOVEN", "qv", "a viscosity temperature", PF_GAP_DETECT_WOVEN_TEMPERATURE},
     {"PF_FRIC", "ETA", "an interface viscous term", PF_GAP_DETECT_FRIC_VISCOUS},
     {"PF_FRIC", "DMU", "a Stribeck term", PF_GAP_DETECT_FRIC_STRIBECK},
     {"PF_FRIC", "QMU", "an interface temperature", PF_GAP_DETECT_FRIC_TEMPERATURE},
@@ -441,6 +445,10 @@ static void detection(pf_gap_state *g, int i)
     else if (g->eff[i].rmse > model(g, e->ref)->rmse)
         snprintf(e->detect, sizeof e->detect, "not a matter of detection: it does worse on the "
                  "held-out curves than what it was judged against");
+    else if (isinf(e->detectable))
+        snprintf(e->detect, sizeof e->detect, "not identifiable on this design: size %.2f; "
+                 "no size detects %s (the law's parameters take it up; docs/gap.md)", e->size,
+                 what);
     else if (e->size < e->detectable)
         snprintf(e->detect, sizeof e->detect, "below what the design detects: size %.2f (the "
                  "held-out error it removes over the noise); %s from %g", e->size, who,

@@ -2,6 +2,7 @@
 #ifndef PF_CALIB_GAP_INT_H
 #define PF_CALIB_GAP_INT_H
 
+#include <math.h>
 #include <pthread.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -345,6 +346,21 @@ int pf_gap_twin_text(const char *dir, const char *name, const char *text);
  * miss at 6.18), so the docs' 90 % rule: from 2.5, 25 of the 26 accepted,
  * 11 of 11 between 2.5 and 5 (the misses 1.24-2.32 and 6.18). */
 #define PF_GAP_DETECT_WOVEN_FRICTION 2.5
+/* Woven twins in the report's size (docs/gap.md, "Detectable sizes"): the
+ * matrix viscosity (PF_WOVEN's eta, 30 twins; the 90 % rule: 9 of the 10
+ * from 2.41 accepted, every one from 3.43); the viscosity's temperature
+ * (qv, thermal design, 45 twins: every one from 0.61, the largest miss
+ * 0.54); the locking angle's temperature (the model layer's DGLOCK,
+ * thermal design with locking, 31 twins: every one from 0.81, the largest
+ * miss 0.75). */
+#define PF_GAP_DETECT_WOVEN_RATE 2.4
+#define PF_GAP_DETECT_WOVEN_TEMPERATURE 0.6
+#define PF_GAP_DETECT_WOVEN_LOCKING 0.8
+/* A rotation-bending pivot offset scales the curvature, kappa = phi /
+ * (L + OFFSET), and every law on the menu takes a scale up in its own
+ * parameters on one bending length: its 60 twins (OFFSET 0.5-10 mm on
+ * 20 mm) left a size of 0 and nothing accepted.  No size detects it. */
+#define PF_GAP_DETECT_NEVER INFINITY
 int pf_gap_conditions(const pf_curves *cs, double *v, int max);
 /* Whether curve c of cs is in regime q's conditions (every column equal). */
 int pf_gap_in_regime(const pf_curves *cs, const pf_curve *c, const pf_gap_regime *q);
