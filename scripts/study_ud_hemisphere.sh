@@ -5,17 +5,29 @@
 # [0/90]s and [45/0/-45] with each law (scripts/ud_hemisphere.py writes the
 # cases), JOBS runs at a time on one thread each, nice -n NICE, and the report
 # (scripts/ud_hemisphere_report.py: the table and the gnuplot figures).
-#   usage: scripts/study_ud_hemisphere.sh BUILD OUT   (N, STROKE, DT, JOBS, LAWS,
-#   NICE from the environment: elements per ply side, punch travel in mm, mass
-#   scaling target in s, parallel runs, the laws, the runs' niceness)
+#   usage: scripts/study_ud_hemisphere.sh BUILD OUT   (N, DT, RAMP, START,
+#   HOLDER_MASS, STROKE, JOBS, LAWS, LAYUPS, NICE from the environment: elements per ply
+#   side, mass scaling target in s, the time in s over which the punch's speed and
+#   the holder's force rise and how (linear or smooth: ud_hemisphere.py --ramp,
+#   --start), the holder's mass in t, the cases' --stroke in mm (default: 37.75 mm
+#   of travel whatever the ramp), parallel runs, the laws, the layups (angles:tag),
+#   the runs' niceness)
 set -e
 BUILD=${1:-build}
 OUT=${2:-$BUILD/study-ud-hemisphere}
 N=${N:-16}
-STROKE=${STROKE:-38}
-DT=${DT:-4e-5}
+# Quasi-static (docs/forming.md, UD stacks: ALLKE / ALLIE < 0.1 from 4 mm): the
+# runs before took DT=4e-5 RAMP=0.01 START=linear HOLDER_MASS=1, whose 1 t holder
+# bounced on the flange (its force 12-309 N about the 100 N applied).
+DT=${DT:-2e-5}
+RAMP=${RAMP:-0.1}
+START=${START:-smooth}
+HOLDER_MASS=${HOLDER_MASS:-1e-3}
+# the ramp travels speed x RAMP / 2 less than --stroke (50 mm/s)
+STROKE=${STROKE:-$(awk -v r="$RAMP" 'BEGIN { print 37.75 + 25 * r }')}
 JOBS=${JOBS:-2}
 LAWS=${LAWS:-"GM EB EI VK"}
+LAYUPS=${LAYUPS:-"0,90,90,0:090s 45,0,-45:45045"}
 NICE=${NICE:-5}
 PF=${PF:-$BUILD/plyform}     # PF: another binary (the study of a fixed commit)
 mkdir -p "$OUT/fit"
@@ -30,9 +42,10 @@ for law in $LAWS; do
     f=$(case_of "$law")
     nice -n 5 "$PF" fit "fixtures/cases/fit_${f}_rotation_bending.inp" -q \
         --json "$OUT/fit/$f.json" > "$OUT/fit/$f.log" 2>&1
-    for lay in 0,90,90,0:090s 45,0,-45:45045; do
+    for lay in $LAYUPS; do
         python3 scripts/ud_hemisphere.py --n "$N" --layup "${lay%%:*}" --law "$law" \
-            --stroke "$STROKE" --dt "$DT" --frames 16 --rows 380 --holder-mass 1 \
+            --stroke "$STROKE" --dt "$DT" --ramp "$RAMP" --start "$START" --frames 16 \
+            --rows 380 --holder-mass "$HOLDER_MASS" \
             --fit "$OUT/fit/$f.json" > "$OUT/ud_${lay##*:}_$law.inp"
         echo "$OUT/ud_${lay##*:}_$law.inp"
     done
@@ -51,4 +64,4 @@ xargs -P "$JOBS" -I{} sh -c '
     /usr/bin/time -f "%U %S %e" -o "$d/$n.time" nice -n '"$NICE"' '"$PF"' form "$c" -o "$d/$n" -q \
         > "$d/$n.log" 2>&1 || true
     echo "$load" >> "$d/$n.time"' < "$OUT/runs.txt"
-python3 scripts/ud_hemisphere_report.py "$OUT" "$STROKE"
+python3 scripts/ud_hemisphere_report.py "$OUT"

@@ -70,6 +70,12 @@ def main():
     ap.add_argument("--stroke", type=float, default=45.0, help="punch travel (mm)")
     ap.add_argument("--speed", type=float, default=50.0, help="punch speed (mm/s)")
     ap.add_argument("--dt", type=float, default=2e-5, help="mass scaling target (s)")
+    ap.add_argument("--ramp", type=float, default=0.01,
+                    help="time (s) over which the punch's speed and the holder's force rise "
+                         "from 0 (the punch travels speed x ramp / 2 less than --stroke)")
+    ap.add_argument("--start", default="linear", choices=["linear", "smooth"],
+                    help="their rise: linear (TABULAR: a jump of acceleration at 0 and at "
+                         "the ramp's end) or smooth (SMOOTH STEP: none)")
     ap.add_argument("--frames", type=int, default=20)
     ap.add_argument("--rows", type=int, default=200)
     ap.add_argument("--inter", default="PF_FRIC_PLY", help="ply-ply interaction (FRIC: Coulomb)")
@@ -147,7 +153,8 @@ def case(a, angles, tail, how):
         w("*CONTACT PAIR, INTERACTION=%s" % a.inter)
         for k in range(1, n):
             w(" S%d, S%d" % (k + 1, k))
-    w("*AMPLITUDE, NAME=START\n 0., 0., 0.01, 1., 100., 1.")
+    w("*AMPLITUDE, NAME=START%s\n 0., 0., %g, 1., 100., 1."
+      % (", DEFINITION=SMOOTH STEP" if a.start == "smooth" else "", a.ramp))
     w("*STEP, NAME=DRAW\n*DYNAMIC, EXPLICIT\n , %g" % (a.stroke / a.speed))
     w("*VARIABLE MASS SCALING, DT=%g, TYPE=BELOW MIN, FREQUENCY=100" % a.dt)
     w("*BOUNDARY\n DIE, 1, 3\n HOLDER, 1, 2\n PUNCH, 1, 2")

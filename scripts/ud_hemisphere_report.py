@@ -4,7 +4,9 @@
 Reads OUT/ud_<layup>_<law>/ (history CSV, shell frames) and OUT/*.time, writes
 OUT/report.md (the tables), OUT/rates.dat, OUT/wrinkle.dat and, with gnuplot,
 OUT/ud_curvature_rates.png and OUT/ud_wrinkle.png.  Usage:
-    ud_hemisphere_report.py OUT STROKE
+    ud_hemisphere_report.py OUT [STROKE]
+(STROKE, the cases' --stroke, is no longer needed: the punch's last position
+is read from the histories.)
 Definitions (so the numbers can be checked):
   stroke       the punch's displacement -U3_PUNCH (mm)
   wrinkle      the stack's WRINKLE: the mean over its plies of the history's
@@ -21,7 +23,13 @@ Definitions (so the numbers can be checked):
                dominates); its area median and 90th percentile, and the area
                fractions below, inside and above the rig's characterized range
                0.0005 .. 0.05 1/(mm s)
-  remaining    the frame 9.5 mm before the punch's last position
+  remaining    the frame 9.5 mm before the punch's last position (the
+               largest last stroke of the runs: 37.75 mm on the study's
+               38 mm with the 0.01 s start, whose speed ramp loses 0.25 mm)
+  quasi-static ALLKE / ALLIE at fixed strokes, and the last stroke at which
+               it is above 1, 0.1 and 0.05 (after the first history row);
+               the largest |ETOTAL| / ALLWK after 2 mm and ALLAE / ALLIE
+               after 5 mm
   same pattern between two laws at that frame (the same mesh, so element
                by element and node by node): the correlation of the elements'
                CURVATURE_OSCILLATION, of their CURVATURE, and of the nodes'
@@ -222,7 +230,7 @@ def at_time(h, t):
 
 
 def main():
-    out, stroke_total = sys.argv[1], float(sys.argv[2])
+    out = sys.argv[1]
     runs, rep = {}, []
     for lay, _ in LAYUPS:
         for law in LAWS:
@@ -261,8 +269,10 @@ def main():
                 f.write("%.4f %.6g %.6g %.6g %.6g\n" % (d["stroke"], d["wrinkle"], d["curv"],
                                                         d["rate"], d["ratemax"]))
             f.write("\n\n")
+    s_end = max(r["h"][-1]["stroke"] for r in runs.values())
+    kinetic(w, runs, s_end)
     w("\n## Wrinkle (stack mean of WRINKLE, 1/mm) by stroke\n")
-    marks = [5, 10, 15, 20, 25, stroke_total - 0.25 - 9.5, stroke_total - 0.25]
+    marks = [5, 10, 15, 20, 25, s_end - 9.5, s_end]
     w("| run | " + " | ".join("%.2f mm" % s for s in marks) + " | onset (mm) |")
     w("|---|" + "---|" * (len(marks) + 1))
     for (lay, law), r in runs.items():
@@ -270,7 +280,7 @@ def main():
         cells = []
         for s in marks:
             d = at_stroke(h, s)
-            ok = abs(d["stroke"] - s) < 0.5 and s <= r["bal"]
+            ok = abs(d["stroke"] - s) < 0.5 and s <= r["bal"] + 1e-3
             cells.append("%.2e" % d["wrinkle"] if ok else "-")
         onset = "-"
         if lay == "45045" and ("090s", law) in runs:
@@ -303,7 +313,7 @@ def main():
             f.write("\n\n")
             w("- %s %s: %s" % (lay, law, "; ".join(row)))
     # the laws at the remaining stroke of 9.5 mm
-    s95 = stroke_total - 0.25 - 9.5
+    s95 = s_end - 9.5
     w("\n## The laws at a remaining stroke of 9.5 mm (stroke %.2f mm), or at the largest "
       "stroke all four are balanced to\n" % s95)
     w("| layup | stroke (mm) | law | wrinkle (1/mm) | mean curvature (1/mm) | rates inside the "
@@ -351,6 +361,31 @@ def main():
     open(os.path.join(out, "report.md"), "w").write("\n".join(rep) + "\n")
     plot(out, runs)
     print("\n".join(rep))
+
+
+def kinetic(w, runs, s_end):
+    """The quasi-static table: ALLKE / ALLIE along the stroke, the balance."""
+    marks = [1, 2, 5, 10, 15, 20, 25, s_end - 9.5, s_end]
+    w("\n## Quasi-static? ALLKE / ALLIE by stroke, the last stroke above 1 / 0.1 / 0.05, "
+      "max |ETOTAL| / ALLWK after 2 mm, max ALLAE / ALLIE after 5 mm\n")
+    w("| run | " + " | ".join("%.2f mm" % s for s in marks) +
+      " | last > 1 | last > 0.1 | last > 0.05 | ETOTAL/ALLWK | ALLAE/ALLIE |")
+    w("|---|" + "---|" * (len(marks) + 5))
+    for (lay, law), r in runs.items():
+        h = [d for d in r["h"][1:] if d["ALLIE"] > 0]
+        ke = [(d["stroke"], d["ALLKE"] / d["ALLIE"]) for d in h]
+        cells = []
+        for s in marks:
+            d = at_stroke(h, s)
+            cells.append("%.3f" % (d["ALLKE"] / d["ALLIE"]) if abs(d["stroke"] - s) < 0.5
+                         else "-")
+        last = [("%.1f" % max(st for st, q in ke if q > th)) if any(q > th for _, q in ke)
+                else "none" for th in (1, 0.1, 0.05)]
+        et = max([abs(d["ETOTAL"]) / d["ALLWK"] for d in h if d["stroke"] >= 2 and d["ALLWK"]]
+                 or [float("nan")])
+        ae = max([d["ALLAE"] / d["ALLIE"] for d in h if d["stroke"] >= 5] or [float("nan")])
+        w("| %s %s | %s | %s | %.4f | %.3f |" % (lay, law, " | ".join(cells), " | ".join(last),
+                                                et, ae))
 
 
 def plot(out, runs):

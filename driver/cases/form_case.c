@@ -25,7 +25,7 @@ static const char *const orient_systems[] = {"RECTANGULAR", NULL};
 static const char *const orient_defs[] = {"COORDINATES", NULL};
 static const char *const bc_types[] = {"DISPLACEMENT", "VELOCITY", NULL};
 static const char *const ms_types[] = {"BELOW MIN", "UNIFORM", "NONUNIFORM", NULL};
-static const char *const amp_defs[] = {"TABULAR", NULL};
+static const char *const amp_defs[] = {"TABULAR", "SMOOTH STEP", NULL};
 static const char *const amp_times[] = {"STEP TIME", "TOTAL TIME", NULL};
 static const char *const yes_no[] = {"YES", "NO", NULL};
 static const char *const hg_forms[] = {"STIFFNESS", "VISCOUS", "ENHANCED", NULL};
@@ -116,7 +116,8 @@ static const pf_param_spec p_sctl[] = {
     END_PARAMS};
 static const pf_param_spec p_amp[] = {
     PF_P_NAME("NAME", 1, "referred to by AMPLITUDE="),
-    {"DEFINITION", PF_PARAM_CHOICE, 0, 0, 0, amp_defs, "TABULAR", 0, "pairs time, value"},
+    {"DEFINITION", PF_PARAM_CHOICE, 0, 0, 0, amp_defs, "TABULAR", 0, "linear between the "
+     "points, or a 5th-order step with zero slope and curvature at each (driver/hosts/form_amp.h)"},
     {"TIME", PF_PARAM_CHOICE, 0, 0, 0, amp_times, "STEP TIME", 0, "one step: the same"},
     END_PARAMS};
 static const pf_param_spec p_step[] = {
@@ -178,7 +179,7 @@ static const pf_kw_spec kw_mesh[] = {
      "r G (stress)", P1(p_none)},
     {"SECTION CONTROLS", "hourglass control of the sections that name it", 0, PF_REPEAT_ANY,
      NULL, PF_DATA_NONE, 0, "", P1(p_sctl)},
-    KW_ANY("AMPLITUDE", "a tabular amplitude", "time, value pairs", p_amp),
+    KW_ANY("AMPLITUDE", "a tabular or smooth-step amplitude", "time, value pairs", p_amp),
     {"TOOL", "an analytic rigid tool with a reference point", 0, PF_REPEAT_ANY, NULL,
      PF_DATA_ONE, 0, "reference point x, y, z[, axis x, y, z]", P1(p_tool)},
     KW_ANY("SURFACE INTERACTION", "a contact law", "USER: the props", p_surfint),
@@ -763,6 +764,8 @@ static int read_amplitudes(pf_form_case *fc, const pf_inp *inp, char *err, size_
         a = &fc->amp[fc->namp++];
         memset(a, 0, sizeof *a);
         snprintf(a->name, sizeof a->name, "%s", pf_inp_param(kw, "NAME"));
+        if (pf_kw_choice(&piece_mesh, kw, "DEFINITION", &a->definition, err, errlen))
+            return -1;
         double *v = NULL;
         int n = 0;
         if (pf_inp_data_doubles(kw, &v, &n, err, errlen))
