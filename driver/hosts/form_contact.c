@@ -13,48 +13,20 @@
 #define STICK_FORCE 1e30
 
 /* A node the clearance bound did not clear: its distance to the tool (less
- * its offset), the normal there and its movement relative to the tool (the
- * first pass, near); then what the second (chunk) gives it towards the sums
- * over the nodes, which end adds in node order. */
+ * its offset), the normal there and its movement relative to the tool. */
 typedef struct {
     double gap, n[3], dx[3];
-    double fr[3];           /* the contact force on the node; the tool takes -fr */
-    double damp;            /* the normal damping's dissipation this increment */
-    double elastic[2];      /* the normal and the tangential spring's energy */
-    double friction;        /* its term of ALLFD */
     int k;
-    unsigned char band;     /* its face within a thickness of a free tool: its mass in M_c */
-    unsigned char terms;    /* the terms end adds: TERM_* */
 } near_node;
 
-enum { TERM_CONTACT = 1, TERM_TANGENT = 2, TERM_FRICTION = 4 };
-
-/* What an increment gives every node: begin's arguments and the tool's motion. */
-typedef struct {
-    const pf_form_tool *t;
-    const double *x, *v, *mass, *offset;
-    double dt, dtool[3], vtool[3];
-    double tsize;           /* |ref|_1 + |offset|_1 + radius + fillet: the tool's scale */
-    double beta;            /* the nodes' mass factor: 1, or a free tool's share */
-    double *f;
-    int moving;             /* the nodes have previous positions (c->inc > 1) */
-} step;
-
-/* A thread's block of a user law. */
-typedef struct {
-    pf_cwork w;
-    int *slot;              /* near record of each block slot */
-} block_buf;
-
 struct pf_form_contact {
-    int n, nchunks;
+    int n;
     pf_form_law law;        /* labels, area point into our copies */
     pf_chost_config user;   /* the entry point, ndir = 3, nblock = the block capacity */
     char name[PF_CWORK_NAMELEN];
-    block_buf *buf;         /* user law: one per thread (pf_form_contact_threads) */
-    int nbuf;
-    near_node *near;        /* chunk j's nodes not cleared from near + j CHUNK, in node order */
-    int *nnear;             /* their count in each chunk */
+    pf_cwork w;
+    int *slot;              /* node of each block slot */
+    near_node *near;        /* an apply's nodes not cleared (first pass), in node order */
     double tool_mass;       /* > 0: a free tool, the masses shared (pf_form_contact_share_mass) */
     int *labels;
     double *area, *xprev, *ft, *fn, *slip, *state;
@@ -63,9 +35,20 @@ struct pf_form_contact {
     double off_prev[3];
     int inc;                /* applies so far: jFlags(2), and 0 = no previous positions */
     double time;            /* sum of the increments: rData(1..2) */
-    step s;                 /* this increment's, from begin */
     pf_form_contact_energy e;
 };
+
+/* What an increment gives every node. */
+typedef struct {
+    const pf_form_tool *t;
+    const double *x, *v, *mass, *offset;
+    double dt, dtool[3], vtool[3];
+    double tsize;           /* |ref|_1 + |offset|_1 + radius + fillet: the tool's scale */
+    double beta;            /* the nodes' mass factor: 1, or a free tool's share */
+    double *f;
+    double tf[3];           /* the sum for tool_force, copied out once (not stored per node) */
+    int moving;             /* the nodes have previous positions (c->inc > 1) */
+} step;
 
 static double dot3(const double a[3], const double b[3])
 {
@@ -98,55 +81,10 @@ static int check_law(const pf_form_law *l, int nnodes, char *err, size_t errlen)
     return -1;
 }
 
-static int block_cap(const pf_form_contact *c)
-{
-    return c->law.nblock > 0 ? c->law.nblock : PF_FORM_CONTACT_NBLOCK;
-}
-
-/* A block's buffers, the master ids and shapes a user law reads set (the
- * host passes no master nodes: the tool is analytic). */
-static int block_open(block_buf *b, int cap, int nsv)
-{
-    b->slot = calloc((size_t)cap, sizeof *b->slot);
-    if (!b->slot || !pf_cwork_alloc(&b->w, cap, 3, nsv))
-        return 0;
-    for (int i = 0; i < cap; i++)
-        for (int j = 0; j < PF_CWORK_NNODMST; j++) {
-            b->w.ids[cap + i * PF_CWORK_NNODMST + j] = j + 1;
-            b->w.shape[i * PF_CWORK_NNODMST + j] = 1.0 / PF_CWORK_NNODMST;
-        }
-    return 1;
-}
-
-static void block_close(block_buf *b)
-{
-    pf_cwork_free(&b->w);
-    free(b->slot);
-}
-
-int pf_form_contact_threads(pf_form_contact *c, int nth)
-{
-    if (c->law.kind != PF_FORM_LAW_USER || nth <= c->nbuf)
-        return 0;
-    block_buf *b = realloc(c->buf, (size_t)nth * sizeof *b);
-    if (!b)
-        return -1;
-    c->buf = b;
-    for (; c->nbuf < nth; c->nbuf++) {
-        memset(&b[c->nbuf], 0, sizeof *b);
-        if (!block_open(&b[c->nbuf], block_cap(c), c->user.nstatev)) {
-            block_close(&b[c->nbuf]);
-            return -1;
-        }
-    }
-    return 0;
-}
-
-static int alloc_arrays(pf_form_contact *c, int nsv)
+static int alloc_arrays(pf_form_contact *c, int cap, int nsv)
 {
     size_t n = (size_t)c->n;
-    c->nchunks = (c->n + PF_FORM_CONTACT_CHUNK - 1) / PF_FORM_CONTACT_CHUNK;
-    c->nnear = calloc((size_t)c->nchunks, sizeof *c->nnear);
+    c->slot = calloc((size_t)cap, sizeof *c->slot);
     c->labels = calloc(n, sizeof *c->labels);
     c->area = calloc(n, sizeof *c->area);
     c->xprev = calloc(3 * n, sizeof *c->xprev);
@@ -158,8 +96,9 @@ static int alloc_arrays(pf_form_contact *c, int nsv)
     c->gap0 = calloc(n, sizeof *c->gap0);
     c->moved = calloc(n, sizeof *c->moved);
     c->near = calloc(n, sizeof *c->near);
-    return c->nnear && c->labels && c->area && c->xprev && c->ft && c->fn && c->slip &&
-           c->state && c->status && c->gap0 && c->moved && c->near;
+    return c->slot && c->labels && c->area && c->xprev && c->ft && c->fn && c->slip &&
+           c->state && c->status && c->gap0 && c->moved && c->near &&
+           pf_cwork_alloc(&c->w, cap, 3, nsv);
 }
 
 int pf_form_contact_open(pf_form_contact **out, int nnodes, const pf_form_law *law, char *err,
@@ -169,17 +108,18 @@ int pf_form_contact_open(pf_form_contact **out, int nnodes, const pf_form_law *l
     if (check_law(law, nnodes, err, errlen))
         return -1;
     pf_form_contact *c = calloc(1, sizeof *c);
+    int cap = law->nblock > 0 ? law->nblock : PF_FORM_CONTACT_NBLOCK;
     int nsv = law->kind == PF_FORM_LAW_USER ? law->user.nstatev : 0;
-    if (c)
-        c->law = *law, c->user = law->user;
-    if (!c || (c->n = nnodes, !alloc_arrays(c, nsv)) || pf_form_contact_threads(c, 1)) {
+    if (!c || (c->n = nnodes, !alloc_arrays(c, cap, nsv))) {
         pf_form_contact_close(c);
         snprintf(err, errlen, "contact: out of memory for %d nodes", nnodes);
         return -1;
     }
+    c->law = *law;
     if (c->law.scale_penalty == 0.0)
         c->law.scale_penalty = 1.0;
-    c->user.ndir = 3, c->user.ntemp = 0, c->user.nblock = block_cap(c);
+    c->user = law->user;
+    c->user.ndir = 3, c->user.ntemp = 0, c->user.nblock = cap;
     if (law->kind == PF_FORM_LAW_USER)
         pf_cwork_name(c->name, law->user.interaction);
     for (int k = 0; k < nnodes; k++) {
@@ -188,6 +128,11 @@ int pf_form_contact_open(pf_form_contact **out, int nnodes, const pf_form_law *l
         c->gap0[k] = -INFINITY;     /* no bound before the first distance */
     }
     c->law.labels = c->labels, c->law.area = c->area;
+    for (int i = 0; i < cap; i++)
+        for (int j = 0; j < PF_CWORK_NNODMST; j++) {
+            c->w.ids[cap + i * PF_CWORK_NNODMST + j] = j + 1;
+            c->w.shape[i * PF_CWORK_NNODMST + j] = 1.0 / PF_CWORK_NNODMST;
+        }
     *out = c;
     return 0;
 }
@@ -196,10 +141,8 @@ void pf_form_contact_close(pf_form_contact *c)
 {
     if (!c)
         return;
-    for (int i = 0; i < c->nbuf; i++)
-        block_close(&c->buf[i]);
-    free(c->buf);
-    free(c->nnear);
+    pf_cwork_free(&c->w);
+    free(c->slot);
     free(c->labels);
     free(c->area);
     free(c->xprev);
@@ -224,14 +167,12 @@ void pf_form_contact_share_mass(pf_form_contact *c, double tool_mass)
     c->tool_mass = tool_mass;
 }
 
-/* The force on node q->k, onto f (its chunk's thread alone writes it) and
- * into q for the tool's sum. */
-static inline void add_force(const step *s, near_node *q, double fn, const double ft[3])
+static inline void add_force(step *s, int k, const double n[3], double fn, const double ft[3])
 {
     for (int r = 0; r < 3; r++) {
-        double fr = fn * q->n[r] + ft[r];
-        s->f[3 * q->k + r] += fr;
-        q->fr[r] = fr;
+        double fr = fn * n[r] + ft[r];
+        s->f[3 * k + r] += fr;
+        s->tf[r] -= fr;
     }
 }
 
@@ -265,11 +206,11 @@ static inline int clear_of_tool(double *moved, const double *gap0, int k,
     return moved[k] * (1.0 + 1e-6) < gap0[k];
 }
 
-/* The normal part at the near node q: 0 open, 1 in contact with the normal
- * q->n, the normal force in c->fn[k], its damping and spring terms in q,
- * the tangential slip increment relative to the tool ds and the penalty
- * stiffness *kn; -1 on bad input. */
-static int normal_contact(pf_form_contact *c, const step *s, near_node *q, double ds[3],
+/* The normal part at the near node q (node k): 0 open, 1 in contact with
+ * the normal q->n, the normal force in c->fn[k], the tangential slip
+ * increment relative to the tool ds and the penalty stiffness *kn; -1 on bad
+ * input. */
+static int normal_contact(pf_form_contact *c, const step *s, const near_node *q, double ds[3],
                           double *kn, char *err, size_t errlen)
 {
     const int k = q->k;
@@ -295,36 +236,31 @@ static int normal_contact(pf_form_contact *c, const step *s, near_node *q, doubl
         vn += (v[r] - s->vtool[r]) * n[r], ds[r] = dx[r] - dn * n[r];
     double spring = -*kn * gap, fn = spring - damp * vn;
     fn = fn > 0.0 ? fn : 0.0;
-    q->damp = (fn - spring) * vn * s->dt;
-    q->elastic[0] = 0.5 * spring * -gap;
-    q->terms = TERM_CONTACT;
+    c->e.damping -= (fn - spring) * vn * s->dt;
+    c->e.elastic += 0.5 * spring * -gap;
     c->fn[k] = fn;
     c->slip[k] += sqrt(dot3(ds, ds));
     return 1;
 }
 
 /* Coulomb with penalty stick kt = kn and the return map to mu N. */
-static void coulomb(pf_form_contact *c, const step *s, near_node *q, const double ds[3],
-                    double kt)
+static void coulomb(pf_form_contact *c, step *s, int k, const double n[3],
+                    const double ds[3], double kt)
 {
-    const int k = q->k;
-    double *ft = c->ft + 3 * k, mag, fd = 0.0;
-    int slip = pf_form_coulomb(ft, q->n, ds, kt, c->law.mu * c->fn[k], &fd, &mag);
-    c->status[k] = slip ? PF_FORM_SLIP : PF_FORM_STICK;
-    q->elastic[1] = 0.5 * mag * mag / kt;
-    q->friction = fd;
-    q->terms |= TERM_TANGENT | (slip ? TERM_FRICTION : 0);
-    add_force(s, q, c->fn[k], ft);
+    double *ft = c->ft + 3 * k, mag;
+    c->status[k] = pf_form_coulomb(ft, n, ds, kt, c->law.mu * c->fn[k], &c->e.friction, &mag)
+                       ? PF_FORM_SLIP
+                       : PF_FORM_STICK;
+    c->e.elastic += 0.5 * mag * mag / kt;
+    add_force(s, k, n, c->fn[k], ft);
 }
 
-/* Block slot i <- the near record at c->near + iq, as the contact-point
- * host stages vfriction_. */
-static void stage(pf_form_contact *c, const step *s, block_buf *b, int i, int iq,
+/* Block slot i <- node k, as the contact-point host stages vfriction_. */
+static void stage(pf_form_contact *c, const step *s, int i, int k, const double n[3],
                   const double ds[3])
 {
-    pf_cwork *w = &b->w;
-    const int nsv = c->user.nstatev, k = c->near[iq].k;
-    const double *n = c->near[iq].n;
+    pf_cwork *w = &c->w;
+    const int nsv = c->user.nstatev;
     double mag = sqrt(dot3(ds, ds)), t1[3];
     if (mag > 0.0)
         for (int r = 0; r < 3; r++)
@@ -343,15 +279,14 @@ static void stage(pf_form_contact *c, const step *s, block_buf *b, int i, int iq
     w->stick[i] = STICK_FORCE;
     w->ids[i] = c->labels[k];
     memcpy(w->state + (size_t)i * nsv, c->state + (size_t)k * nsv, (size_t)nsv * sizeof(double));
-    b->slot[i] = iq;
+    c->slot[i] = k;
     c->status[k] = PF_FORM_CLOSED;
 }
 
 /* Calls the law on slots 0 .. nb-1 and takes its forces back. */
-static int flush(pf_form_contact *c, const step *s, block_buf *b, int nb, char *err,
-                 size_t errlen)
+static int flush(pf_form_contact *c, step *s, int nb, char *err, size_t errlen)
 {
-    pf_cwork *w = &b->w;
+    pf_cwork *w = &c->w;
     const int nsv = c->user.nstatev;
     if (nb == 0)
         return 0;
@@ -362,8 +297,7 @@ static int flush(pf_form_contact *c, const step *s, block_buf *b, int nb, char *
         return -1;
     }
     for (int i = 0; i < nb; i++) {
-        near_node *q = c->near + b->slot[i];
-        const int k = q->k;
+        int k = c->slot[i];
         const double *n = w->dirn + 3 * i, *t1 = w->dirsl + 3 * i, *ds = w->dslip + 3 * i;
         double t2[3] = {n[1] * t1[2] - n[2] * t1[1], n[2] * t1[0] - n[0] * t1[2],
                         n[0] * t1[1] - n[1] * t1[0]};
@@ -375,11 +309,10 @@ static int flush(pf_form_contact *c, const step *s, block_buf *b, int nb, char *
                      c->labels[k], s->t->name, pf_centry_name(c->user.entry));
             return -1;
         }
-        q->friction = -dot3(ft, ds);     /* ALLFD -= f . ds, the same bits */
-        q->terms |= TERM_FRICTION;
+        c->e.friction -= dot3(ft, ds);
         memcpy(c->state + (size_t)k * nsv, w->state + (size_t)i * nsv,
                (size_t)nsv * sizeof(double));
-        add_force(s, q, c->fn[k], ft);
+        add_force(s, k, n, c->fn[k], ft);
     }
     return 0;
 }
@@ -404,50 +337,31 @@ static int begin_step(pf_form_contact *c, step *s, int nnodes, char *err, size_t
         s->dtool[r] = c->inc > 1 ? s->t->offset[r] - c->off_prev[r] : 0.0;
         s->vtool[r] = s->dtool[r] / s->dt;
         c->off_prev[r] = s->t->offset[r];
+        s->tf[r] = 0.0;
     }
     c->e.elastic = 0.0;
     return 0;
 }
 
-int pf_form_contact_begin(pf_form_contact *c, const pf_form_tool *t, int nnodes, const double *x,
-                          const double *v, const double *mass, const double *offset, double dt,
-                          double *f, char *err, size_t errlen)
-{
-    c->s = (step){t, x, v, mass, offset, dt, {0, 0, 0}, {0, 0, 0}, 0.0, 1.0, f, 0};
-    return begin_step(c, &c->s, nnodes, err, errlen);
-}
-
-int pf_form_contact_nchunks(const pf_form_contact *c)
-{
-    return c->nchunks;
-}
-
-int pf_form_contact_is_free(const pf_form_contact *c)
-{
-    return c->tool_mass > 0.0;
-}
-
-/* The first pass over chunk j: each node the tool acts on that the
+/* The first pass of an apply: each node the tool acts on that the
  * clearance test does not clear, with its distance, normal and movement
- * relative to the tool, in node order, and whether its face lies within a
- * thickness of the tool (for a free tool's share, pf_form_contact_share_mass).
- * For a free tool each node's bound is kept against that band (its gap less
- * twice its offset), so that a node cleared is outside it: M_c (share) is
- * the sum over every node, in node order, as if each distance were worked
- * out.  The test is written out here on local copies, which the compiler
- * keeps in registers across the node's stores. */
-void pf_form_contact_near(pf_form_contact *c, int j)
+ * relative to the tool, in node order (the count returned), and *mc the mass
+ * of those whose face lies within a thickness of the tool (for a free tool's
+ * share, pf_form_contact_share_mass).  For a free tool each node's bound is
+ * kept against that band (its gap less twice its offset), so that a node
+ * cleared is outside it: M_c is the sum over every node, in node order, as
+ * if each distance were worked out.  The test is written out here on local
+ * copies, which the compiler keeps in registers across the node's stores. */
+static int near_nodes(pf_form_contact *c, const step *s, int nnodes, double *mc)
 {
-    const step *s = &c->s;
-    const double *x = s->x, *v = s->v, *off = s->offset;
-    double *xprev = c->xprev, *moved = c->moved, *gap0 = c->gap0;
+    const double *x = s->x, *v = s->v, *off = s->offset, *mass = s->mass;
+    double *xprev = c->xprev, *moved = c->moved, *gap0 = c->gap0, sum = 0.0;
     const double d0 = s->dtool[0], d1 = s->dtool[1], d2 = s->dtool[2], tsize = s->tsize;
     const double band = c->tool_mass > 0.0 ? 2.0 : 0.0;
     const unsigned char *touch = s->t->touch;
-    const int moving = s->moving, k0 = j * PF_FORM_CONTACT_CHUNK;
-    const int k1 = k0 + PF_FORM_CONTACT_CHUNK < c->n ? k0 + PF_FORM_CONTACT_CHUNK : c->n;
-    near_node *q = c->near + k0;
-    for (int k = k0; k < k1; k++) {
+    const int moving = s->moving;
+    int nn = 0;
+    for (int k = 0; k < nnodes; k++) {
         double dx[3] = {0.0, 0.0, 0.0};
         if (touch && !touch[k])
             continue;   /* not on the slave surface of the tool's pair: stays open */
@@ -460,101 +374,60 @@ void pf_form_contact_near(pf_form_contact *c, int j)
             open_node(c, k);
             continue;
         }
+        near_node *q = c->near + nn++;
         double d = pf_form_tool_gap(s->t, xk, q->n);
         double size = fabs(xk[0]) + fabs(xk[1]) + fabs(xk[2]) + tsize + fabs(off[k]);
-        q->gap = d - off[k], q->k = k, q->terms = 0;
-        q->band = band > 0.0 && d < 3.0 * off[k];
+        q->gap = d - off[k], q->k = k;
         q->dx[0] = dx[0], q->dx[1] = dx[1], q->dx[2] = dx[2];
         gap0[k] = q->gap - band * off[k] - 1e-9 * size, moved[k] = 0.0;
-        q++;
+        if (band > 0.0 && d < 3.0 * off[k])
+            sum += mass[k];
     }
-    c->nnear[j] = (int)(q - (c->near + k0));
+    *mc = sum;
+    return nn;
 }
 
-/* A free tool's M_c over the near nodes of every chunk, in node order, and
- * the nodes' share beta (form_contact.h). */
-void pf_form_contact_share(pf_form_contact *c)
+/* The second pass: the law on each near node the tool touches, in node
+ * order, with the nodes' masses or, for a free tool, their two-body shares
+ * beta m (form_contact.h). */
+static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_t errlen)
 {
-    if (!(c->tool_mass > 0.0))
-        return;
-    double mc = 0.0;
-    for (int j = 0; j < c->nchunks; j++) {
-        const near_node *q = c->near + j * PF_FORM_CONTACT_CHUNK;
-        for (int i = 0; i < c->nnear[j]; i++)
-            if (q[i].band)
-                mc += c->s.mass[q[i].k];
-    }
-    c->s.beta = c->tool_mass / (c->tool_mass + mc);
-}
-
-/* The second pass over chunk j: the law on each near node in contact, in
- * node order, with the nodes' masses or, for a free tool, their two-body
- * shares beta m (form_contact.h); a user law on thread tid's block. */
-int pf_form_contact_chunk(pf_form_contact *c, int j, int tid, char *err, size_t errlen)
-{
-    const step *s = &c->s;
-    const int i0 = j * PF_FORM_CONTACT_CHUNK, user = c->law.kind == PF_FORM_LAW_USER;
-    block_buf *b = user ? &c->buf[tid] : NULL;
-    int nb = 0;
-    for (int i = i0; i < i0 + c->nnear[j]; i++) {
-        near_node *q = c->near + i;
+    double mc;
+    int nnear = near_nodes(c, s, nnodes, &mc), nb = 0;
+    s->beta = c->tool_mass > 0.0 ? c->tool_mass / (c->tool_mass + mc) : 1.0;
+    for (int i = 0; i < nnear; i++) {
+        const near_node *q = c->near + i;
         double ds[3], kn;
         int in = normal_contact(c, s, q, ds, &kn, err, errlen);
         if (in < 0)
             return -1;
         if (in == 0)
             continue;
-        if (!user) {
-            coulomb(c, s, q, ds, kn);
+        if (c->law.kind == PF_FORM_LAW_COULOMB) {
+            coulomb(c, s, q->k, q->n, ds, kn);
             continue;
         }
-        stage(c, s, b, nb++, i, ds);
-        if (nb == b->w.cap) {
-            if (flush(c, s, b, nb, err, errlen))
+        stage(c, s, nb++, q->k, q->n, ds);
+        if (nb == c->w.cap) {
+            if (flush(c, s, nb, err, errlen))
                 return -1;
             nb = 0;
         }
     }
-    return user ? flush(c, s, b, nb, err, errlen) : 0;
-}
-
-/* The sums over the nodes, each node's terms in node order as one loop over
- * them would add them: the tool's force and the energies. */
-void pf_form_contact_end(pf_form_contact *c, double tool_force[3])
-{
-    pf_form_contact_energy *e = &c->e;
-    double tf[3] = {0.0, 0.0, 0.0};
-    for (int j = 0; j < c->nchunks; j++) {
-        const near_node *q = c->near + j * PF_FORM_CONTACT_CHUNK, *q1 = q + c->nnear[j];
-        for (; q < q1; q++) {
-            if (!(q->terms & TERM_CONTACT))
-                continue;
-            e->damping -= q->damp;
-            e->elastic += q->elastic[0];
-            if (q->terms & TERM_TANGENT)
-                e->elastic += q->elastic[1];
-            if (q->terms & TERM_FRICTION)
-                e->friction += q->friction;
-            tf[0] -= q->fr[0], tf[1] -= q->fr[1], tf[2] -= q->fr[2];
-        }
-    }
-    tool_force[0] = tf[0], tool_force[1] = tf[1], tool_force[2] = tf[2];
+    return flush(c, s, nb, err, errlen);
 }
 
 int pf_form_contact_apply(pf_form_contact *c, const pf_form_tool *t, int nnodes, const double *x,
                           const double *v, const double *mass, const double *offset, double dt,
                           double *f, double tool_force[3], char *err, size_t errlen)
 {
-    if (pf_form_contact_begin(c, t, nnodes, x, v, mass, offset, dt, f, err, errlen))
+    step s = {t, x, v, mass, offset, dt, {0, 0, 0}, {0, 0, 0}, 0.0, 1.0, f, {0, 0, 0}, 0};
+    if (begin_step(c, &s, nnodes, err, errlen))
         return -1;
-    for (int j = 0; j < c->nchunks; j++)
-        pf_form_contact_near(c, j);
-    pf_form_contact_share(c);
-    for (int j = 0; j < c->nchunks; j++)
-        if (pf_form_contact_chunk(c, j, 0, err, errlen))
-            return -1;
-    pf_form_contact_end(c, tool_force);
-    return 0;
+    int rc = apply_nodes(c, &s, nnodes, err, errlen);
+    for (int r = 0; r < 3; r++)
+        tool_force[r] = s.tf[r];
+    return rc;
 }
 
 int pf_form_contact_check_clear(const pf_form_tool *t, int nnodes, const double *x,

@@ -23,8 +23,7 @@
  * mu N (slip); the slip beyond the elastic part, (|f_trial| - mu N) / kt,
  * dissipates mu N times its length (ALLFD).
  *
- * apply never allocates: open sizes everything for nnodes (and threads for
- * the threads' block buffers of a user law). */
+ * apply never allocates: open sizes everything for nnodes. */
 #ifndef PF_DRIVER_HOSTS_FORM_CONTACT_H
 #define PF_DRIVER_HOSTS_FORM_CONTACT_H
 
@@ -35,7 +34,6 @@
 
 #define PF_FORM_CONTACT_ALPHA 0.1   /* kn = alpha M / dt^2 before SCALE PENALTY */
 #define PF_FORM_CONTACT_NBLOCK 64   /* nodes per subroutine call by default */
-#define PF_FORM_CONTACT_CHUNK 128   /* nodes of a chunk, the parallel passes' unit (below) */
 
 typedef enum {
     PF_FORM_LAW_COULOMB,    /* mu, the host's penalty stick */
@@ -113,38 +111,6 @@ void pf_form_contact_share_mass(pf_form_contact *c, double tool_mass);
 int pf_form_contact_apply(pf_form_contact *c, const pf_form_tool *t, int nnodes, const double *x,
                           const double *v, const double *mass, const double *offset, double dt,
                           double *f, double tool_force[3], char *err, size_t errlen);
-
-/* The same increment in passes over chunks of nodes (chunk j: nodes j
- * PF_FORM_CONTACT_CHUNK .. (j + 1) PF_FORM_CONTACT_CHUNK - 1), for a host
- * that deals the chunks out to its threads:
- *   begin          one thread: apply's arguments (kept until end), the tool's motion;
- *   near(j)        every chunk once, any thread: which nodes the clearance
- *                  bound does not clear, their distances;
- *   share          one thread, after every chunk's near: a free tool's mass
- *                  share (nothing for a fixed tool: chunk may follow near at once);
- *   chunk(j, tid)  every chunk once, thread tid (< threads): each node's
- *                  forces added to f, its state, its terms of the sums;
- *   end            one thread, after every chunk: tool_force and the energies,
- *                  each node's terms added in node order.
- * Chunks of different tools may run at once; the forces of several tools on
- * a node are added in the order its chunk calls give.  Every answer, sums
- * included, is the same bits for any split of the chunks: what a node gets
- * depends on that node alone, and a user law is called on the chunk's
- * nodes in contact, nblock at a time, in node order (a block never spans
- * two chunks).  begin and chunk: 0, or -1 with a message as apply's. */
-int pf_form_contact_begin(pf_form_contact *c, const pf_form_tool *t, int nnodes, const double *x,
-                          const double *v, const double *mass, const double *offset, double dt,
-                          double *f, char *err, size_t errlen);
-void pf_form_contact_near(pf_form_contact *c, int j);
-void pf_form_contact_share(pf_form_contact *c);
-int pf_form_contact_chunk(pf_form_contact *c, int j, int tid, char *err, size_t errlen);
-void pf_form_contact_end(pf_form_contact *c, double tool_force[3]);
-int pf_form_contact_nchunks(const pf_form_contact *c);
-/* Whether share has work (a free tool, pf_form_contact_share_mass). */
-int pf_form_contact_is_free(const pf_form_contact *c);
-/* Buffers for chunk's threads 0 .. nth - 1 (a user law's blocks; open makes
- * thread 0's): 0, or -1 out of memory. */
-int pf_form_contact_threads(pf_form_contact *c, int nth);
 
 /* 0, or -1 naming the first node the tool touches (labels[k], NULL: k + 1)
  * whose face (x, offset as for apply) starts inside it: the pair would start

@@ -42,14 +42,6 @@ struct pf_form_run {
     double *tool_f;         /* 3 per tool: force of the blank on it */
     double *wterm;          /* 3 per node: the work of its dof's external force this increment */
     double wk_rot;          /* the shells' rotations' share of that work */
-    /* The contact's chunks of nodes (every tool's: form_contact.h) and its
-     * first free tool (nt: none), whose chunk pass waits for its share. */
-    int nchunk, free0;
-    /* Errors of the serial parts of the contact: a tool's begin (in the
-     * meeting after the nodal update; nothing is then applied) and the
-     * plies' (after the tools, on the thread that ends their sums). */
-    int begin_rc, ply_rc;
-    char begin_err[1024], ply_err[2048];
     pf_form_energy en;
     double t, dt, dt_prev, t_end;
     double t_out;           /* the time the increment lands on when lands */
@@ -64,11 +56,8 @@ struct pf_form_run {
      * fields the other writes (the clock, the energies) at every store. */
     _Alignas(64) meeting meet;
     /* What is not yet claimed, [lo, hi) packed as lo << 32 | hi (claim):
-     * the nodal update's chunks of nodes, the element pass's blocks, the
-     * contact's chunks in its first pass and in its second (a free tool's);
-     * and the contact chunks done in the last of them (pass_contact). */
-    _Alignas(64) _Atomic unsigned long long chunks, unclaimed, cnear, capply;
-    _Atomic int cdone;
+     * the nodal update's chunks of nodes and the element pass's blocks. */
+    _Alignas(64) _Atomic unsigned long long chunks, unclaimed;
     _Alignas(64) int quit;
     /* The workers wait at this gate until every one has started (gate 1),
      * so that when one cannot start the others are told to quit (gate 2)
@@ -82,11 +71,9 @@ struct worker {
     pf_form_run *r;
     pthread_t id;
     int tid, failed_block;
-    int cfail;              /* the lowest tool x chunk whose contact failed here (-1: none) */
     long spin_ns;           /* this thread's spin budget at a meeting */
     pf_xblock w;
     char err[1024];         /* a shell's message names its section's file:line */
-    char cerr[1024];        /* cfail's message */
 };
 
 /* Displacement bc: u(t) = value x amp(t), ramped over the step without an
@@ -234,13 +221,11 @@ static void pass_blocks(worker *w)
 }
 
 static void pass_nodes(worker *w);
-static void after_nodes(pf_form_run *r);
-static void pass_contact(worker *w);
+static void advance_clock(pf_form_run *r);
 
 /* An increment on every thread: the nodes moved (chunks claimed from
- * both ends), the clock advanced, the contact (chunks claimed alike), the
- * element pass; the main thread's share (increment) meets them at the same
- * points. */
+ * both ends), the clock advanced, the element pass; the main thread's share
+ * (increment) meets them at the same three points. */
 static void *worker_main(void *arg)
 {
     worker *w = arg;
@@ -256,12 +241,13 @@ static void *worker_main(void *arg)
         if (w->r->quit)
             return NULL;
         pass_nodes(w);
-        meet(w, after_nodes);
-        pass_contact(w);
+        meet(w, advance_clock);
         pass_blocks(w);
         meet(w, NULL);
     }
 }
+
+static int external_forces(pf_form_run *r, char *err, size_t errlen);
 
 /* The work of the external forces over the increment, summed over the
  * degrees of freedom in their order (as one loop over them would). */
@@ -276,28 +262,16 @@ static void add_work(pf_form_run *r)
     r->en.allwk += wk;
 }
 
-/* The contact's error, after the elements' (as one thread would meet
- * them): a tool's begin, else the lowest failing tool and chunk (the
- * failures of one tool in node order, the tools in their order), else the
- * plies'.  NULL: none. */
-static const char *contact_error(const pf_form_run *r)
-{
-    int cf = -1, who = -1;
-    for (int i = 0; i < r->nth; i++)
-        if (r->wk[i].cfail >= 0 && (cf < 0 || r->wk[i].cfail < cf))
-            cf = r->wk[i].cfail, who = i;
-    return r->begin_rc ? r->begin_err : cf >= 0 ? r->wk[who].cerr : r->ply_rc ? r->ply_err : NULL;
-}
-
-/* The contact and all blocks; the error of the lowest failing block is
- * reported.  The contact at the new positions needs no element force, and
- * the element forces none of it: the threads take its chunks first, then
- * the blocks.  The internal forces are assembled at the next increment's
- * nodal update. */
+/* All blocks; the error of the lowest failing block is reported.  The
+ * external forces at the same positions (contact, loads) need no element
+ * force: this thread works them out while the others start on the blocks,
+ * and their error comes after the elements'.  The internal forces are
+ * assembled at the next increment's nodal update. */
 static int element_pass(pf_form_run *r, char *err, size_t errlen)
 {
-    pass_contact(&r->wk[0]);
+    char ext_err[2048];
     add_work(r);
+    int ext = external_forces(r, ext_err, sizeof ext_err);
     pass_blocks(&r->wk[0]);
     meet(&r->wk[0], NULL);
     int fb = -1, who = -1;
@@ -308,10 +282,9 @@ static int element_pass(pf_form_run *r, char *err, size_t errlen)
         snprintf(err, errlen, "increment %ld, t = %g: %s", r->en.inc, r->t, r->wk[who].err);
         return -1;
     }
-    const char *ce = contact_error(r);
-    if (ce)
-        snprintf(err, errlen, "%s", ce);
-    return ce ? -1 : 0;
+    if (ext)
+        snprintf(err, errlen, "%s", ext_err);
+    return ext ? -1 : 0;
 }
 
 static int meeting_init(meeting *m, unsigned n)
@@ -581,7 +554,7 @@ static void move_nodes(pf_form_run *r, int k0, int k1)
             }
             double dxc = 0.5 * ((first ? 0.0 : dtp * vold) + dt * vnew);
             wterm[q] = (fload[q] + react[q]) * dxc;   /* contact is inside the system */
-            fext[q] = fload[q] = 0.0;   /* for after_nodes and the contact: see there */
+            fext[q] = fload[q] = 0.0;   /* for external_forces: see there */
             v[q] = vnew;
             x[q] += dt * vnew;
         }
@@ -614,6 +587,13 @@ static void pass_nodes(worker *w)
     }
 }
 
+/* After the nodal update, before the element pass (meet's serial part). */
+static void advance_clock(pf_form_run *r)
+{
+    r->t = r->lands ? r->t_out : r->t + r->dt;
+    r->en.inc++;
+}
+
 /* A tool with a direction neither prescribed nor fixed: it has a mass. */
 static int tool_is_free(const pf_form_run *r, int k)
 {
@@ -621,103 +601,32 @@ static int tool_is_free(const pf_form_run *r, int k)
     return p[0] < 0 || p[1] < 0 || p[2] < 0;
 }
 
-/* After the nodal update, before the contact and the element pass (meet's
- * serial part): the clock; the concentrated loads at the new time, onto the
- * zeros the nodal update left in fext and fload (each node's by the thread
- * that moved it, in its cache, rather than this thread clearing them all;
- * fload gets the loads alone, the same sums); the tools at their new
- * offsets, their contact begun. */
-static void after_nodes(pf_form_run *r)
+/* Concentrated loads and contact at the new positions: f_ext^{n+1}, onto
+ * the zeros the nodal update left in fext and fload (each node's by the
+ * thread that moved it, in its cache, rather than this thread clearing
+ * them all); fload gets the loads alone, the same sums. */
+static int external_forces(pf_form_run *r, char *err, size_t errlen)
 {
     const pf_form_job *j = r->job;
-    r->t = r->lands ? r->t_out : r->t + r->dt;
-    r->en.inc++;
     for (int c = 0; c < j->ncl; c++) {
         const pf_form_cload *cl = &j->cl[c];
         int q = 3 * node_of(r, cl->node, cl->tool) + cl->dof;
         double f = cl->value * pf_form_amp_value(cl->amp, r->t);
         r->fext[q] += f, r->fload[q] += f;
     }
-    r->begin_rc = 0;
-    for (int k = 0; k < r->nt && !r->begin_rc; k++) {
+    for (int k = 0; k < r->nt; k++) {
         pf_form_tool *t = &r->tool[k];
         for (int i = 0; i < 3; i++)
             t->offset[i] = r->x[3 * (r->nn + k) + i] - t->ref[i];
-        r->begin_rc = pf_form_contact_begin(r->contact[k], t, r->nn, r->x, r->v, r->m,
-                                            r->half_t, r->dt, r->fext, r->begin_err,
-                                            sizeof r->begin_err);
-    }
-}
-
-/* Tool k's contact on chunk j, on thread w; a failure kept when it is the
- * lowest of this thread's (the message of a higher one is dropped). */
-static void contact_chunk(worker *w, int k, int j)
-{
-    pf_form_run *r = w->r;
-    char spare[256];
-    int rank = k * r->nchunk + j, keep = w->cfail < 0 || rank < w->cfail;
-    if (pf_form_contact_chunk(r->contact[k], j, w->tid, keep ? w->cerr : spare,
-                              keep ? sizeof w->cerr : sizeof spare) && keep)
-        w->cfail = rank;
-}
-
-/* The free tools' shares, once every chunk's first pass is done (meet's
- * serial part). */
-static void share_tools(pf_form_run *r)
-{
-    for (int k = r->free0; k < r->nt; k++)
-        pf_form_contact_share(r->contact[k]);
-}
-
-/* After the last chunk: each tool's force and energies, summed in node
- * order, the force onto its reference point after its loads; then the
- * contact between the plies (onto fext after the tools). */
-static void finish_contact(pf_form_run *r)
-{
-    for (int k = 0; k < r->nt; k++) {
         double *tf = r->tool_f + 3 * k;
-        pf_form_contact_end(r->contact[k], tf);
+        if (pf_form_contact_apply(r->contact[k], t, r->nn, r->x, r->v, r->m, r->half_t, r->dt,
+                                  r->fext, tf, err, errlen))
+            return -1;
         for (int i = 0; i < 3; i++)
             r->fext[3 * (r->nn + k) + i] += tf[i];
     }
-    pf_form_plies *pl = r->job->step.pl;
-    r->ply_rc = pl ? pf_form_plies_apply(pl, r->x, r->v, r->m, r->dt, r->fext, r->ply_err,
-                                         sizeof r->ply_err)
-                   : 0;
-}
-
-/* This thread's share of the contact.  First pass: the chunks claimed from
- * both ends (as the nodal update's), each chunk's nodes against every tool
- * in order, and the second pass at once for the fixed tools before the
- * first free one (nothing to wait for).  A free tool's second pass needs
- * its mass share, a sum over every chunk: a meeting, then its chunks
- * claimed again.  A node's forces are thus added in the tools' order, by
- * the thread that has its chunk.  The thread that completes the last chunk
- * (the counts of both threads in) adds up the sums, in node order, while
- * the other starts on the blocks. */
-static void pass_contact(worker *w)
-{
-    pf_form_run *r = w->r;
-    const int nt = r->nt, f0 = r->free0, tid = w->tid;
-    int mine = 0;
-    w->cfail = -1;
-    if (r->begin_rc)
-        return;
-    for (int j; (j = claim(&r->cnear, tid)) >= 0; mine++)
-        for (int k = 0; k < nt; k++) {
-            pf_form_contact_near(r->contact[k], j);
-            if (k < f0)
-                contact_chunk(w, k, j);
-        }
-    if (f0 < nt) {
-        meet(w, share_tools);
-        mine = 0;
-        for (int j; (j = claim(&r->capply, tid)) >= 0; mine++)
-            for (int k = f0; k < nt; k++)
-                contact_chunk(w, k, j);
-    }
-    if (mine > 0 && atomic_fetch_add(&r->cdone, mine) + mine == r->nchunk)
-        finish_contact(r);
+    pf_form_plies *pl = j->step.pl;
+    return pl ? pf_form_plies_apply(pl, r->x, r->v, r->m, r->dt, r->fext, err, errlen) : 0;
 }
 
 static void energies(pf_form_run *r)
@@ -760,12 +669,9 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
     r->lands = r->dt == t_out - r->t, r->t_out = t_out;
     atomic_store(&r->chunks, (unsigned long long)((r->ntot + NODE_CHUNK - 1) / NODE_CHUNK));
     atomic_store(&r->unclaimed, (unsigned long long)all_blocks(r));   /* [0, all) */
-    atomic_store(&r->cnear, (unsigned long long)r->nchunk);
-    atomic_store(&r->capply, (unsigned long long)r->nchunk);
-    atomic_store(&r->cdone, 0);
     meet(&r->wk[0], NULL);      /* the workers start */
     pass_nodes(&r->wk[0]);
-    meet(&r->wk[0], after_nodes);
+    meet(&r->wk[0], advance_clock);
     if (element_pass(r, err, errlen))
         return -1;
     r->dte_blocks = r->blocks_all;
@@ -844,8 +750,6 @@ static int setup_tools(pf_form_run *r, char *err, size_t errlen)
             area[m->conn[4 * e + a]] += r->mb->area0[e] / nen;
     }
     int rc = 0;
-    r->nchunk = (r->nn + PF_FORM_CONTACT_CHUNK - 1) / PF_FORM_CONTACT_CHUNK;
-    r->free0 = r->nt;
     for (int k = 0; rc == 0 && k < r->nt; k++) {
         r->tool[k] = j->tools[k].tool;
         pf_form_law law = j->tools[k].law;
@@ -854,15 +758,8 @@ static int setup_tools(pf_form_run *r, char *err, size_t errlen)
              pf_form_contact_check_clear(&r->tool[k], r->nn, r->x, r->half_t, m->node_id, err,
                                          errlen) ||
              pf_form_contact_open(&r->contact[k], r->nn, &law, err, errlen);
-        if (rc == 0 && pf_form_contact_threads(r->contact[k], r->nth)) {
-            snprintf(err, errlen, "tool %s: out of memory for the blocks of %d threads",
-                     r->tool[k].name, r->nth);
-            rc = -1;
-        }
-        if (rc == 0 && tool_is_free(r, k)) {    /* its penalty on the two-body masses */
+        if (rc == 0 && tool_is_free(r, k))  /* its penalty on the two-body masses */
             pf_form_contact_share_mass(r->contact[k], j->tools[k].mass);
-            r->free0 = r->free0 < k ? r->free0 : k;
-        }
         for (int i = 0; i < 3; i++)
             r->x[3 * (r->nn + k) + i] = r->tool[k].ref[i] + r->tool[k].offset[i];
         for (int i = 0; rc == 0 && i < 3; i++)
