@@ -14,15 +14,7 @@
 
 #include "driver/cases/form_case.h"
 #include "driver/hosts/form_amp.h"
-
-/* |x - y| <= tol, both printed when not. */
-static void near(double x, double y, double tol)
-{
-    if (!(fabs(x - y) <= tol)) {
-        print_error("%.17g against %.17g (tolerance %.3g)\n", x, y, tol);
-        fail();
-    }
-}
+#include "tests/support/check.h"
 
 static double T[] = {0.0, 0.01, 0.05, 0.2};
 static double A[] = {0.0, 1.0, -0.5, 2.0};
@@ -70,10 +62,10 @@ static void test_smooth_values(void **state)
         for (int k = 0; k < 3; k++) {
             double t = T[i] + xi[k] * (T[i + 1] - T[i]);
             double want = A[i] + (A[i + 1] - A[i]) * s[k];
-            near(pf_form_amp_value(&a, t), want, 1e-14);
+            PF_ASSERT_NEAR(pf_form_amp_value(&a, t), want, 1e-14);
         }
     for (int i = 0; i < NP; i++)
-        near(pf_form_amp_value(&a, T[i]), A[i], 1e-15);
+        PF_ASSERT_NEAR(pf_form_amp_value(&a, T[i]), A[i], 1e-15);
     assert_true(pf_form_amp_value(&a, -1.0) == A[0]);
     assert_true(pf_form_amp_value(&a, 5.0) == A[NP - 1]);
 }
@@ -93,7 +85,7 @@ static void test_smooth_derivatives(void **state)
             double x = k / 20.0, t = T[i] + x * dt;
             double fd = (pf_form_amp_value(&a, t + h) - pf_form_amp_value(&a, t - h)) / (2 * h);
             double exact = 30 * x * x * (1 - x) * (1 - x) * da / dt;
-            near(fd, exact, 1e-6 * fabs(da / dt));
+            PF_ASSERT_NEAR(fd, exact, 1e-6 * fabs(da / dt));
         }
     }
     /* Near a point S(xi) = 10 xi^3 + O(xi^4): a side's difference over h is
@@ -110,7 +102,7 @@ static void test_smooth_derivatives(void **state)
         assert_true(fabs(f0 - fm) / h <= bm);
         assert_true(fabs(fp - 2 * f0 + fm) / (h * h) <= (bp + bm) / h);
         if (i + 1 < NP)    /* the linear amplitude's slope leaving the point: dA / dt */
-            near((pf_form_amp_value(&lin, T[i] + h) - A[i]) / h, dap / dtp, 1e-9 * fabs(dap / dtp));
+            PF_ASSERT_NEAR((pf_form_amp_value(&lin, T[i] + h) - A[i]) / h, dap / dtp, 1e-9 * fabs(dap / dtp));
     }
 }
 
@@ -156,7 +148,7 @@ static void test_reader(void **state)
         }
         assert_int_equal(fc.namp, 1);
         assert_int_equal(fc.amp[0].definition, want[k]);
-        near(pf_form_amp_value(&fc.amp[0], 2.5e-5),
+        PF_ASSERT_NEAR(pf_form_amp_value(&fc.amp[0], 2.5e-5),
                             want[k] == PF_FORM_AMP_TABULAR ? 0.25 : 53.0 / 512, 1e-15);
         pf_form_case_free(&fc);
     }
