@@ -11,10 +11,13 @@
 #include <cmocka.h>
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "driver/cases/form_case.h"
+#include "driver/hosts/form_meet.h"
 #include "tests/support/form.h"
 
 #define STEP_TIME 0.002     /* 400 increments: the holder and the die on the blank */
@@ -149,11 +152,80 @@ static void test_stable_from_blocks(void **state)
     pf_form_case_free(&fc);
 }
 
+/* The meeting (form_meet.h) on three threads: after each meeting every
+ * thread sees what the others wrote before it and what the serial part
+ * wrote, run once per meeting.  One thread in 50 comes 2 ms late (past
+ * PF_FORM_YIELD_NS): the others go to sleep and must be woken. */
+#define MEET_THREADS 3
+#define MEETINGS 2000
+
+typedef struct {
+    pf_form_meeting m;
+    long serial_runs;                   /* written by the serial part alone */
+    long seen[MEET_THREADS];            /* each thread's meetings so far */
+    int bad[MEET_THREADS];
+} meet_test;
+
+typedef struct {
+    meet_test *t;
+    int tid;
+} meet_arg;
+
+static void count_meeting(void *arg)
+{
+    meet_test *t = arg;
+    t->serial_runs++;
+}
+
+static void *meet_thread(void *arg)
+{
+    meet_arg *a = arg;
+    meet_test *t = a->t;
+    for (long i = 1; i <= MEETINGS; i++) {
+        if (i % 50 == a->tid + 1) {
+            struct timespec late = {0, 2 * PF_FORM_YIELD_NS};
+            nanosleep(&late, NULL);
+        }
+        t->seen[a->tid] = i;
+        pf_form_meet(&t->m, count_meeting, t);
+        for (int k = 0; k < MEET_THREADS; k++)
+            t->bad[a->tid] += t->seen[k] < i;
+        t->bad[a->tid] += t->serial_runs != i;
+        pf_form_meet(&t->m, NULL, NULL);   /* nobody writes before all have read */
+    }
+    return NULL;
+}
+
+static void test_meeting(void **state)
+{
+    (void)state;
+    meet_test t;
+    memset(&t, 0, sizeof t);
+    assert_int_equal(pf_form_meeting_init(&t.m, MEET_THREADS), 0);
+    pthread_t id[MEET_THREADS];
+    meet_arg a[MEET_THREADS];
+    for (int k = 0; k < MEET_THREADS; k++) {
+        a[k] = (meet_arg){&t, k};
+        if (k > 0)
+            assert_int_equal(pthread_create(&id[k], NULL, meet_thread, &a[k]), 0);
+    }
+    meet_thread(&a[0]);
+    for (int k = 1; k < MEET_THREADS; k++)
+        assert_int_equal(pthread_join(id[k], NULL), 0);
+    pf_form_meeting_destroy(&t.m);
+    assert_int_equal(t.serial_runs, MEETINGS);
+    for (int k = 0; k < MEET_THREADS; k++) {
+        assert_int_equal(t.seen[k], MEETINGS);
+        assert_int_equal(t.bad[k], 0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_threads_bits),
         cmocka_unit_test(test_stable_from_blocks),
+        cmocka_unit_test(test_meeting),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

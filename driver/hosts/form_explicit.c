@@ -1,5 +1,6 @@
 #include "driver/hosts/form_explicit.h"
 
+#include "driver/hosts/form_meet.h"
 #include "driver/hosts/form_viscous.h"
 
 #include <math.h>
@@ -8,24 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 typedef struct worker worker;
-
-/* The threads' meeting point, a barrier that spins before it sleeps.  An
- * increment's phases last 0.05-1 ms, and a thread asleep on a futex takes
- * tens of microseconds to wake on an idle core (a halted virtual CPU
- * more).  Each thread spins at most its budget, halved when the spin was
- * in vain (the partner had no core on a loaded machine, or the main thread
- * was writing the outputs) and grown by a quarter up to SPIN_MAX_NS when
- * it met: where fewer than about three spins in four pay, the threads
- * soon sleep at once on the condition variable. */
-typedef struct {
-    atomic_uint arrived, gen;   /* threads at the meeting; meetings held */
-    unsigned n;
-    pthread_mutex_t mu;
-    pthread_cond_t cv;
-} meeting;
 
 /* The blank's nodes, then one node per tool (its reference point): the same
  * update moves both. */
@@ -54,7 +39,7 @@ struct pf_form_run {
     /* The meeting and the claims each on cache lines of their own: a
      * thread spinning at the meeting would otherwise pull in the line of
      * fields the other writes (the clock, the energies) at every store. */
-    _Alignas(64) meeting meet;
+    _Alignas(64) pf_form_meeting meet;
     /* What is not yet claimed, [lo, hi) packed as lo << 32 | hi (claim):
      * the nodal update's chunks of nodes and the element pass's blocks. */
     _Alignas(64) _Atomic unsigned long long chunks, unclaimed;
@@ -71,7 +56,6 @@ struct worker {
     pf_form_run *r;
     pthread_t id;
     int tid, failed_block;
-    long spin_ns;           /* this thread's spin budget at a meeting */
     pf_xblock w;
     char err[1024];         /* a shell's message names its section's file:line */
 };
@@ -98,73 +82,16 @@ static int node_of(const pf_form_run *r, int node, int tool)
 
 /* ---- the threads' meeting point ---- */
 
-#define SPIN_MAX_NS 300000L
-#define SPIN_MIN_NS 2000L
-
-static void cpu_relax(void)
-{
-#if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#endif
-}
-
-static long elapsed_ns(const struct timespec *t0)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (t.tv_sec - t0->tv_sec) * 1000000000L + (t.tv_nsec - t0->tv_nsec);
-}
-
-/* 1 once meeting g is over within w's budget, 0 when it is time to sleep. */
-static int spin_past(meeting *m, unsigned g, worker *w)
-{
-    struct timespec t0;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    for (unsigned i = 1;; i++) {
-        if (atomic_load_explicit(&m->gen, memory_order_acquire) != g) {
-            w->spin_ns += w->spin_ns / 4;
-            if (w->spin_ns > SPIN_MAX_NS)
-                w->spin_ns = SPIN_MAX_NS;
-            return 1;
-        }
-        cpu_relax();
-        if (i % 16 == 0 && elapsed_ns(&t0) > w->spin_ns) {
-            w->spin_ns = w->spin_ns > 2 * SPIN_MIN_NS ? w->spin_ns / 2 : SPIN_MIN_NS;
-            return 0;
-        }
-    }
-}
-
 /* Every thread of the run calls it, w its own; the last to arrive calls
- * serial(r) (when not NULL) before it lets the others go, so that what
- * serial writes is seen by all after the meeting.  On one thread, just
- * serial(r). */
-static void meet(worker *w, void (*serial)(pf_form_run *))
+ * serial(r) (when not NULL) before it lets the others go (form_meet.h).
+ * On one thread, just serial(r). */
+static void meet(worker *w, void (*serial)(void *))
 {
     pf_form_run *r = w->r;
-    meeting *m = &r->meet;
-    if (r->nth <= 1) {
-        if (serial)
-            serial(r);
-        return;
-    }
-    unsigned g = atomic_load_explicit(&m->gen, memory_order_acquire);
-    if (atomic_fetch_add_explicit(&m->arrived, 1, memory_order_acq_rel) + 1 == m->n) {
-        if (serial)
-            serial(r);
-        atomic_store_explicit(&m->arrived, 0, memory_order_relaxed);
-        pthread_mutex_lock(&m->mu);
-        atomic_store_explicit(&m->gen, g + 1, memory_order_release);
-        pthread_cond_broadcast(&m->cv);
-        pthread_mutex_unlock(&m->mu);
-        return;
-    }
-    if (spin_past(m, g, w))
-        return;
-    pthread_mutex_lock(&m->mu);
-    while (atomic_load_explicit(&m->gen, memory_order_acquire) == g)
-        pthread_cond_wait(&m->cv, &m->mu);
-    pthread_mutex_unlock(&m->mu);
+    if (r->nth > 1)
+        pf_form_meet(&r->meet, serial, r);
+    else if (serial)
+        serial(r);
 }
 
 /* ---- the element pass, on nth threads (blocks claimed from both ends) ---- */
@@ -221,7 +148,7 @@ static void pass_blocks(worker *w)
 }
 
 static void pass_nodes(worker *w);
-static void advance_clock(pf_form_run *r);
+static void advance_clock(void *arg);
 
 /* An increment on every thread: the nodes moved (chunks claimed from
  * both ends), the clock advanced, the element pass; the main thread's share
@@ -287,29 +214,9 @@ static int element_pass(pf_form_run *r, char *err, size_t errlen)
     return ext ? -1 : 0;
 }
 
-static int meeting_init(meeting *m, unsigned n)
-{
-    atomic_init(&m->arrived, 0);
-    atomic_init(&m->gen, 0);
-    m->n = n;
-    if (pthread_mutex_init(&m->mu, NULL))
-        return -1;
-    if (pthread_cond_init(&m->cv, NULL)) {
-        pthread_mutex_destroy(&m->mu);
-        return -1;
-    }
-    return 0;
-}
-
-static void meeting_destroy(meeting *m)
-{
-    pthread_mutex_destroy(&m->mu);
-    pthread_cond_destroy(&m->cv);
-}
-
 static int start_threads(pf_form_run *r, char *err, size_t errlen)
 {
-    if (r->nth > 1 && meeting_init(&r->meet, (unsigned)r->nth)) {
+    if (r->nth > 1 && pf_form_meeting_init(&r->meet, (unsigned)r->nth)) {
         snprintf(err, errlen, "cannot set up %d threads", r->nth);
         return -1;
     }
@@ -327,7 +234,7 @@ static int start_threads(pf_form_run *r, char *err, size_t errlen)
     if (rc) {   /* the ones started quit at the gate */
         for (int k = 1; k < i - 1; k++)
             pthread_join(r->wk[k].id, NULL);
-        meeting_destroy(&r->meet);
+        pf_form_meeting_destroy(&r->meet);
     }
     if (rc || r->nth == 1) {   /* no worker at the gate: else stop_threads */
         r->nth = 1;
@@ -346,7 +253,7 @@ static void stop_threads(pf_form_run *r, int started)
     meet(&r->wk[0], NULL);
     for (int i = 1; i < r->nth; i++)
         pthread_join(r->wk[i].id, NULL);
-    meeting_destroy(&r->meet);
+    pf_form_meeting_destroy(&r->meet);
     pthread_mutex_destroy(&r->gate_mu);
     pthread_cond_destroy(&r->gate_cv);
 }
@@ -588,8 +495,9 @@ static void pass_nodes(worker *w)
 }
 
 /* After the nodal update, before the element pass (meet's serial part). */
-static void advance_clock(pf_form_run *r)
+static void advance_clock(void *arg)
 {
+    pf_form_run *r = arg;
     r->t = r->lands ? r->t_out : r->t + r->dt;
     r->en.inc++;
 }
@@ -701,7 +609,7 @@ static int alloc_run(pf_form_run *r)
         !r->tool_f || !r->wk)
         return -1;
     for (int i = 0; i < r->nth; i++) {
-        r->wk[i].r = r, r->wk[i].tid = i, r->wk[i].spin_ns = SPIN_MAX_NS;
+        r->wk[i].r = r, r->wk[i].tid = i;
         if (pf_form_membrane_work(r->mb, &r->wk[i].w))
             return -1;
     }
