@@ -333,8 +333,9 @@ study-buckle: $(BUILD)/tests/test_form_buckle
 	@PF_BUCKLE_STUDY=1 $(BUILD)/tests/test_form_buckle
 
 # The gap self-tests' interval coverage at 60 twins a scenario, the readings
-# 120 (docs/gap.md, Measured guarantees), each family checked against the
-# 90-98 % band widened by two binomial standard errors; minutes of CPU, so
+# 120 (docs/gap.md, Measured guarantees), each family's coverage placed by
+# its exact (Clopper-Pearson) 95 % interval against the 90-98 % band: inside,
+# cannot place, or outside (scripts/clopper_pearson.py); minutes of CPU, so
 # not in make test.
 .PHONY: coverage-gap
 coverage-gap: all

@@ -388,6 +388,7 @@ static const struct {
     {NULL, "QG", "a shear-stiffness temperature", PF_GAP_DETECT_WOVEN_STIFFNESS},
     {NULL, "DGLOCK", "a locking-angle temperature", PF_GAP_DETECT_WOVEN_LOCKING},
     {NULL, "OFFSET", "a pivot offset", PF_GAP_DETECT_NEVER},
+    {"PF_BEND_VK", "mc", "a shear thinning", PF_GAP_DETECT_THINNING},
     {"PF_WOVEN", "tauf", "an inter-yarn friction", PF_GAP_DETECT_WOVEN_FRICTION},
     {"PF_WOVEN", "eta", "a matrix viscosity", PF_GAP_DETECT_WOVEN_RATE},
     {"PF_WOVEN", "qv", "a viscosity temperature", PF_GAP_DETECT_WOVEN_TEMPERATURE},

@@ -356,6 +356,11 @@ int pf_gap_twin_text(const char *dir, const char *name, const char *text);
 #define PF_GAP_DETECT_WOVEN_RATE 2.4
 #define PF_GAP_DETECT_WOVEN_TEMPERATURE 0.6
 #define PF_GAP_DETECT_WOVEN_LOCKING 0.8
+/* Bending shear thinning (the cross model's mc of PF_BEND_VK against a
+ * constant viscosity; the bending self-test's thinning twins, 60, one speed
+ * held out): accepted on every one of the 49 from 8.59 in the report's
+ * size (the largest miss 6.29). */
+#define PF_GAP_DETECT_THINNING 8.6
 /* A rotation-bending pivot offset scales the curvature, kappa = phi /
  * (L + OFFSET), and every law on the menu takes a scale up in its own
  * parameters on one bending length: its 60 twins (OFFSET 0.5-10 mm on

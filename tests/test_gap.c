@@ -290,8 +290,11 @@ static void family_recovered(const char *buf, const char *name, double min_score
  * the bending twins also hide a fixture friction (menu {friction, vk}) and a
  * temperature dependence of the viscosity (three temperatures, base
  * isothermal VK, menu {temperature, shear thinning}), where nothing hidden
- * must not be answered either.  The procedure's shrink (20 more diagnoses a
- * scored twin, reported, never asserted here) is left to the large runs. */
+ * must not be answered either, and a shear thinning (the cross model against
+ * a constant viscosity, base VK, menu {cross with nc fixed, with nc free, a
+ * Maxwell branch}), where a constant viscosity must not be answered.  The
+ * procedure's shrink (20 more diagnoses a scored twin, reported, never
+ * asserted here) is left to the large runs. */
 static void test_selftest(void **state)
 {
     (void)state;
@@ -303,38 +306,99 @@ static void test_selftest(void **state)
     family_recovered(buf, "friction", 4, "fixture friction (menu {friction, vk})");
     family_recovered(buf, "temperature", 3, "temperature (menu {temperature, shear thinning})");
     assert_true(key(buf, "false_positive_rate_three_temperatures") <= 0.1);
+    family_recovered(buf, "thinning", 4,
+                     "shear thinning (menu {cross, nc fixed; cross, nc free; Maxwell branch})");
+    assert_true(key(buf, "none_s_twins") >= 8 && key(buf, "false_positive_rate_thinning") <= 0.1);
 }
 
-/* The woven twins (calib/selftest/gap_selftest_woven.c) in a small configuration:
- * hidden inter-yarn friction and hidden matrix viscosity each recovered,
- * hidden intra-ply slip on the force-displacement design, and a hidden
- * temperature dependence of the viscosity, and one of the shear stiffness
- * (QG), on the thermal design (every curve at 180, 200 and 220 C, base the
- * isothermal viscous law), where nothing hidden must not be answered
- * either, nor beside an isothermal locking (the locking angle's
- * temperature on the menu; its 4 hidden twins here are all below size 3,
- * scored by the large runs); friction's small-angle mimic
- * (fibre tension from misalignment) reported confounded with it, nothing
- * accepted when nothing is hidden, friction off the menu reported
- * unexplained. */
+/* A number of a self-test's JSON in buf that must be one: null (no twin of
+ * that kind run or scored) would pass any bound. */
+static double number(const char *buf, const char *k)
+{
+    char want[64];
+    snprintf(want, sizeof want, "\"%s\": ", k);
+    const char *p = strstr(buf, want);
+    assert_non_null(p);
+    assert_true(strncmp(p + strlen(want), "null", 4) != 0);
+    return atof(p + strlen(want));
+}
+
+/* One scenario of a self-test menu alone: `plyform gap --selftest --menu
+ * MENU --only KIND --twins N`, the same twins as the whole menu's run with
+ * --twins N, into MENU_KIND.json (kept in buf).  In the sanitizer build one
+ * twin, and only the run is checked: returns 0. */
+static int scenario(const char *menu, const char *kind, int twins, char *buf, size_t n)
+{
+    char cmd[512], err[4096], json[64];
+    snprintf(json, sizeof json, "%s_%s.json", menu, kind);
+    snprintf(cmd, sizeof cmd, "gap --selftest --menu %s --only %s --twins %d --json %%s/%s "
+             "> %%s/%s_%s.txt", menu, kind, sanitized() ? 1 : twins, json, menu, kind);
+    assert_int_equal(cli_plyform(cmd, err, sizeof err), 0);
+    cli_slurp(json, buf, n);
+    return !sanitized();
+}
+
+/* A hidden effect's twins alone: at least min_scored of size >= 3, of which
+ * >= 90 % recovered; returns 0 in the sanitizer build. */
+static int hidden_family(const char *menu, const char *kind, int twins, double min_scored,
+                         const char *what, char *buf, size_t n)
+{
+    if (!scenario(menu, kind, twins, buf, n))
+        return 0;
+    family_recovered(buf, kind, min_scored, what);
+    if (strstr(buf, "\"hidden_size_min\": "))   /* the woven summary has no sizes */
+        assert_true(number(buf, "hidden_size_min") >= 3.0);
+    return 1;
+}
+
+/* Twins with nothing hidden alone (or the effect off the menu, offmenu):
+ * nothing accepted on >= 90 % of them (reported unexplained). */
+static void nothing_family(const char *menu, const char *kind, int twins, char *buf, size_t n)
+{
+    if (!scenario(menu, kind, twins, buf, n))
+        return;
+    int off = strcmp(kind, "offmenu") == 0;
+    double r = number(buf, off ? "offmenu_detected" : "false_positive_rate");
+    print_message("  %s %s, %d twins: %s %.2f\n", menu, kind, twins,
+                  off ? "reported unexplained" : "anything accepted", r);
+    assert_true(off ? r >= 0.9 : r <= 0.1);
+}
+
+/* The woven twins (calib/selftest/gap_selftest_woven.c), each scenario
+ * alone with the count its assertion needs (the large runs in
+ * docs/gap.md): hidden inter-yarn friction and hidden matrix viscosity each
+ * recovered, hidden intra-ply slip on the force-displacement design, and a
+ * hidden temperature dependence of the viscosity, and one of the shear
+ * stiffness (QG), on the thermal design (every curve at 180, 200 and 220 C,
+ * base the isothermal viscous law), where nothing hidden must not be
+ * answered either, nor beside an isothermal locking (the locking angle's
+ * temperature on the menu; its hidden twins are scored by the large runs:
+ * at --twins 4 all four were below size 3 and asserted nothing);
+ * friction's small-angle mimic (fibre tension from misalignment) reported
+ * confounded with it, nothing accepted when nothing is hidden, friction
+ * off the menu reported unexplained. */
 static void test_selftest_woven(void **state)
 {
     (void)state;
     char buf[4096];
-    if (!selftest_rates("--menu woven --twins 4", "--menu woven --twins 1", "w", 13, buf,
-                        sizeof buf))
-        return;
-    family_recovered(buf, "friction", 2, "inter-yarn friction");
-    family_recovered(buf, "rate", 4, "matrix viscosity");
-    family_recovered(buf, "slip", 3, "intra-ply slip (force-displacement design)");
-    family_recovered(buf, "temperature", 3, "temperature (menu {temperature, friction})");
-    family_recovered(buf, "stiffness", 1,
-                     "shear-stiffness temperature (menu {stiffness, temperature, friction})");
-    assert_true(key(buf, "false_positive_rate_three_temperatures") <= 0.1);
-    assert_true(key(buf, "false_positive_rate_locking") <= 0.1);
-    double conf = key(buf, "misalignment_confounded_rate");
-    print_message("  misalignment confounded with the hidden friction: %.2f\n", conf);
-    assert_true(conf >= 0.9);
+    if (hidden_family("woven", "friction", 4, 2, "inter-yarn friction", buf,
+                      sizeof buf)) {
+        double conf = number(buf, "misalignment_confounded_rate");
+        print_message("  misalignment confounded with the hidden friction: %.2f\n", conf);
+        assert_true(conf >= 0.9);
+    }
+    hidden_family("woven", "rate", 2, 2, "matrix viscosity", buf, sizeof buf);
+    hidden_family("woven", "slip", 2, 2,
+                  "intra-ply slip (force-displacement design)", buf, sizeof buf);
+    hidden_family("woven", "temperature", 4, 3,
+                  "temperature (menu {temperature, friction})", buf, sizeof buf);
+    hidden_family("woven", "stiffness", 4, 1,
+                  "shear-stiffness temperature (menu {stiffness, temperature, friction})", buf,
+                  sizeof buf);
+    static const char *const nothing[] = {"none", "offmenu", "none_fd", "none_t", "none_l"};
+    static const int count[] = {2, 4, 1, 2, 1};
+    for (int k = 0; k < 5; k++)
+        nothing_family("woven", nothing[k], count[k], buf, sizeof buf);
 }
 
 /* The start-up twins: hidden drive inertia on the measured drive, one
@@ -374,23 +438,27 @@ static void test_selftest_readings(void **state)
     assert_true(key(buf, "pivot_twins") >= 5 && piv <= 0.1);
 }
 
-/* The interface twins (calib/selftest/gap_selftest_interface.c) in a small
- * configuration: a hidden viscous term, adhesion or Stribeck transition
- * recovered as the ladder's top (menu {viscous, adhesion, Stribeck}), and a
- * hidden temperature dependence in pulls at three temperatures (menu
- * {temperature, viscous, adhesion, Stribeck}); nothing accepted when nothing
- * is hidden (at one temperature and at three), adhesion off the menu
- * reported unexplained. */
+/* The interface twins (calib/selftest/gap_selftest_interface.c), each
+ * scenario alone (their seeds do not depend on the count: --twins N runs a
+ * kind's first N twins), each up to its second twin of size >= 3: a hidden
+ * viscous term, adhesion or Stribeck transition recovered as the ladder's
+ * top (menu {viscous, adhesion, Stribeck}), and a hidden temperature
+ * dependence in pulls at three temperatures (menu {temperature, viscous,
+ * adhesion, Stribeck}); nothing accepted when nothing is hidden (at one
+ * temperature and at three), adhesion off the menu reported unexplained. */
 static void test_selftest_interface(void **state)
 {
     (void)state;
     char buf[4096];
-    if (!selftest_rates("--menu interface --twins 8", "--menu interface --twins 1", "i", 6,
-                        buf, sizeof buf))
-        return;
-    assert_true(key(buf, "hidden_size_min") >= 3.0);
-    family_recovered(buf, "stribeck", 2, "Stribeck transition");
-    family_recovered(buf, "temperature", 2, "Arrhenius temperature dependence of mu");
+    hidden_family("interface", "viscous", 2, 2, "viscous term", buf, sizeof buf);
+    hidden_family("interface", "adhesion", 2, 2, "adhesion", buf, sizeof buf);
+    hidden_family("interface", "stribeck", 4, 2, "Stribeck transition", buf,
+                  sizeof buf);
+    hidden_family("interface", "temperature", 2, 2,
+                  "Arrhenius temperature dependence of mu", buf, sizeof buf);
+    nothing_family("interface", "none", 2, buf, sizeof buf);
+    nothing_family("interface", "none_t", 2, buf, sizeof buf);
+    nothing_family("interface", "offmenu", 2, buf, sizeof buf);
 }
 
 /* A count the self-test cannot use is refused, naming the flag and value; so is a

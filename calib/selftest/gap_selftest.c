@@ -18,7 +18,23 @@
  *           isothermal VK; menu {temperature (Q free), shear thinning}:
  *           recovered when temperature is the ladder's top;
  *   none_t  the same design, truth isothermal VK: a false positive when
- *           anything is accepted.
+ *           anything is accepted;
+ *   thinning the default speeds at TREF_C, truth Voigt-Kelvin whose
+ *           viscosity thins with the rate (the cross model: eta_inf 0, nc
+ *           NC_S, mc log-uniform MC_LO..MC_HI, eta0 such that the
+ *           viscosity at 1 rpm is ETA_S); base VK with a constant
+ *           viscosity; menu {shear thinning (E, eta0, mc free, nc fixed at
+ *           0.5: what a fold's two speeds can pin), shear thinning with nc
+ *           free too (as the bending plan's cross case but eta_inf; each
+ *           fold's two viscosities cannot pin three parameters, so it is
+ *           mostly not identifiable), a Maxwell branch (E0, E1, A1 free: a
+ *           rate-dependent relaxation, its rival, which also lowers the
+ *           viscous moment at the faster speeds)}: recovered when either
+ *           cross law is the ladder's top;
+ *   none_s  the same design and menu, truth VK with a constant viscosity:
+ *           a false positive when anything is accepted.
+ * --only NAME runs one kind's twins (KIND_NAME; the same twins as in the
+ * full run) and --sizes lists every hidden twin's size and verdict.
  * Coverage: for the hidden twins, the share whose shrink interval holds the
  * shrink of the fitted models (the tool's own held-out predictions) on the
  * twin's population, new replicates of the same speeds: what "how far the
@@ -67,11 +83,19 @@ static const double TEMP[NTEMP] = {240, 260, 280};   /* C */
 #define Q_HI 25000.0
 #define ETA_T 100.0     /* MPa s: the thermal twins' viscosity at TREF_C */
 #define NCOND (3 * NTEMP)
+#define MC_LO 10.0      /* s^(1-nc): the hidden cross-model time constant, log-uniform, */
+#define MC_HI 10000.0   /* sizes about 0.15 to 7.7 (docs/gap.md) */
+#define NC_S 0.2        /* its rate exponent */
+#define ETA_S 1000.0    /* MPa s: the thinning twins' viscosity at 1 rpm (eta0 from it) */
 
 typedef enum {
     TWIN_HIDDEN, TWIN_NONE, TWIN_OFFMENU, TWIN_FRICTION, TWIN_TEMPERATURE, TWIN_NONE_T,
-    TWIN_KINDS
+    TWIN_THINNING, TWIN_NONE_S, TWIN_KINDS
 } twin_kind;
+
+/* Every kind's name (--only, the sizes' CSV). */
+static const char *const KIND_NAME[TWIN_KINDS] = {
+    "vk", "none", "offmenu", "friction", "temperature", "none_t", "thinning", "none_s"};
 
 typedef struct {
     twin_kind kind;
@@ -79,6 +103,7 @@ typedef struct {
     int friction;
     double mf;              /* the fixture friction torque, N mm */
     double q;               /* the viscosity's activation temperature, K (0: none) */
+    double mc;              /* the cross model's time constant (0: a constant viscosity) */
     unsigned long long rng;
     double size;            /* of the hidden effect, in noise units (write_data) */
     int pool_noise;         /* the plans' POOL=NOISE */
@@ -90,6 +115,19 @@ typedef struct {
 static int thermal_design(twin_kind k)
 {
     return k == TWIN_TEMPERATURE || k == TWIN_NONE_T;
+}
+
+/* The outer-fibre strain rate of the nominal specimen at rpm (the cross
+ * model's measure, laws/bending/kelvin.c): (t/2) phi' / L_b. */
+static double rate_at(double rpm)
+{
+    return 0.5 * 0.2 * rpm * 2 * M_PI / 60 / 20;
+}
+
+/* The shear-thinning design: the default speeds, base isothermal VK. */
+static int thinning_design(twin_kind k)
+{
+    return k == TWIN_THINNING || k == TWIN_NONE_S;
 }
 
 /* The twin's conditions (speed, temperature): 3 speeds, at 3 temperatures
@@ -110,8 +148,8 @@ static int truth_curve(const pf_entries *e, const twin *tw, double rpm, double T
     pf_section_case sec = {0};
     snprintf(sec.elset, sizeof sec.elset, "PF_BEND_VK_TRUTH");
     sec.thickness = t, sec.nprops = 15, sec.nstatev = 7;
-    double p[15] = {t, 1, 0, 90, 1, 1, 0, tw->E, tw->eta > 0 ? tw->eta : 1e-9, 0, 0, 1,
-                    tw->q, TREF_C, 273.15};
+    double p[15] = {t, 1, 0, 90, 1, 1, 0, tw->E, tw->eta > 0 ? tw->eta : 1e-9, 0, tw->mc,
+                    tw->mc > 0 ? NC_S : 1, tw->q, TREF_C, 273.15};
     sec.props = malloc(sizeof p);
     if (!sec.props)
         return -1;
@@ -135,15 +173,15 @@ typedef struct {
 
 static int base_terms(twin_kind k)
 {
-    return thermal_design(k) ? 2 : 1;
+    return thermal_design(k) || thinning_design(k) ? 2 : 1;
 }
 
 static int nominal_curves(const pf_entries *e, const twin *tw, double rpm, double T,
                           pf_rig_table *nom, pf_rig_table f[2], char *err, size_t errlen)
 {
     twin elastic = *tw, viscous = *tw;
-    elastic.eta = 0, elastic.friction = 0, elastic.q = 0;
-    viscous.E = 0, viscous.eta = 1, viscous.friction = 0, viscous.q = 0;
+    elastic.eta = 0, elastic.friction = 0, elastic.q = 0, elastic.mc = 0;
+    viscous.E = 0, viscous.eta = 1, viscous.friction = 0, viscous.q = 0, viscous.mc = 0;
     int rc = truth_curve(e, tw, rpm, T, 0.2, nom, err, errlen);
     if (rc == 0 && (rc = truth_curve(e, &elastic, rpm, T, 0.2, &f[0], err, errlen)) != 0)
         pf_rig_table_free(nom);
@@ -262,6 +300,8 @@ static int write_data(const pf_entries *e, twin *tw, const char *dir, char *err,
 #define FIT FIT_RIG FIT_LINE
 /* the thermal design's: three parameters or four, smooth: Levenberg-Marquardt */
 #define FIT_T FIT_RIG FIT_COLS "COND2=temp_C, OPTIMIZER=LEVENBERG MARQUARDT, " FIT_TAIL
+/* the shear-thinning design's, at one temperature */
+#define FIT_S FIT_RIG FIT_COLS "OPTIMIZER=LEVENBERG MARQUARDT, " FIT_TAIL
 #define VK_HEAD(n) \
     "*SHELL GENERAL SECTION, ELSET=PF_BEND_VK_T, USER, PROPERTIES=" #n ", VARIABLES=7\n 0.2\n" \
     " 0.2, 1., 0., 90., 1., 1., 0., 300.\n"
@@ -311,10 +351,35 @@ static int write_thermal_cases(const char *dir)
     return rc;
 }
 
+/* The shear-thinning design's base (VK, E and eta free) and menu: shear
+ * thinning (the cross model's mc free, nc fixed; eta_inf 0), the same with
+ * nc free, and a Maxwell branch (E0, E1, A1 free; linear, n1 = 0). */
+static int write_thinning_cases(const char *dir)
+{
+    int rc = pf_gap_twin_text(dir, "vk_s.inp", VK_HEAD(12) " 500., 0., 0., 1.\n" FIT_S VK_FREE);
+    rc |= pf_gap_twin_text(dir, "vk_cross_s.inp", VK_HEAD(12) " 1000., 0., 10., 0.5\n" FIT_S
+                           VK_FREE " 11, 0., 100000.\n");
+    rc |= pf_gap_twin_text(dir, "vk_cross_nc.inp", VK_HEAD(12) " 1000., 0., 10., 0.5\n" FIT_S
+                           VK_FREE " 11, 0., 100000.\n 12, 0., 1.\n");
+    rc |= pf_gap_twin_text(dir, "maxwell_s.inp",
+                           "*SHELL GENERAL SECTION, ELSET=PF_BEND_MAXWELL_T, USER, "
+                           "PROPERTIES=13, VARIABLES=7\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., "
+                           "100.\n 1., 500., 1000., 0., 0.\n" FIT_S
+                           "*FREE\n 8, 0., 10000.\n 10, 1., 1e5\n 11, 1., 1e6\n");
+    return rc;
+}
+
+/* the shear-thinning design's menu: the cross model with nc fixed, with nc
+ * free too (the bending plan's), a Maxwell branch */
+#define THINNING_MENU \
+    "*EFFECT, NAME=shear thinning, CASE=vk_cross_s.inp\n" \
+    "*EFFECT, NAME=shear thinning nc, CASE=vk_cross_nc.inp\n" \
+    "*EFFECT, NAME=maxwell branch, CASE=maxwell_s.inp\n"
+
 static int write_cases(const char *dir, const twin *tw, int B)
 {
-    const int th = thermal_design(tw->kind);
-    int rc = th ? write_thermal_cases(dir) : 0;
+    const int th = thermal_design(tw->kind), sh = thinning_design(tw->kind);
+    int rc = th ? write_thermal_cases(dir) : sh ? write_thinning_cases(dir) : 0;
     rc |= pf_gap_twin_text(dir, "elastic.inp",
                         "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, "
                         "VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n" FIT
@@ -336,12 +401,13 @@ static int write_cases(const char *dir, const twin *tw, int B)
         "*EFFECT, NAME=shear thinning, CASE=vk_cross.inp\n",
         "*EFFECT, NAME=temperature, CASE=vk_temp.inp\n"
         "*EFFECT, NAME=shear thinning, CASE=vk_cross.inp\n",
+        THINNING_MENU, THINNING_MENU,
     };
     char plan[512];
     snprintf(plan, sizeof plan,
              "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=%s\n%s"
              "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d%s\n",
-             tw->pool_noise ? "NOISE" : "DATA", th ? "vk_iso.inp" : "elastic.inp",
+             tw->pool_noise ? "NOISE" : "DATA", th ? "vk_iso.inp" : sh ? "vk_s.inp" : "elastic.inp",
              menus[tw->kind], B, tw->refit, tw->interval);
     rc |= pf_gap_twin_text(dir, "plan.inp", plan);
     return rc;
@@ -356,6 +422,10 @@ typedef struct {
     double size_lo[TWIN_KINDS], size_hi[TWIN_KINDS];
     int covered_proc;                /* the procedure's shrink (VK twins) */
     int thinning;                    /* temperature twins whose shear thinning was accepted too */
+    int relaxation;                  /* thinning twins whose Maxwell branch was accepted too, */
+    int unpinned, unpinned_of;       /* ... hidden ones whose cross law with nc free was not
+                                        identifiable, of those (any size) */
+    int rival_top;                   /* ... scored ones whose top was the Maxwell branch */
 } tally;
 
 /* A private folder (mode 0700, a name nobody can guess) under $TMPDIR or
@@ -545,7 +615,8 @@ int pf_gap_top(const pf_gap_summary *s)
     return best;
 }
 
-static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t errlen)
+static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, twin *tw, tally *t,
+                    char *err, size_t errlen)
 {
     pf_gap_summary s;
     int rc = run_twin(e, tw, 200, &s, err, errlen);
@@ -553,15 +624,23 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
         return rc;
     int accepted = strcmp(s.verdict[0], "accepted") == 0, top = pf_gap_top(&s);
     int k = tw->kind;
-    if (k == TWIN_NONE || k == TWIN_NONE_T || k == TWIN_OFFMENU) {
+    if (k == TWIN_NONE || k == TWIN_NONE_T || k == TWIN_NONE_S || k == TWIN_OFFMENU) {
         t->n[k]++;
-        t->hits[k] += k == TWIN_NONE ? accepted : k == TWIN_NONE_T ? top >= 0 : s.unexplained;
+        t->hits[k] += k == TWIN_NONE ? accepted : k == TWIN_OFFMENU ? s.unexplained : top >= 0;
         return 0;
     }
     /* VK against a null effect: VK accepted and the null not; the others:
-     * the hidden effect is the ladder's top */
-    int recovered = k == TWIN_HIDDEN ? accepted && strcmp(s.verdict[1], "accepted") != 0
-                                     : top == 0;
+     * the hidden effect is the ladder's top (shear thinning: either cross
+     * law, with nc fixed or free) */
+    int recovered = k == TWIN_HIDDEN     ? accepted && strcmp(s.verdict[1], "accepted") != 0
+                    : k == TWIN_THINNING ? top == 0 || top == 1
+                                         : top == 0;
+    /* the CSV's top column: recovered */
+    if ((rc = pf_gap_sizes_add(o, KIND_NAME[k], tw->size, &s, recovered ? 0 : -1, err,
+                               errlen)) != 0)
+        return rc;
+    if (k == TWIN_THINNING)
+        t->unpinned_of++, t->unpinned += strcmp(s.verdict[1], "not identifiable") == 0;
     if (tw->size < 3.0) {
         t->nsmall[k]++, t->small_hits[k] += recovered;
         return 0;
@@ -576,6 +655,8 @@ static int one_twin(const pf_entries *e, twin *tw, tally *t, char *err, size_t e
     }
     t->n[k]++, t->hits[k] += recovered;
     t->thinning += k == TWIN_TEMPERATURE && strcmp(s.verdict[1], "accepted") == 0;
+    t->relaxation += k == TWIN_THINNING && strcmp(s.verdict[2], "accepted") == 0;
+    t->rival_top += k == TWIN_THINNING && top == 2;
     t->size_lo[k] = fmin(t->size_lo[k], tw->size), t->size_hi[k] = fmax(t->size_hi[k], tw->size);
     return 0;
 }
@@ -778,11 +859,11 @@ void pf_gap_selftest_step(const pf_gap_selftest_opts *o, long done, long total)
         pf_progress_end(o->progress);
 }
 
-/* Pooled over both designs with nothing hidden. */
+/* Pooled over the three designs with nothing hidden. */
 static double false_positives(const tally *t)
 {
-    return pf_gap_rate(t->hits[TWIN_NONE] + t->hits[TWIN_NONE_T],
-                       t->n[TWIN_NONE] + t->n[TWIN_NONE_T]);
+    return pf_gap_rate(t->hits[TWIN_NONE] + t->hits[TWIN_NONE_T] + t->hits[TWIN_NONE_S],
+                       t->n[TWIN_NONE] + t->n[TWIN_NONE_T] + t->n[TWIN_NONE_S]);
 }
 
 static void report(const tally *t, const pf_gap_selftest_opts *o)
@@ -812,10 +893,24 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
            PF_GAP_PCT(t->small_hits[TWIN_TEMPERATURE], t->nsmall[TWIN_TEMPERATURE], 0));
     printf("  ... shear thinning accepted beside it %7s\n",
            PF_GAP_PCT(t->thinning, t->n[TWIN_TEMPERATURE], 1));
+    printf("  hidden shear thinning recovered    %7s  (%d twins of size >= 3, sizes "
+           "%.1f-%.1f; menu {shear thinning (nc fixed), nc free too, maxwell branch}, base "
+           "VK; %d below, %s of "
+           "them), intervals holding the truth %s\n",
+           PF_GAP_PCT(t->hits[TWIN_THINNING], t->n[TWIN_THINNING], 1), t->n[TWIN_THINNING],
+           t->size_lo[TWIN_THINNING], t->size_hi[TWIN_THINNING], t->nsmall[TWIN_THINNING],
+           PF_GAP_PCT(t->small_hits[TWIN_THINNING], t->nsmall[TWIN_THINNING], 0),
+           PF_GAP_PCT(t->covered[TWIN_THINNING], t->n[TWIN_THINNING], 1));
+    printf("  ... maxwell branch accepted beside it %7s, the top %7s; the cross law with nc "
+           "free too not identifiable %s (of %d hidden)\n",
+           PF_GAP_PCT(t->relaxation, t->n[TWIN_THINNING], 1),
+           PF_GAP_PCT(t->rival_top, t->n[TWIN_THINNING], 1),
+           PF_GAP_PCT(t->unpinned, t->unpinned_of, 1), t->unpinned_of);
     printf("  false positives, nothing hidden    %7s  (target <= 10; one temperature "
-           "%s, three %s)\n", PF_GAP_PCT_OF(false_positives(t), 1),
+           "%s, three %s, the shear-thinning menu %s)\n", PF_GAP_PCT_OF(false_positives(t), 1),
            PF_GAP_PCT(t->hits[TWIN_NONE], t->n[TWIN_NONE], 1),
-           PF_GAP_PCT(t->hits[TWIN_NONE_T], t->n[TWIN_NONE_T], 1));
+           PF_GAP_PCT(t->hits[TWIN_NONE_T], t->n[TWIN_NONE_T], 1),
+           PF_GAP_PCT(t->hits[TWIN_NONE_S], t->n[TWIN_NONE_S], 1));
     printf("  shrink intervals holding the truth %7s  (target 90-98; these fits' shrink "
            "on new specimens; temperature twins %s)\n", PF_GAP_PCT(t->covered[0], t->n[0], 1),
            PF_GAP_PCT(t->covered[TWIN_TEMPERATURE], t->n[TWIN_TEMPERATURE], 1));
@@ -834,27 +929,38 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
     tally t = {0};
     for (int k = 0; k < TWIN_KINDS; k++)
         t.size_lo[k] = INFINITY;
-    int rc = 0, ntwins = o->ntwins;
+    int rc = pf_gap_sizes_begin(o, err, errlen), ntwins = o->ntwins;
     for (int k = 0; rc == 0 && k < ntwins; k++)
         for (int kind = 0; rc == 0 && kind < TWIN_KINDS; kind++) {
+            if ((rc = pf_gap_only(o, KIND_NAME, TWIN_KINDS, kind, err, errlen)) != 0) {
+                rc = rc < 0 ? rc : 0;
+                continue;
+            }
             /* each kind keeps the seeds it had before the later ones came */
             unsigned long long seed =
                 kind < TWIN_FRICTION    ? (unsigned long long)(k * 3 + kind + 1)
                 : kind == TWIN_FRICTION ? 0x5851F42DULL + (unsigned long long)k
-                                        : 0x2545F491ULL + (unsigned long long)(2 * k + kind);
+                : kind < TWIN_THINNING  ? 0x2545F491ULL + (unsigned long long)(2 * k + kind)
+                                        : 0x6A09E667ULL + (unsigned long long)(2 * k + kind);
             twin tw = {(twin_kind)kind, 125.0, 0.0, kind == TWIN_OFFMENU || kind == TWIN_FRICTION,
-                       MF_OFF, 0.0, 0x9E3779B97F4A7C15ULL * seed, NAN, o->pool_noise, o->refit,
-                       pf_gap_selftest_interval(o, 0), o->procedure};
+                       MF_OFF, 0.0, 0.0, 0x9E3779B97F4A7C15ULL * seed, NAN, o->pool_noise,
+                       o->refit, pf_gap_selftest_interval(o, 0), o->procedure};
             if (kind == TWIN_HIDDEN)
                 tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&tw.rng));
             if (kind == TWIN_FRICTION)
                 tw.mf = MF_LO * pow(MF_HI / MF_LO, pf_fit_uniform(&tw.rng));
             if (thermal_design(tw.kind))
                 tw.eta = ETA_T;
+            if (thinning_design(tw.kind))
+                tw.eta = ETA_S;
+            if (kind == TWIN_THINNING) {   /* eta0 such that eta(1 rpm) = ETA_S */
+                tw.mc = MC_LO * pow(MC_HI / MC_LO, pf_fit_uniform(&tw.rng));
+                tw.eta = ETA_S * (1 + tw.mc * pow(rate_at(1.0), 1 - NC_S));
+            }
             if (kind == TWIN_TEMPERATURE)
                 tw.q = Q_LO * pow(Q_HI / Q_LO, pf_fit_uniform(&tw.rng));
             pf_gap_selftest_step(o, k * TWIN_KINDS + kind, ntwins * TWIN_KINDS);
-            rc = one_twin(e, &tw, &t, err, errlen);
+            rc = one_twin(e, o, &tw, &t, err, errlen);
         }
     pf_gap_selftest_step(o, ntwins * TWIN_KINDS, ntwins * TWIN_KINDS);
     if (rc)
@@ -879,6 +985,18 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
                    pf_gap_rate(t.hits[TWIN_NONE], t.n[TWIN_NONE]));
     pf_json_number(&j, "false_positive_rate_three_temperatures",
                    pf_gap_rate(t.hits[TWIN_NONE_T], t.n[TWIN_NONE_T]));
+    pf_gap_json_family(&j, "thinning", t.hits[TWIN_THINNING], t.n[TWIN_THINNING],
+                       t.covered[TWIN_THINNING]);
+    pf_json_number(&j, "thinning_below_3x", t.nsmall[TWIN_THINNING]);
+    pf_json_number(&j, "recovery_rate_thinning_below_3x",
+                   pf_gap_rate(t.small_hits[TWIN_THINNING], t.nsmall[TWIN_THINNING]));
+    pf_json_number(&j, "maxwell_accepted_rate", pf_gap_rate(t.relaxation, t.n[TWIN_THINNING]));
+    pf_json_number(&j, "maxwell_top_rate", pf_gap_rate(t.rival_top, t.n[TWIN_THINNING]));
+    pf_json_number(&j, "thinning_nc_unidentifiable_rate",
+                   pf_gap_rate(t.unpinned, t.unpinned_of));
+    pf_json_number(&j, "false_positive_rate_thinning",
+                   pf_gap_rate(t.hits[TWIN_NONE_S], t.n[TWIN_NONE_S]));
+    pf_json_number(&j, "none_s_twins", t.n[TWIN_NONE_S]);
     pf_json_number(&j, "coverage", pf_gap_rate(t.covered[0], t.n[0]));
     pf_json_number(&j, "coverage_procedure",
                    o->procedure ? pf_gap_rate(t.covered_proc, t.n[0]) : NAN);
