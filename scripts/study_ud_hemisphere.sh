@@ -18,8 +18,10 @@ OUT=${2:-$BUILD/study-ud-hemisphere}
 N=${N:-16}
 # Quasi-static (docs/forming.md, UD stacks: ALLKE / ALLIE < 0.1 from 4 mm): the
 # runs before took DT=4e-5 RAMP=0.01 START=linear HOLDER_MASS=1, whose 1 t holder
-# bounced on the flange (its force 12-309 N about the 100 N applied).
-DT=${DT:-2e-5}
+# bounced on the flange (its force 12-309 N about the 100 N applied). DT 1e-5, not
+# 2e-5: at 2e-5 the [45/0/-45] wrinkle pattern is not converged in the mass scaling
+# (GM's fields at 27.7 mm correlate 0.69 with DT 1e-5's, 1e-5's 0.98 with 5e-6's).
+DT=${DT:-1e-5}
 RAMP=${RAMP:-0.1}
 START=${START:-smooth}
 HOLDER_MASS=${HOLDER_MASS:-1e-3}

@@ -35,7 +35,13 @@ Definitions (so the numbers can be checked):
                CURVATURE_OSCILLATION, of their CURVATURE, and of the nodes'
                out-of-plane deviation dz (a node's z less the mean z of its
                ply's nodes within the same 2.5 mm ring of deformed radius: the
-               shape's non-axisymmetric part, where the wrinkles are)
+               shape's non-axisymmetric part, where the wrinkles are), over
+               the stack and ply by ply (the elements and nodes of one ply),
+               and ply by ply against the second law's fields turned by a half
+               turn about the punch axis (the element or node at (-X, -Y) of
+               the same ply, reference coordinates): the problem is symmetric
+               under it, so a pattern and its turned image are two branches
+               of one solution, and a run that breaks the symmetry picks one
   flange dz    the rms over the sectors of the profile below (mm)
   positions    the top ply's dz in the flange (deformed radius >= 57.5 mm,
                the die opening and fillet) averaged in 10 deg sectors: the
@@ -221,6 +227,39 @@ def same_pattern(fa, fb):
             len(ea), len(eb))
 
 
+def half_turn(arr):
+    """The node and element at (-X, -Y) of the same ply, by reference coordinates (Points - U):
+    the problem is symmetric under a half turn about the punch axis (each ply's fibres are)."""
+    P, U, conn = arr["Points"], arr["U"], [int(c[0]) for c in arr["connectivity"]]
+    ply, _, _, _ = deviation(arr)
+    X = [(round(p[0] - u[0], 3), round(p[1] - u[1], 3)) for p, u in zip(P, U)]
+    node = {(q, x): i for i, (q, x) in enumerate(zip(ply, X))}
+    nmap = [node.get((q, (-x[0] + 0.0, -x[1] + 0.0))) for q, x in zip(ply, X)]
+    elem = {frozenset(conn[4 * e:4 * e + 4]): e for e in range(len(conn) // 4)}
+    emap = []
+    for e in range(len(conn) // 4):
+        turned = [nmap[n] for n in conn[4 * e:4 * e + 4]]
+        emap.append(elem.get(frozenset(turned)) if None not in turned else None)
+    return nmap, emap
+
+
+def ply_pattern(fa, fb, turn=False):
+    """Per ply (bottom up): the correlations of the oscillation, the curvature and dz; with
+    turn, against the second field turned by a half turn (the symmetric problem's other
+    branch of the same pattern)."""
+    nmap, emap = fb["turn"] if turn else (range(len(fb["dev"][1])), range(len(fb["osc"])))
+    out = []
+    for q in sorted(set(fa["eply"])):
+        es = [e for e, p in enumerate(fa["eply"]) if p == q and emap[e] is not None]
+        ns = [i for i, p in enumerate(fa["dev"][0]) if p == q and nmap[i] is not None]
+        out.append((correlation([fa["osc"][e] for e in es], [fb["osc"][emap[e]] for e in es]),
+                    correlation([fa["curv"][e] for e in es],
+                                [fb["curv"][emap[e]] for e in es]),
+                    correlation([fa["dev"][1][i] for i in ns],
+                                [fb["dev"][1][nmap[i]] for i in ns])))
+    return out
+
+
 def at_stroke(h, s):
     return min(h, key=lambda d: abs(d["stroke"] - s))
 
@@ -341,6 +380,7 @@ def main():
                 continue
             fields[law] = dict(osc=[c[0] for c in arr["CURVATURE_OSCILLATION"]],
                                curv=[c[0] for c in arr["CURVATURE"]], dev=deviation(arr),
+                               eply=[int(c[0]) for c in arr["PLY"]], turn=half_turn(arr),
                                d=d, split=rate_split(rates, area))
         for law, f in fields.items():
             cg = correlation(f["osc"], fields["GM"]["osc"]) if "GM" in fields else float("nan")
@@ -349,15 +389,26 @@ def main():
             w("| %s | %.1f | %s | %.3e | %.4f | %.2f | %.2e | %.2f | %.2f |" % (
                 label, f["d"]["stroke"], law, f["d"]["wrinkle"], f["d"]["curv"], f["split"][1],
                 math.sqrt(sum(x * x for x in prof) / max(1, len(prof))), cg, ce))
-        pairs += [(label, a, b, fields[a]["d"]["stroke"], same_pattern(fields[a], fields[b]))
+        pairs += [(label, a, b, fields[a]["d"]["stroke"], same_pattern(fields[a], fields[b]),
+                   ply_pattern(fields[a], fields[b]), ply_pattern(fields[a], fields[b], True))
                   for a, b in PAIRS if a in fields and b in fields]
     w("\n## The same pattern? Two laws at that frame (definitions in the header)\n")
     w("| layup | stroke (mm) | laws | corr. oscillation | corr. curvature | corr. dz | "
       "corr. flange profile | extrema matched (counts) |")
     w("|---|---|---|---|---|---|---|---|")
-    for label, a, b, st, (co, cc, cd, cp, m, na, nb) in pairs:
+    for label, a, b, st, (co, cc, cd, cp, m, na, nb), _, _ in pairs:
         w("| %s | %.1f | %s-%s | %.2f | %.2f | %.2f | %.2f | %.2f (%d, %d) |" % (
             label, st, a, b, co, cc, cd, cp, m, na, nb))
+    w("\n## The same pattern, ply by ply (bottom up): oscillation / curvature / dz, and "
+      "against the second law's fields turned by a half turn (the same pattern's other "
+      "branch: the problem is symmetric under it)\n")
+    nply = max([len(pp) for *_, pp, _ in pairs] or [0])
+    w("| layup | stroke (mm) | laws | " + " | ".join("ply %d" % (q + 1) for q in range(nply))
+      + " | " + " | ".join("ply %d turned" % (q + 1) for q in range(nply)) + " |")
+    w("|---|---|---|" + "---|" * (2 * nply))
+    for label, a, b, st, _, pp, pt in pairs:
+        w("| %s | %.1f | %s-%s | %s |" % (label, st, a, b, " | ".join(
+            "%.2f / %.2f / %.2f" % c for c in pp + pt)))
     open(os.path.join(out, "report.md"), "w").write("\n".join(rep) + "\n")
     plot(out, runs)
     print("\n".join(rep))
