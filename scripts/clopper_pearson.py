@@ -87,10 +87,9 @@ def needed(k, n, band=BAND):
 def verdict(k, n, band=BAND):
     """'inside' (the point in the band), 'cannot place' (the point outside,
     the interval reaching the band) or 'outside' (the interval missing it)."""
-    lo, hi = interval(k, n)
     if band[0] <= k / n <= band[1]:
         return "inside"
-    return "outside" if hi < band[0] or lo > band[1] else "cannot place"
+    return "outside" if _misses_band(k, n, band) else "cannot place"
 
 
 def _check():

@@ -220,13 +220,19 @@ static void test_refit(void **state)
     assert_non_null(strstr(err, "REFIT=8"));
 }
 
-static double key(const char *buf, const char *k)
+/* The text after key k in the JSON in buf (the key must be there). */
+static const char *value_of(const char *buf, const char *k)
 {
     char want[64];
     snprintf(want, sizeof want, "\"%s\": ", k);
     const char *p = strstr(buf, want);
     assert_non_null(p);
-    return atof(p + strlen(want));
+    return p + strlen(want);
+}
+
+static double key(const char *buf, const char *k)
+{
+    return atof(value_of(buf, k));
 }
 
 /* In the sanitizer build (make test SAN=1 sets PF_TEST_SANITIZED=1) the
@@ -315,12 +321,9 @@ static void test_selftest(void **state)
  * that kind run or scored) would pass any bound. */
 static double number(const char *buf, const char *k)
 {
-    char want[64];
-    snprintf(want, sizeof want, "\"%s\": ", k);
-    const char *p = strstr(buf, want);
-    assert_non_null(p);
-    assert_true(strncmp(p + strlen(want), "null", 4) != 0);
-    return atof(p + strlen(want));
+    const char *v = value_of(buf, k);
+    assert_true(strncmp(v, "null", 4) != 0);
+    return atof(v);
 }
 
 /* One scenario of a self-test menu alone: `plyform gap --selftest --menu

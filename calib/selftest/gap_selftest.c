@@ -71,6 +71,8 @@
 #define MF_LO 0.01      /* N mm: the hidden fixture friction, sizes about 1 to 20 */
 #define MF_HI 0.3
 #define MF_OFF 0.02     /* the off-menu twins' */
+#define T_NOM 0.2       /* mm: the twins' nominal thickness */
+#define L_BEND 20.0     /* mm: the rig's bending length */
 #define THICK_SD 0.02   /* replicate thickness scatter, relative */
 #define NOISE 0.005     /* measurement noise, relative standard deviation */
 #define NHERM 20        /* Gauss-Hermite nodes of the population shrink */
@@ -121,7 +123,7 @@ static int thermal_design(twin_kind k)
  * model's measure, laws/bending/kelvin.c): (t/2) phi' / L_b. */
 static double rate_at(double rpm)
 {
-    return 0.5 * 0.2 * rpm * 2 * M_PI / 60 / 20;
+    return 0.5 * T_NOM * rpm * 2 * M_PI / 60 / L_BEND;
 }
 
 /* The shear-thinning design: the default speeds, base isothermal VK. */
@@ -154,7 +156,7 @@ static int truth_curve(const pf_entries *e, const twin *tw, double rpm, double T
     if (!sec.props)
         return -1;
     memcpy(sec.props, p, sizeof p);
-    pf_rotbend_setup s = {.rpm = rpm, .length = 20, .width = 25, .phi_max = 0.5, .n = 50,
+    pf_rotbend_setup s = {.rpm = rpm, .length = L_BEND, .width = 25, .phi_max = 0.5, .n = 50,
                           .every = 1, .entry = PF_SENTRY_UGENS, .friction = tw->friction,
                           .mf = tw->mf, .phi_f = 0.2, .temperature = T};
     int rc = pf_rotbend_run(&sec, e, &s, tb, err, errlen);
@@ -182,11 +184,11 @@ static int nominal_curves(const pf_entries *e, const twin *tw, double rpm, doubl
     twin elastic = *tw, viscous = *tw;
     elastic.eta = 0, elastic.friction = 0, elastic.q = 0, elastic.mc = 0;
     viscous.E = 0, viscous.eta = 1, viscous.friction = 0, viscous.q = 0, viscous.mc = 0;
-    int rc = truth_curve(e, tw, rpm, T, 0.2, nom, err, errlen);
-    if (rc == 0 && (rc = truth_curve(e, &elastic, rpm, T, 0.2, &f[0], err, errlen)) != 0)
+    int rc = truth_curve(e, tw, rpm, T, T_NOM, nom, err, errlen);
+    if (rc == 0 && (rc = truth_curve(e, &elastic, rpm, T, T_NOM, &f[0], err, errlen)) != 0)
         pf_rig_table_free(nom);
     if (rc == 0 && base_terms(tw->kind) > 1 &&
-        (rc = truth_curve(e, &viscous, rpm, T, 0.2, &f[1], err, errlen)) != 0)
+        (rc = truth_curve(e, &viscous, rpm, T, T_NOM, &f[1], err, errlen)) != 0)
         pf_rig_table_free(nom), pf_rig_table_free(&f[0]);
     return rc;
 }
@@ -206,10 +208,10 @@ static double base_residual(const twin_sums *z, int nb)
     return fmax(z->mm - fit, 0.0);
 }
 
-/* A replicate's thickness: 0.2 mm scattered normally by THICK_SD. */
+/* A replicate's thickness: T_NOM scattered normally by THICK_SD. */
 static double replicate_thickness(unsigned long long *rng)
 {
-    return 0.2 * (1 + THICK_SD * pf_fit_normal(rng));
+    return T_NOM * (1 + THICK_SD * pf_fit_normal(rng));
 }
 
 /* One replicate's noisy moment. */
@@ -525,7 +527,7 @@ static int population_open(const pf_entries *e, const twin *tw, population *P, c
     P->nc = twin_conds(tw, P->rpm, P->temp);
     for (int i = 0; rc == 0 && i < P->nc; i++)
         for (int q = 0; rc == 0 && q < NHERM; q++)
-            rc = truth_curve(e, tw, P->rpm[i], P->temp[i], 0.2 * (1 + THICK_SD * z[q]),
+            rc = truth_curve(e, tw, P->rpm[i], P->temp[i], T_NOM * (1 + THICK_SD * z[q]),
                              &P->t[i][q], err, errlen);
     gsl_integration_fixed_free(gh);
     if (rc)
