@@ -714,7 +714,9 @@ static void test_rotation_bending_vk(void **state)
 /* plyform's vugens_, broken by section name as a user routine dispatches:
  * PF_BEND_ELASTIC_S gives the solver no tangent (ddndde thrown away);
  * PF_BEND_ELASTIC_LOST softens past zero from increment 5 on (dM22/dk22
- * negated), a tangent the stable increment cannot be built on. */
+ * negated), a tangent the stable increment cannot be built on;
+ * PF_BEND_ELASTIC_NAN answers a NaN in an off-diagonal membrane entry of the
+ * last slot's ddndde from increment 3 on (an entry no bound reads). */
 static void vugens_faulty(const int *nblock, const int *ndir, const int *nshr,
                               const int *nstatev, const int *nfieldv, const int *jElem,
                               const int *kIntPt, const int *kIncr, const pf_real *stepTime,
@@ -742,6 +744,8 @@ static void vugens_faulty(const int *nblock, const int *ndir, const int *nshr,
     if (strncmp(name, "PF_BEND_ELASTIC_LOST ", 21) == 0 && *kIncr >= 5)
         for (size_t i = 0; i < nb; i++)
             ddndde[i + nb * (4 + 6 * 4)] = -ddndde[i + nb * (4 + 6 * 4)];
+    if (strncmp(name, "PF_BEND_ELASTIC_NAN ", 20) == 0 && *kIncr >= 3)
+        ddndde[nb - 1 + nb * (1 + 6 * 2)] = NAN;
 }
 
 /* Reads the one-element case with the shell lines replaced and opens its
@@ -902,24 +906,33 @@ static int keep_last(void *ctx, const pf_form_run *r)
     return 0;
 }
 
+/* The one-element case on section `name` run through vugens_faulty to its
+ * error (rc -1, printed), into err; l keeps the last increment accepted. */
+static void run_faulty(shell_job *j, const char *name, last_row *l, char *err, size_t errlen)
+{
+    char text[4096];
+    one_element_case(text, sizeof text, name,
+                     "PROPERTIES=8, VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 125.\n");
+    open_job(j, text);
+    j->fc.shell.secs[0].vugens = vugens_faulty;
+    *l = (last_row){.inc = -1, .sh = &j->sh};
+    pf_form_job job = form_test_job(&j->fc, &j->mb, NULL, keep_last, l);
+    job.step.sh = &j->sh;
+    int rc = pf_form_explicit_run(&job, err, errlen);
+    print_message("%s\n", err);
+    assert_int_equal(rc, -1);
+}
+
 /* A section whose tangent softens past zero during the run: the increment
  * that meets it stops the run naming it, and the element keeps the state
  * of the increment before (curvature, moments: nothing half-written). */
 static void test_bending_lost_mid_run(void **state)
 {
     (void)state;
-    char text[4096], err[1024];
-    one_element_case(text, sizeof text, "PF_BEND_ELASTIC_LOST",
-                     "PROPERTIES=8, VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 125.\n");
+    char err[1024];
     shell_job j;
-    open_job(&j, text);
-    j.fc.shell.secs[0].vugens = vugens_faulty;
-    last_row l = {.inc = -1, .sh = &j.sh};
-    pf_form_job job = form_test_job(&j.fc, &j.mb, NULL, keep_last, &l);
-    job.step.sh = &j.sh;
-    int rc = pf_form_explicit_run(&job, err, sizeof err);
-    print_message("%s\n", err);
-    assert_int_equal(rc, -1);
+    last_row l;
+    run_faulty(&j, "PF_BEND_ELASTIC_LOST", &l, err, sizeof err);
     assert_non_null(strstr(err, "increment 5, t = 0.05: section PF_BEND_ELASTIC_LOST "
                                 "(shell.inp:19): vugens_ call, element 2: ddndde gives the "
                                 "bending stiffness dM11/dk11 = "));
@@ -928,6 +941,23 @@ static void test_bending_lost_mid_run(void **state)
     assert_memory_equal(j.sh.K, l.K, sizeof l.K);
     assert_memory_equal(j.sh.M, l.M, sizeof l.M);
     assert_true(l.M[0] != 0.0);
+    close_job(&j);
+}
+
+/* A non-finite entry anywhere in a call's answers stops the run at that
+ * increment naming the section and the element (the answers are scanned
+ * whole first, slot by slot only when one is bad). */
+static void test_nonfinite_answer(void **state)
+{
+    (void)state;
+    char err[1024];
+    shell_job j;
+    last_row l;
+    run_faulty(&j, "PF_BEND_ELASTIC_NAN", &l, err, sizeof err);
+    assert_non_null(strstr(err, "increment 3, t = 0.03: section PF_BEND_ELASTIC_NAN "
+                                "(shell.inp:19): vugens_ call, element 2: a non-finite "
+                                "forceNew, momentNew or ddndde"));
+    assert_int_equal(l.inc, 2);
     close_job(&j);
 }
 
@@ -942,6 +972,7 @@ int main(void)
         cmocka_unit_test(test_rotation_bending_vk),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_bending_lost_mid_run),
+        cmocka_unit_test(test_nonfinite_answer),
         cmocka_unit_test(test_ply_thickness),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

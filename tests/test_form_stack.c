@@ -664,6 +664,43 @@ static void test_round_the_rim(void **state)
     pf_form_case_free(&fc);
 }
 
+/* A mesh blown up: a corner of the master ply, then a node of the slave,
+ * not at a finite position.  Refused naming the element / node, where a NaN
+ * corner sent the facets' hash into (long) NaN cell ranges, loops of about
+ * 2^64 cells and past a facet's CELLS buckets. */
+static void test_not_finite(void **state)
+{
+    (void)state;
+    char err[1024];
+    pf_form_case fc;
+    pf_form_membrane mb;
+    pf_form_plies *pl = given_plies("nan.inp", &fc, &mb);
+    const pf_form_mesh *m = mb.mesh;
+    double x[3 * 32], v[3 * 32] = {0}, mass[32], f[3 * 32] = {0};
+    assert_true(m->nnode <= 32);
+    int lower = -1, upper = -1;
+    for (int k = 0; k < m->nnode; k++) {
+        memcpy(x + 3 * k, m->X + 3 * k, 3 * sizeof(double)), mass[k] = 1e-9;
+        if (m->node_id[k] >= 1001 && upper < 0)
+            upper = k;
+        if (m->node_id[k] < 1001 && lower < 0)
+            lower = k;
+    }
+    assert_int_equal(pf_form_plies_apply(pl, x, v, mass, 1e-3, f, err, sizeof err), 0);
+    x[3 * lower + 2] = NAN;
+    assert_int_equal(pf_form_plies_apply(pl, x, v, mass, 1e-3, f, err, sizeof err), -1);
+    print_message("a NaN corner of the master: %s\n", err);
+    expect(err, "contact pair S2, S1: element 1 of S1 has a corner that is not finite or too far");
+    x[3 * lower + 2] = m->X[3 * lower + 2];
+    x[3 * upper] = INFINITY;
+    assert_int_equal(pf_form_plies_apply(pl, x, v, mass, 1e-3, f, err, sizeof err), -1);
+    print_message("an infinite slave node: %s\n", err);
+    expect(err, "contact pair S2, S1: node 1001 of S2 is not at a finite position");
+    pf_form_plies_close(pl);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -674,6 +711,7 @@ int main(void)
         cmocka_unit_test(test_round_the_rim),
         cmocka_unit_test(test_user_law_on_a_tool),
         cmocka_unit_test(test_bad_stacks),
+        cmocka_unit_test(test_not_finite),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

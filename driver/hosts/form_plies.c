@@ -20,6 +20,7 @@
  * same with the upper ply 6 mm smaller: 0.0016). */
 #define EXT 0.2
 #define MAXIT 12            /* Gauss-Newton iterations of the closest point */
+#define CELLS 27           /* a facet's box's cells, at most (cover) */
 #define JUMP 0.1            /* an overclosure's growth beyond the motion, of the offset */
 
 /* The closest point of a facet: its parameters, shape functions, position,
@@ -41,6 +42,8 @@ typedef struct {
     int *snode;             /* slave node indices */
     double *soff, *sarea, *foff, *fbox;
     int nbucket, *bstart, *bitem;
+    unsigned *fcell;        /* each facet's buckets (CELLS) and their count, the last hash's */
+    unsigned char *fncell;
     double cell, reach;
     /* per slave node */
     foot *ft_at;            /* the facet point of the last apply */
@@ -87,18 +90,19 @@ void pf_form_ply_pair_free(pf_form_ply_pair *p)
  * coordinates of nodes 2 and 3). */
 static void shape(int nen, const double xi[2], double N[4], double dN[2][4])
 {
-    static const double sa[4] = {-1, 1, 1, -1}, ta[4] = {-1, -1, 1, 1};
     if (nen == 3) {
         N[0] = 1.0 - xi[0] - xi[1], N[1] = xi[0], N[2] = xi[1], N[3] = 0.0;
         double d[2][4] = {{-1, 1, 0, 0}, {-1, 0, 1, 0}};
         memcpy(dN, d, sizeof d);
         return;
     }
-    for (int a = 0; a < 4; a++) {
-        N[a] = 0.25 * (1 + sa[a] * xi[0]) * (1 + ta[a] * xi[1]);
-        dN[0][a] = 0.25 * sa[a] * (1 + ta[a] * xi[1]);
-        dN[1][a] = 0.25 * ta[a] * (1 + sa[a] * xi[0]);
-    }
+    /* N_a = (1 + s_a xi)(1 + t_a eta) / 4, s = (-1, 1, 1, -1), t = (-1, -1, 1, 1):
+     * the signs written out (1 + -1 x is 1 - x, -0.25 y is -(0.25 y): the
+     * same bits as the products with +-1) */
+    const double um = 1.0 - xi[0], up = 1.0 + xi[0], vm = 1.0 - xi[1], vp = 1.0 + xi[1];
+    N[0] = 0.25 * um * vm, N[1] = 0.25 * up * vm, N[2] = 0.25 * up * vp, N[3] = 0.25 * um * vp;
+    dN[0][0] = -0.25 * vm, dN[0][1] = 0.25 * vm, dN[0][2] = 0.25 * vp, dN[0][3] = -0.25 * vp;
+    dN[1][0] = -0.25 * um, dN[1][1] = -0.25 * up, dN[1][2] = 0.25 * up, dN[1][3] = 0.25 * um;
 }
 
 static int within(int nen, const double xi[2], double tol)
@@ -114,43 +118,63 @@ static int inside(int nen, const double xi[2])
     return within(nen, xi, INSIDE) ? 2 : within(nen, xi, EXT) ? 1 : 0;
 }
 
-/* Gauss-Newton on (x(xi) - p) . x_J = 0; *f and inside()'s answer. */
+/* x(xi) and its tangents x_xi, x_eta from the corners xa (nen of them). */
+static void place(int nen, const double xa[4][3], const double N[4], const double dN[2][4],
+                  double x[3], double g[2][3])
+{
+    for (int i = 0; i < 3; i++) {
+        double s = 0.0, s0 = 0.0, s1 = 0.0;
+        for (int a = 0; a < nen; a++)
+            s += N[a] * xa[a][i], s0 += dN[0][a] * xa[a][i], s1 += dN[1][a] * xa[a][i];
+        x[i] = s, g[0][i] = s0, g[1][i] = s1;
+    }
+}
+
+/* place() of a quadrilateral, its loop over the corners unrolled (the
+ * same sums in the same order). */
+static void place4(const double xa[4][3], const double N[4], const double dN[2][4], double x[3],
+                   double g[2][3])
+{
+    for (int i = 0; i < 3; i++) {
+        x[i] = 0.0 + N[0] * xa[0][i] + N[1] * xa[1][i] + N[2] * xa[2][i] + N[3] * xa[3][i];
+        g[0][i] = 0.0 + dN[0][0] * xa[0][i] + dN[0][1] * xa[1][i] + dN[0][2] * xa[2][i] +
+                  dN[0][3] * xa[3][i];
+        g[1][i] = 0.0 + dN[1][0] * xa[0][i] + dN[1][1] * xa[1][i] + dN[1][2] * xa[2][i] +
+                  dN[1][3] * xa[3][i];
+    }
+}
+
+/* Gauss-Newton on (x(xi) - p) . x_J = 0; *f and inside()'s answer.  The
+ * corners are read once into locals and the iterates kept there: written
+ * through f, every store could alias x, and the corners were read again
+ * for every sum of every iteration (the same operations, the same bits). */
 static int project(const pf_form_mesh *m, int e, const double *x, const double p[3], foot *f)
 {
     const int nen = pf_form_mesh_nen(m, e), *c = m->conn + 4 * e;
-    double dN[2][4], g[2][3];
+    double dN[2][4], g[2][3], xa[4][3], N[4], xf[3];
+    double xi[2] = {nen == 3 ? 1.0 / 3.0 : 0.0, nen == 3 ? 1.0 / 3.0 : 0.0};
+    for (int a = 0; a < nen; a++)
+        for (int i = 0; i < 3; i++)
+            xa[a][i] = x[3 * c[a] + i];
     f->e = e;
-    f->xi[0] = f->xi[1] = nen == 3 ? 1.0 / 3.0 : 0.0;
     for (int it = 0; it < MAXIT; it++) {
-        shape(nen, f->xi, f->N, dN);
-        double r[3];
-        for (int i = 0; i < 3; i++) {
-            f->x[i] = g[0][i] = g[1][i] = 0.0;
-            for (int a = 0; a < nen; a++) {
-                const double xa = x[3 * c[a] + i];
-                f->x[i] += f->N[a] * xa, g[0][i] += dN[0][a] * xa, g[1][i] += dN[1][a] * xa;
-            }
-            r[i] = f->x[i] - p[i];
-        }
+        shape(nen, xi, N, dN);
+        nen == 4 ? place4(xa, N, dN, xf, g) : place(nen, xa, N, dN, xf, g);
+        double r[3] = {xf[0] - p[0], xf[1] - p[1], xf[2] - p[2]};
         double a11 = dot3(g[0], g[0]), a12 = dot3(g[0], g[1]), a22 = dot3(g[1], g[1]);
         double b1 = -dot3(r, g[0]), b2 = -dot3(r, g[1]), det = a11 * a22 - a12 * a12;
         if (!(det > 0.0))
             return 0;
         double d0 = (a22 * b1 - a12 * b2) / det, d1 = (a11 * b2 - a12 * b1) / det;
-        f->xi[0] += d0, f->xi[1] += d1;
-        if (fabs(f->xi[0]) > 10.0 || fabs(f->xi[1]) > 10.0)
+        xi[0] += d0, xi[1] += d1;
+        if (fabs(xi[0]) > 10.0 || fabs(xi[1]) > 10.0)
             return 0;
         if (fabs(d0) + fabs(d1) < 1e-14)
             break;
     }
-    shape(nen, f->xi, f->N, dN);
-    for (int i = 0; i < 3; i++) {
-        f->x[i] = g[0][i] = g[1][i] = 0.0;
-        for (int a = 0; a < nen; a++) {
-            const double xa = x[3 * c[a] + i];
-            f->x[i] += f->N[a] * xa, g[0][i] += dN[0][a] * xa, g[1][i] += dN[1][a] * xa;
-        }
-    }
+    shape(nen, xi, f->N, dN);
+    nen == 4 ? place4(xa, f->N, dN, f->x, g) : place(nen, xa, f->N, dN, f->x, g);
+    f->xi[0] = xi[0], f->xi[1] = xi[1];
     cross3(g[0], g[1], f->n);
     double l = sqrt(dot3(f->n, f->n));
     if (!(l > 0.0))
@@ -175,8 +199,13 @@ static long cell_of(double x, double cell)
 }
 
 /* The facets' boxes at x, grown by reach, and the cell size that puts a box
- * in at most two cells along each axis. */
-static void boxes(pair_rt *q, const pf_form_mesh *m, const double *x)
+ * in at most two cells along each axis.  The bounds by comparisons, not
+ * fmin / fmax calls: the same values (a NaN coordinate is passed over as
+ * they pass it; the sign of a zero bound can differ, and is lost in the
+ * growth by reach > 0).  The first facet with a corner not finite, or -1:
+ * the comparisons would pass such a corner over and the facet be searched
+ * with a NaN in its shape. */
+static int boxes(pair_rt *q, const pf_form_mesh *m, const double *x)
 {
     double big = 0.0;
     for (int f = 0; f < q->nf; f++) {
@@ -187,50 +216,78 @@ static void boxes(pair_rt *q, const pf_form_mesh *m, const double *x)
         for (int a = 0; a < nen; a++)
             for (int i = 0; i < 3; i++) {
                 double xa = x[3 * m->conn[4 * e + a] + i];
-                b[i] = fmin(b[i], xa), b[3 + i] = fmax(b[3 + i], xa);
+                if (!isfinite(xa))
+                    return f;
+                b[i] = xa < b[i] ? xa : b[i], b[3 + i] = xa > b[3 + i] ? xa : b[3 + i];
             }
         double ext = 0.0;     /* the extension zone: EXT / 2 of the facet's extent */
-        for (int i = 0; i < 3; i++)
-            ext = fmax(ext, 0.5 * EXT * (b[3 + i] - b[i]));
+        for (int i = 0; i < 3; i++) {
+            double w = 0.5 * EXT * (b[3 + i] - b[i]);
+            ext = w > ext ? w : ext;
+        }
         for (int i = 0; i < 3; i++) {
             b[i] -= q->reach + ext, b[3 + i] += q->reach + ext;
-            big = fmax(big, b[3 + i] - b[i]);
+            big = b[3 + i] - b[i] > big ? b[3 + i] - b[i] : big;
         }
     }
     q->cell = big;
+    return -1;
 }
 
-/* Counts (fill 0) or files (fill 1, count the cursors) facet f in the
- * buckets of the cells its box covers. */
-static void cover(pair_rt *q, int f, int fill, int *count)
+/* The buckets of the cells facet f's box covers, kept for the filing pass
+ * (CELLS of them: two cells along each axis, three should the rounding of
+ * x / cell put a box as wide as the cell across two borders), and counted.
+ * A box that is not finite, or wider than that, is refused (-1) before a
+ * cell is filed: a NaN corner would make the cell range (long) NaN and the
+ * loops run for ever or past CELLS. */
+static int cover(pair_rt *q, int f)
 {
     const double *b = q->fbox + 6 * f;
+    unsigned *cells = q->fcell + CELLS * (size_t)f;
     long lo[3], hi[3];
-    for (int i = 0; i < 3; i++)
-        lo[i] = cell_of(b[i], q->cell), hi[i] = cell_of(b[3 + i], q->cell);
+    int n = 0;
+    for (int i = 0; i < 3; i++) {
+        const double l = floor(b[i] / q->cell), h = floor(b[3 + i] / q->cell);
+        if (!(l >= -1e15 && h <= 1e15 && h - l <= 2.0 && h >= l))
+            return -1;
+        lo[i] = (long)l, hi[i] = (long)h;
+    }
     for (long i = lo[0]; i <= hi[0]; i++)
         for (long j = lo[1]; j <= hi[1]; j++)
             for (long k = lo[2]; k <= hi[2]; k++) {
                 unsigned h = cell_hash(i, j, k, q->nbucket);
-                if (fill)
-                    q->bitem[count[h]++] = f;
-                else
-                    q->bstart[h + 1]++;
+                cells[n++] = h;
+                q->bstart[h + 1]++;
             }
+    q->fncell[f] = (unsigned char)n;
+    return 0;
 }
 
-static void build_hash(pair_rt *q, const pf_form_mesh *m, const double *x)
+/* The hash of the master's facets at x; -1 and the culprit in err when a
+ * facet cannot be hashed (a corner not finite, or so far out that its
+ * cells overflow a long). */
+static int build_hash(pair_rt *q, const pf_form_mesh *m, const double *x, char *err,
+                      size_t errlen)
 {
-    boxes(q, m, x);
+    int bad = boxes(q, m, x);
     memset(q->bstart, 0, ((size_t)q->nbucket + 1) * sizeof(int));
-    for (int f = 0; f < q->nf; f++)
-        cover(q, f, 0, NULL);
+    for (int f = 0; f < q->nf && bad < 0; f++)
+        if (cover(q, f))
+            bad = f;
+    if (bad >= 0) {
+        snprintf(err, errlen, "%s: contact pair %s, %s: element %d of %s has a corner that "
+                 "is not finite or too far out to hash", q->def->where, q->def->slave,
+                 q->def->master, m->elem_id[q->def->me[bad]], q->def->master);
+        return -1;
+    }
     for (int h = 0; h < q->nbucket; h++)
         q->bstart[h + 1] += q->bstart[h];
     int *next = q->bstart + q->nbucket + 1;     /* a second row, the fill cursor */
     memcpy(next, q->bstart, (size_t)q->nbucket * sizeof(int));
     for (int f = 0; f < q->nf; f++)
-        cover(q, f, 1, next);
+        for (int c = 0; c < q->fncell[f]; c++)
+            q->bitem[next[q->fcell[CELLS * (size_t)f + c]]++] = f;
+    return 0;
 }
 
 /* The facet nearest to p (in |d|, the lowest index on a tie) among those
@@ -288,7 +345,8 @@ static int alloc_pair(pair_rt *q, int nsv)
     q->soff = calloc(n, sizeof(double)), q->sarea = calloc(n, sizeof(double));
     q->foff = calloc(nf, sizeof(double)), q->fbox = calloc(6 * nf, sizeof(double));
     q->bstart = calloc(2 * (size_t)q->nbucket + 2, sizeof(int));
-    q->bitem = calloc(8 * nf, sizeof(int));
+    q->bitem = calloc(CELLS * nf, sizeof(int));
+    q->fcell = calloc(CELLS * nf, sizeof(unsigned)), q->fncell = calloc(nf, 1);
     q->ft_at = calloc(n, sizeof *q->ft_at);
     q->ft = calloc(3 * n, sizeof(double)), q->fn = calloc(n, sizeof(double));
     q->h = calloc(n, sizeof(double)), q->s = calloc(2 * n, sizeof(double));
@@ -296,7 +354,8 @@ static int alloc_pair(pair_rt *q, int nsv)
     q->stress = calloc(3 * n, sizeof(double)), q->sed = calloc(n, sizeof(double));
     q->state = calloc(n * (size_t)nsv + 1, sizeof(double));
     q->status = calloc(n, 1), q->slot = calloc((size_t)cap, sizeof(int));
-    return q->soff && q->sarea && q->foff && q->fbox && q->bstart && q->bitem && q->ft_at &&
+    return q->soff && q->sarea && q->foff && q->fbox && q->bstart && q->bitem && q->fcell &&
+           q->fncell && q->ft_at &&
            q->ft && q->fn && q->h && q->s && q->h0 && q->stress && q->sed && q->state &&
            q->status && q->slot && pf_cwork_alloc(&q->w, cap, 3, nsv);
 }
@@ -304,7 +363,8 @@ static int alloc_pair(pair_rt *q, int nsv)
 static void free_pair(pair_rt *q)
 {
     free(q->snode), free(q->soff), free(q->sarea), free(q->foff), free(q->fbox);
-    free(q->bstart), free(q->bitem), free(q->ft_at), free(q->ft), free(q->fn), free(q->h);
+    free(q->bstart), free(q->bitem), free(q->fcell), free(q->fncell), free(q->ft_at);
+    free(q->ft), free(q->fn), free(q->h);
     free(q->s), free(q->h0), free(q->stress), free(q->sed), free(q->state), free(q->status);
     free(q->slot);
     pf_cwork_free(&q->w);
@@ -390,7 +450,8 @@ static int check_start(pair_rt *q, const pf_form_mesh *m, char *err, size_t errl
     const pf_form_ply_pair *d = q->def;
     foot f;
     double dist, sum = 0.0;
-    build_hash(q, m, m->X);
+    if (build_hash(q, m, m->X, err, errlen))
+        return -1;
     for (int j = 0; q->side == 0 && j < q->ns; j++)
         if (node_foot(q, m, m->X, j, &f, &dist))
             sum += dist > 0.0 ? 1.0 : dist < 0.0 ? -1.0 : 0.0;
@@ -708,6 +769,13 @@ static int node_apply(pair_rt *q, const step *s, int j, int *nb, char *err, size
 {
     foot ft;
     double dist;
+    const double *p = s->x + 3 * q->snode[j];
+    if (!isfinite(p[0] + p[1] + p[2])) {
+        snprintf(err, errlen, "%s: contact pair %s, %s: node %d of %s is not at a finite "
+                 "position", q->def->where, q->def->slave, q->def->master,
+                 s->m->node_id[q->snode[j]], q->def->slave);
+        return -1;
+    }
     if (!node_foot(q, s->m, s->x, j, &ft, &dist)) {
         open_node(q, j);
         q->h[j] = NAN;
@@ -748,7 +816,8 @@ static int pair_apply(pair_rt *q, const step *s, char *err, size_t errlen)
     }
     q->inc++, q->time += s->dt;
     q->e.elastic = 0.0;
-    build_hash(q, s->m, s->x);
+    if (build_hash(q, s->m, s->x, err, errlen))
+        return -1;
     int nb = 0;
     for (int j = 0; j < q->ns; j++)
         if (node_apply(q, s, j, &nb, err, errlen))

@@ -171,6 +171,7 @@ int pf_form_shell_threads(pf_form_shell *sh, int nth)
 static int stage_block(pf_form_shell *sh, int first, int n, const pf_form_shbuf *b, int *jelem,
                        const double *x, const double *v, double dt, char *err, size_t errlen)
 {
+    pf_form_shbuf_blank(b, n);
     for (int i = 0; i < n; i++) {
         int e = first + i;
         double c[3], de[4], dk[3];
@@ -198,7 +199,9 @@ static void take_answer(pf_form_shell *sh, const pf_form_shbuf *b, int n, int i,
         sh->sv[(size_t)e * sh->nsv + j] = b->s1[i + j * n];
     sh->eint[e] = b->e1[i], sh->einel[e] = b->i1[i];
     memcpy(sh->F + 4 * e, kin + PF_SHK_FN, 4 * sizeof(double));
-    sh->f33[e] *= exp(b->strain[i + PF_VUGENS_E33 * n]);
+    const double d33 = b->strain[i + PF_VUGENS_E33 * n];
+    if (d33 != 0.0)     /* a bending-only section's (Em = 0): exp(0) = 1, no call */
+        sh->f33[e] *= exp(d33);
     sh->tan[2 * e] = pf_form_shbuf_bound(b, n, i, 3, cdt);
     sh->tan[2 * e + 1] = pf_form_shbuf_bound(b, n, i, 0, NULL);
     double k[4];

@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 /* The first increment of the probes (s): small against any increment the
  * shells will take, so that C / dt dominates K_e in both probes unless the
@@ -30,6 +31,17 @@ void pf_form_shbuf_carve(double *p, int n, int nsv, pf_form_shbuf *b)
 #undef TAKE
 }
 
+void pf_form_shbuf_blank(const pf_form_shbuf *b, int n)
+{
+    const size_t m = (size_t)n;
+    memset(b->temp, 0, m * sizeof(double));
+    memset(b->field, 0, m * sizeof(double));
+    memset(b->direct, 0, 9 * m * sizeof(double));
+    for (size_t i = 0; i < m; i++)
+        b->direct[i] = b->direct[i + 4 * m] = b->direct[i + 8 * m] = b->tvs[i] = 1.0;
+    memset(b->ddn, 0, 36 * m * sizeof(double));
+}
+
 void pf_form_shell_stage(const pf_form_shell *sh, const pf_form_shbuf *b, int n, int i, int e,
                          const double *c, const double de[4], const double dk[3],
                          const double Fn[4])
@@ -40,11 +52,8 @@ void pf_form_shell_stage(const pf_form_shell *sh, const pf_form_shbuf *b, int n,
         b->coord[i + j * n] = c[j], b->curv[i + j * n] = dk[j];
     for (int j = 0; j < 4; j++)
         b->strain[i + j * n] = de[j];
-    b->temp[i] = b->field[i] = 0.0;
     pf_vugens_pack_defgrad(b->def0, n, i, sh->F + 4 * e, sh->f33[e]);
     pf_vugens_pack_defgrad(b->def1, n, i, Fn, sh->f33[e]);
-    for (int j = 0; j < 9; j++)
-        b->direct[i + j * n] = (j % 4 == 0) ? 1.0 : 0.0;
     b->thick[i] = sec->thickness * sh->f33[e];
     for (int j = 0; j < 3; j++) {
         b->f0[i + j * n] = b->f1[i + j * n] = sh->N[3 * e + j];
@@ -54,9 +63,6 @@ void pf_form_shell_stage(const pf_form_shell *sh, const pf_form_shbuf *b, int n,
         b->s0[i + j * n] = b->s1[i + j * n] = sh->sv[(size_t)e * nsv + j];
     b->e0[i] = b->e1[i] = sh->eint[e];
     b->i0[i] = b->i1[i] = sh->einel[e];
-    for (int j = 0; j < 36; j++)
-        b->ddn[i + j * n] = 0.0;
-    b->tvs[i] = 1.0;
 }
 
 double pf_form_shbuf_bound(const pf_form_shbuf *b, int n, int i, int r0, const double off[9])
@@ -67,7 +73,7 @@ double pf_form_shbuf_bound(const pf_form_shbuf *b, int n, int i, int r0, const d
         double s = 0.0;
         for (int c = 0; c < 3; c++)
             s += fabs(b->ddn[i + n * (r0 + r + 6 * (r0 + c))] - o[3 * r + c]);
-        best = fmax(best, s);
+        best = s > best ? s : best;     /* fmax's answer (s >= +0 or NaN), not its call */
     }
     return best;
 }
@@ -103,11 +109,29 @@ static int check_bending(const pf_form_shsec *sec, const pf_form_shbuf *b, int n
     return 0;
 }
 
+/* Whether all k n entries of a are finite (a column-major block's k
+ * columns at once, in memory order). */
+static int finite_all(const double *a, int k, int n)
+{
+    const size_t m = (size_t)k * (size_t)n;
+    int ok = 1;
+    for (size_t j = 0; j < m; j++)
+        ok &= isfinite(a[j]) != 0;
+    return ok;
+}
+
 /* A non-finite answer or a thickness strain increment >= 2 (the thickness
- * stretch exp(de33) would run away) in any slot. */
+ * stretch exp(de33) would run away) in any slot.  The whole arrays are
+ * scanned in memory order first; only a call with a bad answer is searched
+ * slot by slot, for the first element holding one. */
 static int check_answers(const pf_form_shsec *sec, const pf_form_shbuf *b, int n,
                          const int *jelem, const char *what, char *err, size_t errlen)
 {
+    int ok = finite_all(b->f1, 3, n) & finite_all(b->m1, 3, n) & finite_all(b->ddn, 36, n);
+    for (int i = 0; i < n; i++)
+        ok &= fabs(b->strain[i + PF_VUGENS_E33 * n]) < 2.0;
+    if (ok)
+        return 0;
     for (int i = 0; i < n; i++)
         if (!finite_n(b->f1, 3, n, i) || !finite_n(b->m1, 3, n, i) ||
             !finite_n(b->ddn, 36, n, i) || !(fabs(b->strain[i + PF_VUGENS_E33 * n]) < 2.0)) {
@@ -157,6 +181,7 @@ static int probe(const pf_form_shell *sh, const pf_form_shsec *sec, int e,
     static const double de[4] = {1e-6, -3e-7, 0.0, 2e-7}, dk[3] = {1e-6, -5e-7, 3e-7};
     static const double I2[4] = {1.0, 0.0, 0.0, 1.0};
     double c[3] = {0.0, 0.0, 0.0};
+    pf_form_shbuf_blank(b, 1);
     pf_form_shell_stage(sh, b, 1, 0, e, c, de, dk, I2);
     for (int j = 0; j < 3; j++)
         b->f0[j] = b->f1[j] = b->m0[j] = b->m1[j] = 0.0;

@@ -26,9 +26,15 @@ size_t pf_form_shbuf_per(int nsv);
 /* The arrays of a call on n slots, carved from p (n pf_form_shbuf_per). */
 void pf_form_shbuf_carve(double *p, int n, int nsv, pf_form_shbuf *b);
 
+/* The inputs of a call on n slots that no element changes (temperature and
+ * field 0, direct the identity, tvs 1) and ddndde zeroed, for all n at
+ * once: contiguous, where a slot's own entries lie n apart. */
+void pf_form_shbuf_blank(const pf_form_shbuf *b, int n);
+
 /* Element e's inputs into slot i of a call on n: centroid c, increments de
  * (tensor shear), dk (tensor twist), the new in-plane F Fn; the old forces,
- * moments, state and energies from the element. */
+ * moments, state and energies from the element (the rest of the slot:
+ * pf_form_shbuf_blank). */
 void pf_form_shell_stage(const pf_form_shell *sh, const pf_form_shbuf *b, int n, int i, int e,
                          const double *c, const double de[4], const double dk[3],
                          const double Fn[4]);

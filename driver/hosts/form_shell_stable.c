@@ -55,19 +55,27 @@ static void rotary_inertia(pf_form_shell *sh, const double *m, double d_m)
             sh->I[k] = fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, sh->I[k] * dm2);
 }
 
+/* Why the largest lam and one square root: 2 / sqrt(lam), each operation
+ * correctly rounded and monotone, is the least increment of the elements
+ * at the largest lam to the bit, without a root and a division for each.
+ * The least masses and inertias compare by < (the masses and inertias are
+ * > 0 and finite: the comparison is fmin's, without the call). */
 double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m)
 {
     const int *conn = sh->def->conn;
     rotary_inertia(sh, m, d_m);
-    double ds = INFINITY;
+    double lmax = 0.0;
     for (int e = 0; e < sh->nel; e++) {
-        double mmin = INFINITY, imin = INFINITY;
-        for (int a = 0; a < 4; a++)
-            mmin = fmin(mmin, m[conn[4 * e + a]]), imin = fmin(imin, sh->I[conn[4 * e + a]]);
+        const int *c = conn + 4 * e;
+        double mmin = m[c[0]], imin = sh->I[c[0]];
+        for (int a = 1; a < 4; a++) {
+            double ma = m[c[a]], ia = sh->I[c[a]];
+            mmin = ma < mmin ? ma : mmin, imin = ia < imin ? ia : imin;
+        }
         double lam = sh->kt[e] / mmin + sh->kr[e] / imin;
-        if (lam > 0.0)
-            ds = fmin(ds, 2.0 / sqrt(lam));
+        lmax = lam > lmax ? lam : lmax;
     }
+    double ds = lmax > 0.0 ? 2.0 / sqrt(lmax) : INFINITY;
     if (!isfinite(d_m))
         return ds;
     return isfinite(ds) ? 1.0 / sqrt(1.0 / (d_m * d_m) + 1.0 / (ds * ds)) : d_m;
