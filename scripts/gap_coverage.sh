@@ -10,9 +10,12 @@
 # for make test (minutes of CPU); TWINS from the environment, and FAMILIES
 # (default: readings startup adhesion bending) to run some of them only,
 # or the woven ones, not in the default (about half a minute of CPU a twin):
-# rate (the matrix viscosity), locking (the locking angle's temperature);
+# rate (the matrix viscosity), locking (the locking angle's temperature),
+# shearlock (the shear locking itself);
 # thinning runs the bending shear-thinning twins alone (bending runs them
-# with the others and places the temperature and thinning rows too).
+# with the others and places the temperature and thinning rows too); relax
+# (a Maxwell branch) and sinh (the sinh law) the bending twins that only
+# --only runs (not in bending's).
 # Each family runs only its hidden scenario (--only): the coverage is
 # scored on those twins alone, and the others (nothing hidden, off the menu)
 # are the self-tests' own business.  RESCORE=1 runs nothing and places the
@@ -47,14 +50,13 @@ for f in $families; do
         $p --menu interface --only adhesion --json "$out/adhesion.json" > "$out/adhesion.out" ;;
     bending)
         $p --refit 0 --procedure 0 --json "$out/bending.json" > "$out/bending.out" ;;
-    thinning)
-        $p --refit 0 --procedure 0 --only thinning --json "$out/thinning.json" \
-            > "$out/thinning.out" ;;
-    rate|locking)
+    thinning|relax|sinh)
+        $p --refit 0 --procedure 0 --only $f --json "$out/$f.json" > "$out/$f.out" ;;
+    rate|locking|shearlock)
         $p --menu woven --only $f --json "$out/woven_$f.json" > "$out/woven_$f.out" ;;
     *)
         echo "gap_coverage.sh: FAMILIES: '$f' is not readings, startup, adhesion, bending," \
-             "thinning, rate or locking" >&2
+             "thinning, relax, sinh, rate, locking or shearlock" >&2
         exit 2 ;;
     esac
 done
@@ -82,10 +84,13 @@ if "bending" in families:
     rows += [("bending: Voigt-Kelvin, curve bootstrap", b["coverage"], b["hidden_scored"]),
              ("bending: temperature", b["coverage_temperature"], b["temperature_scored"]),
              ("bending: shear thinning", b["coverage_thinning"], b["thinning_scored"])]
-if "thinning" in families:
-    t = load("thinning")
-    rows.append(("bending: shear thinning", t["coverage_thinning"], t["thinning_scored"]))
-for f, name in (("rate", "woven: matrix viscosity"), ("locking", "woven: locking temperature")):
+for f, name in (("thinning", "bending: shear thinning"), ("relax", "bending: Maxwell branch"),
+                ("sinh", "bending: sinh law")):
+    if f in families:
+        t = load(f)
+        rows.append((name, t[f"coverage_{f}"], t[f"{f}_scored"]))
+for f, name in (("rate", "woven: matrix viscosity"), ("locking", "woven: locking temperature"),
+                ("shearlock", "woven: shear locking")):
     if f in families:
         w = load(f"woven_{f}")
         rows.append((name, w[f"coverage_{f}"], w[f"{f}_scored"]))

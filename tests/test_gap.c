@@ -330,15 +330,21 @@ static double number(const char *buf, const char *k)
  * MENU --only KIND --twins N`, the same twins as the whole menu's run with
  * --twins N, into MENU_KIND.json (kept in buf).  In the sanitizer build one
  * twin, and only the run is checked: returns 0. */
-static int scenario(const char *menu, const char *kind, int twins, char *buf, size_t n)
+static int scenario_opts(const char *menu, const char *kind, int twins, const char *opts,
+                         char *buf, size_t n)
 {
     char cmd[512], err[4096], json[64];
     snprintf(json, sizeof json, "%s_%s.json", menu, kind);
-    snprintf(cmd, sizeof cmd, "gap --selftest --menu %s --only %s --twins %d --json %%s/%s "
-             "> %%s/%s_%s.txt", menu, kind, sanitized() ? 1 : twins, json, menu, kind);
+    snprintf(cmd, sizeof cmd, "gap --selftest --menu %s --only %s --twins %d%s --json %%s/%s "
+             "> %%s/%s_%s.txt", menu, kind, sanitized() ? 1 : twins, opts, json, menu, kind);
     assert_int_equal(cli_plyform(cmd, err, sizeof err), 0);
     cli_slurp(json, buf, n);
     return !sanitized();
+}
+
+static int scenario(const char *menu, const char *kind, int twins, char *buf, size_t n)
+{
+    return scenario_opts(menu, kind, twins, "", buf, n);
 }
 
 /* A hidden effect's twins alone: at least min_scored of size >= 3, of which
@@ -402,6 +408,46 @@ static void test_selftest_woven(void **state)
     static const int count[] = {2, 4, 1, 2, 1};
     for (int k = 0; k < 5; k++)
         nothing_family("woven", nothing[k], count[k], buf, sizeof buf);
+}
+
+/* The bending relaxation twins, which only --only runs (curve bootstrap,
+ * no procedure's shrink: their refitted branch fits would take minutes):
+ * a hidden linear Maxwell branch against an elastic base (menu {branch,
+ * VK, cross}), where the first 8 twins (7 scored) must be recovered or the
+ * branch reported not identifiable, never a rival on top (the 60 of
+ * docs/gap.md: 46 of 51 recovered, 4 not identifiable); a hidden sinh law
+ * against one linear branch (menu {sinh, sinh with n fixed, two branches}),
+ * recovered on the 4 scored of 6; and their nothing-hidden twins, 8 each:
+ * at most the 10 % target accepted for the relaxation's (the 60 of
+ * docs/gap.md: 2), at most 1 of 8 for the sinh's, whose 60 miss the target
+ * (7 accepted, 11.7 %, all the two-branch rival; the 8th twin is the first
+ * of them): the bound is the measured rate, not the target, so that the
+ * miss is stated in docs/gap.md and not hidden by a count chosen to pass. */
+static void test_selftest_relaxation(void **state)
+{
+    (void)state;
+    char buf[4096];
+    const char *cb = " --refit 0 --procedure 0";
+    if (scenario_opts("bending", "relax", 8, cb, buf, sizeof buf)) {
+        double rec = number(buf, "recovery_rate_relax"), scored = number(buf, "relax_scored");
+        double ni = number(buf, "relax_unidentifiable_rate");
+        print_message("  hidden Maxwell branch recovered %.2f of %g, not identifiable %.2f\n",
+                      rec, scored, ni);
+        assert_true(scored >= 7 && rec + ni >= 0.9);
+        assert_true(number(buf, "relax_rival_top_rate") == 0.0);
+    }
+    if (scenario_opts("bending", "sinh", 6, cb, buf, sizeof buf))
+        family_recovered(buf, "sinh", 4, "sinh law (menu {sinh, sinh n fixed, two branches})");
+    static const char *const nothing[] = {"none_r", "none_h"};
+    static const char *const fp[] = {"false_positive_rate_relax", "false_positive_rate_sinh"};
+    static const double most[] = {0.1, 0.125};
+    for (int k = 0; k < 2; k++)
+        if (scenario_opts("bending", nothing[k], 8, cb, buf, sizeof buf)) {
+            double r = number(buf, fp[k]);
+            print_message("  bending %s, 8 twins: anything accepted %.3f (at most %.3f)\n",
+                          nothing[k], r, most[k]);
+            assert_true(r <= most[k]);
+        }
 }
 
 /* The start-up twins: hidden drive inertia on the measured drive, one
@@ -667,6 +713,7 @@ int main(void)
         cmocka_unit_test(test_holdout_specimen),
         cmocka_unit_test(test_woven_plan),
         cmocka_unit_test(test_selftest_woven),
+        cmocka_unit_test(test_selftest_relaxation),
         cmocka_unit_test(test_selftest_interface),
         cmocka_unit_test(test_selftest_startup),
         cmocka_unit_test(test_selftest_readings),

@@ -32,9 +32,29 @@
  *           viscous moment at the faster speeds)}: recovered when either
  *           cross law is the ladder's top;
  *   none_s  the same design and menu, truth VK with a constant viscosity:
- *           a false positive when anything is accepted.
+ *           a false positive when anything is accepted;
+ *   relax   the default speeds at TREF_C, truth PF_BEND_MAXWELL: the spring
+ *           and one linear branch (E1 log-uniform E1_LO..E1_HI, tau
+ *           log-uniform TAU_LO..TAU_HI); base elastic; menu {a Maxwell
+ *           branch (E0, E1, A1 free), VK (E, eta), shear thinning (the
+ *           cross model, E, eta0, mc free, nc fixed at 0.5)}: recovered
+ *           when the branch is the ladder's top;
+ *   none_r  the same design and menu, truth elastic: a false positive when
+ *           anything is accepted;
+ *   sinh    the same speeds, truth the spring and one sinh-law branch
+ *           (E1 log-uniform E1H_LO..E1H_HI, tau0 = A1 / E1 = TAU_H, n1 =
+ *           N_H, m1 log-uniform M_LO..M_HI); base one linear branch (E0,
+ *           E1, A1 free); menu {the sinh branch (the bending plan's case:
+ *           E0, E1, A1, m1, n1 free), the sinh branch with n1 fixed at -1
+ *           (not the truth's), two linear branches}: recovered when either
+ *           sinh case is the ladder's top;
+ *   none_h  the same design and menu, truth one linear branch (E1_H,
+ *           TAU_H): a false positive when anything is accepted.
  * --only NAME runs one kind's twins (KIND_NAME; the same twins as in the
- * full run) and --sizes lists every hidden twin's size and verdict.
+ * full run) and --sizes lists every hidden twin's size and verdict.  The
+ * relaxation and sinh kinds (relax, none_r, sinh, none_h) run only when
+ * --only names them: their branch fits, refitted (--refit 10, make test's
+ * full run), would take minutes of CPU more (docs/gap.md).
  * Coverage: for the hidden twins, the share whose shrink interval holds the
  * shrink of the fitted models (the tool's own held-out predictions) on the
  * twin's population, new replicates of the same speeds: what "how far the
@@ -44,9 +64,10 @@
  * best base law (elastic: E by least squares, M linear in E; isothermal VK:
  * E and eta, M linear in both at constant speed) leaves on the nominal
  * truth curves, over the RMSE of the data about those curves (the noise a
- * perfect model leaves).  eta is drawn log-uniform so that sizes straddle
- * the target's threshold of three; recovery is scored on sizes >= 3 and
- * reported separately below. */
+ * perfect model leaves); the sinh twins' base, non-linear in tau, is the
+ * best over NTAU log-spaced tau (E0 and E1 linear at each).  eta is drawn
+ * log-uniform so that sizes straddle the target's threshold of three;
+ * recovery is scored on sizes >= 3 and reported separately below. */
 #include "calib/gap_int.h"
 
 #include "driver/io/errbuf.h"
@@ -89,15 +110,28 @@ static const double TEMP[NTEMP] = {240, 260, 280};   /* C */
 #define MC_HI 10000.0   /* sizes about 0.15 to 7.7 (docs/gap.md) */
 #define NC_S 0.2        /* its rate exponent */
 #define ETA_S 1000.0    /* MPa s: the thinning twins' viscosity at 1 rpm (eta0 from it) */
+#define E1_LO 50.0      /* MPa: the hidden branch's spring, log-uniform, and its time */
+#define E1_HI 2000.0    /* constant tau, s: the test lasts 0.48-48 s a speed */
+#define TAU_LO 0.3
+#define TAU_HI 30.0
+#define E1_H 1000.0     /* MPa: the none_h twins' linear branch, and the sinh twins': */
+#define E1H_LO 300.0    /* E1 log-uniform, tau0 = A1 / E1, exponent, m1 1/MPa log-uniform */
+#define E1H_HI 10000.0  /* (the branch's stress runs to about 0.1 MPa per 100 MPa of E1) */
+#define TAU_H 3.0
+#define N_H (-0.5)
+#define M_LO 1.0
+#define M_HI 30.0
+#define NTAU 41         /* the sinh twins' size: base tau 0.01-1000 s, 8 a decade */
 
 typedef enum {
     TWIN_HIDDEN, TWIN_NONE, TWIN_OFFMENU, TWIN_FRICTION, TWIN_TEMPERATURE, TWIN_NONE_T,
-    TWIN_THINNING, TWIN_NONE_S, TWIN_KINDS
+    TWIN_THINNING, TWIN_NONE_S, TWIN_RELAX, TWIN_NONE_R, TWIN_SINH, TWIN_NONE_H, TWIN_KINDS
 } twin_kind;
 
 /* Every kind's name (--only, the sizes' CSV). */
 static const char *const KIND_NAME[TWIN_KINDS] = {
-    "vk", "none", "offmenu", "friction", "temperature", "none_t", "thinning", "none_s"};
+    "vk", "none", "offmenu", "friction", "temperature", "none_t", "thinning", "none_s",
+    "relax", "none_r", "sinh", "none_h"};
 
 typedef struct {
     twin_kind kind;
@@ -112,6 +146,7 @@ typedef struct {
     int refit;              /* the plans' REFIT= */
     const char *interval;   /* the plans' INTERVAL= option (pf_gap_selftest_interval) */
     int ntruth;             /* new data sets for the procedure's shrink (0: none) */
+    double E1, tau, m1, n1; /* a Maxwell branch (E1 = 0: none; m1 = 0: linear) */
 } twin;
 
 static int thermal_design(twin_kind k)
@@ -132,6 +167,18 @@ static int thinning_design(twin_kind k)
     return k == TWIN_THINNING || k == TWIN_NONE_S;
 }
 
+/* The relaxation designs: the default speeds, base elastic (relax) or one
+ * linear branch (sinh). */
+static int relax_design(twin_kind k)
+{
+    return k == TWIN_RELAX || k == TWIN_NONE_R;
+}
+
+static int sinh_design(twin_kind k)
+{
+    return k == TWIN_SINH || k == TWIN_NONE_H;
+}
+
 /* The twin's conditions (speed, temperature): 3 speeds, at 3 temperatures
  * in the thermal design, else at TREF_C. */
 static int twin_conds(const twin *tw, double rpm[NCOND], double temp[NCOND])
@@ -143,19 +190,22 @@ static int twin_conds(const twin *tw, double rpm[NCOND], double temp[NCOND])
     return n;
 }
 
-/* One truth curve through the rig (q = 0: the temperature is not read). */
+/* One truth curve through the rig (q = 0: the temperature is not read):
+ * PF_BEND_VK, or PF_BEND_MAXWELL when the twin has a branch. */
 static int truth_curve(const pf_entries *e, const twin *tw, double rpm, double T, double t,
                        pf_rig_table *tb, char *err, size_t errlen)
 {
     pf_section_case sec = {0};
-    snprintf(sec.elset, sizeof sec.elset, "PF_BEND_VK_TRUTH");
-    sec.thickness = t, sec.nprops = 15, sec.nstatev = 7;
     double p[15] = {t, 1, 0, 90, 1, 1, 0, tw->E, tw->eta > 0 ? tw->eta : 1e-9, 0, tw->mc,
                     tw->mc > 0 ? NC_S : 1, tw->q, TREF_C, 273.15};
-    sec.props = malloc(sizeof p);
+    double pm[13] = {t, 1, 0, 90, 1, 1, 0, tw->E, 1, tw->E1, tw->E1 * tw->tau, tw->m1, tw->n1};
+    const int mx = tw->E1 > 0;
+    snprintf(sec.elset, sizeof sec.elset, mx ? "PF_BEND_MAXWELL_TRUTH" : "PF_BEND_VK_TRUTH");
+    sec.thickness = t, sec.nprops = mx ? 13 : 15, sec.nstatev = 7;
+    sec.props = malloc(mx ? sizeof pm : sizeof p);
     if (!sec.props)
         return -1;
-    memcpy(sec.props, p, sizeof p);
+    memcpy(sec.props, mx ? pm : p, mx ? sizeof pm : sizeof p);
     pf_rotbend_setup s = {.rpm = rpm, .length = L_BEND, .width = 25, .phi_max = 0.5, .n = 50,
                           .every = 1, .entry = PF_SENTRY_UGENS, .friction = tw->friction,
                           .mf = tw->mf, .phi_f = 0.2, .temperature = T};
@@ -182,8 +232,9 @@ static int nominal_curves(const pf_entries *e, const twin *tw, double rpm, doubl
                           pf_rig_table *nom, pf_rig_table f[2], char *err, size_t errlen)
 {
     twin elastic = *tw, viscous = *tw;
-    elastic.eta = 0, elastic.friction = 0, elastic.q = 0, elastic.mc = 0;
+    elastic.eta = 0, elastic.friction = 0, elastic.q = 0, elastic.mc = 0, elastic.E1 = 0;
     viscous.E = 0, viscous.eta = 1, viscous.friction = 0, viscous.q = 0, viscous.mc = 0;
+    viscous.E1 = 0;
     int rc = truth_curve(e, tw, rpm, T, T_NOM, nom, err, errlen);
     if (rc == 0 && (rc = truth_curve(e, &elastic, rpm, T, T_NOM, &f[0], err, errlen)) != 0)
         pf_rig_table_free(nom);
@@ -238,7 +289,33 @@ static void add_basis(const pf_rig_table *nom, const pf_rig_table *f, int nb, co
     }
 }
 
-/* Writes one condition's replicates; sums for the noise and the effect's size. */
+/* The base tau of the sinh twins' size, grid point g: 0.01-1000 s. */
+static double tau_grid(int g)
+{
+    return 0.01 * pow(1e5, g / (NTAU - 1.0));
+}
+
+/* The sinh twins' bases: the elastic curve f0 and, at each grid tau, the
+ * linear branch (E1 = 1) alone, into z[g]. */
+static int add_branch_bases(const pf_entries *e, const twin *tw, double rpm, double T,
+                            const pf_rig_table *nom, const pf_rig_table *f0, twin_sums *z,
+                            char *err, size_t errlen)
+{
+    int rc = 0;
+    for (int g = 0; rc == 0 && g < NTAU; g++) {
+        twin b = *tw;
+        b.E = 0, b.E1 = 1, b.tau = tau_grid(g), b.m1 = 0, b.n1 = 0;
+        pf_rig_table f[2] = {*f0};
+        if ((rc = truth_curve(e, &b, rpm, T, T_NOM, &f[1], err, errlen)) == 0) {
+            add_basis(nom, f, 2, tw, &z[g]);
+            pf_rig_table_free(&f[1]);
+        }
+    }
+    return rc;
+}
+
+/* Writes one condition's replicates; sums for the noise and the effect's
+ * size (z[0]; the sinh twins' bases in z[1 + g]). */
 static int write_condition(const pf_entries *e, twin *tw, double rpm, double T, FILE *f,
                            twin_sums *z, char *err, size_t errlen)
 {
@@ -248,6 +325,8 @@ static int write_condition(const pf_entries *e, twin *tw, double rpm, double T, 
     if (rc)
         return rc;
     add_basis(&nom, fb, nb, tw, z);
+    if (sinh_design(tw->kind))
+        rc = add_branch_bases(e, tw, rpm, T, &nom, &fb[0], z + 1, err, errlen);
     for (int r = 0; rc == 0 && r < NREP; r++) {
         pf_rig_table tb;
         rc = truth_curve(e, tw, rpm, T, replicate_thickness(&tw->rng), &tb, err, errlen);
@@ -282,16 +361,19 @@ static int write_data(const pf_entries *e, twin *tw, const char *dir, char *err,
                                       : "curve,rate_rpm,angle_rad,moment_Nmm", err, errlen);
     if (!f)
         return -1;
-    twin_sums z = {0};
+    twin_sums z[1 + NTAU];
+    memset(z, 0, sizeof z);
     double rpm[NCOND], temp[NCOND];
     int rc = 0, nc = twin_conds(tw, rpm, temp);
     for (int i = 0; rc == 0 && i < nc; i++)
-        rc = write_condition(e, tw, rpm[i], temp[i], f, &z, err, errlen);
+        rc = write_condition(e, tw, rpm[i], temp[i], f, z, err, errlen);
     rc = pf_gap_twin_close(f, dir, rc, err, errlen);
-    double rmse_truth = z.n ? sqrt(z.se / z.n) : NAN;
+    double rmse_truth = z[0].n ? sqrt(z[0].se / z[0].n) : NAN;
+    double left = base_residual(&z[0], base_terms(tw->kind));
+    for (int g = 0; sinh_design(tw->kind) && g < NTAU; g++)
+        left = fmin(left, base_residual(&z[1 + g], 2));
     /* each nominal point stands for its NREP replicates in z.n */
-    tw->size = z.n ? sqrt(NREP * base_residual(&z, base_terms(tw->kind)) / z.n) / rmse_truth
-                   : NAN;
+    tw->size = z[0].n ? sqrt(NREP * left / z[0].n) / rmse_truth : NAN;
     return rc;
 }
 
@@ -371,6 +453,54 @@ static int write_thinning_cases(const char *dir)
     return rc;
 }
 
+#define MAXWELL_HEAD(n, v) \
+    "*SHELL GENERAL SECTION, ELSET=PF_BEND_MAXWELL_T, USER, PROPERTIES=" #n ", VARIABLES=" #v \
+    "\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 100.\n"
+#define BRANCH_FREE "*FREE\n 8, 0., 10000.\n 10, 1., 1e5\n 11, 1., 1e6\n"
+
+/* The relaxation design's base (elastic) and menu: one linear Maxwell
+ * branch (E0, E1, A1 free), VK (E, eta) and the cross model (E, eta0, mc;
+ * nc fixed at 0.5), all on Levenberg-Marquardt. */
+static int write_relax_cases(const char *dir)
+{
+    int rc = pf_gap_twin_text(dir, "elastic_r.inp",
+                              "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, "
+                              "PROPERTIES=8, VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., "
+                              "300.\n" FIT_S "*FREE\n 8, 1., 10000.\n");
+    rc |= pf_gap_twin_text(dir, "maxwell_r.inp", MAXWELL_HEAD(13, 7) " 1., 500., 1000., 0., 0.\n"
+                           FIT_S BRANCH_FREE);
+    rc |= pf_gap_twin_text(dir, "vk_r.inp", VK_HEAD(12) " 500., 0., 0., 1.\n" FIT_S VK_FREE);
+    rc |= pf_gap_twin_text(dir, "cross_r.inp", VK_HEAD(12) " 1000., 0., 10., 0.5\n" FIT_S
+                           VK_FREE " 11, 0., 100000.\n");
+    return rc;
+}
+
+/* The sinh design's base (one linear branch) and menu: the sinh branch
+ * (m1, n1 free too: the bending plan's), the same with n1 fixed at -1, two
+ * linear branches. */
+static int write_sinh_cases(const char *dir)
+{
+    int rc = pf_gap_twin_text(dir, "maxwell_h.inp", MAXWELL_HEAD(13, 7)
+                              " 1., 500., 1000., 0., 0.\n" FIT_S BRANCH_FREE);
+    rc |= pf_gap_twin_text(dir, "sinh_h.inp", MAXWELL_HEAD(13, 7) " 1., 500., 1000., 1., -1.\n"
+                           FIT_S BRANCH_FREE " 12, 0.001, 100.\n 13, -5., 0.9\n");
+    rc |= pf_gap_twin_text(dir, "sinh_n.inp", MAXWELL_HEAD(13, 7) " 1., 500., 1000., 1., -1.\n"
+                           FIT_S BRANCH_FREE " 12, 0.001, 100.\n");
+    rc |= pf_gap_twin_text(dir, "maxwell2_h.inp", MAXWELL_HEAD(17, 11)
+                           " 2., 500., 1000., 0., 0., 500., 100., 0.,\n 0.\n" FIT_S BRANCH_FREE
+                           " 14, 1., 1e5\n 15, 1., 1e6\n");
+    return rc;
+}
+
+#define RELAX_MENU \
+    "*EFFECT, NAME=maxwell branch, CASE=maxwell_r.inp\n" \
+    "*EFFECT, NAME=vk, CASE=vk_r.inp\n" \
+    "*EFFECT, NAME=shear thinning, CASE=cross_r.inp\n"
+#define SINH_MENU \
+    "*EFFECT, NAME=sinh branch, CASE=sinh_h.inp\n" \
+    "*EFFECT, NAME=sinh branch n fixed, CASE=sinh_n.inp\n" \
+    "*EFFECT, NAME=two branches, CASE=maxwell2_h.inp\n"
+
 /* the shear-thinning design's menu: the cross model with nc fixed, with nc
  * free too (the bending plan's), a Maxwell branch */
 #define THINNING_MENU \
@@ -380,8 +510,11 @@ static int write_thinning_cases(const char *dir)
 
 static int write_cases(const char *dir, const twin *tw, int B)
 {
-    const int th = thermal_design(tw->kind), sh = thinning_design(tw->kind);
-    int rc = th ? write_thermal_cases(dir) : sh ? write_thinning_cases(dir) : 0;
+    const twin_kind k = tw->kind;
+    const int th = thermal_design(k), sh = thinning_design(k);
+    int rc = th ? write_thermal_cases(dir) : sh ? write_thinning_cases(dir)
+             : relax_design(k) ? write_relax_cases(dir) : sinh_design(k) ? write_sinh_cases(dir)
+                               : 0;
     rc |= pf_gap_twin_text(dir, "elastic.inp",
                         "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_T, USER, PROPERTIES=8, "
                         "VARIABLES=3\n 0.2\n 0.2, 1., 0., 90., 1., 1., 0., 300.\n" FIT
@@ -403,14 +536,15 @@ static int write_cases(const char *dir, const twin *tw, int B)
         "*EFFECT, NAME=shear thinning, CASE=vk_cross.inp\n",
         "*EFFECT, NAME=temperature, CASE=vk_temp.inp\n"
         "*EFFECT, NAME=shear thinning, CASE=vk_cross.inp\n",
-        THINNING_MENU, THINNING_MENU,
+        THINNING_MENU, THINNING_MENU, RELAX_MENU, RELAX_MENU, SINH_MENU, SINH_MENU,
     };
+    const char *base = th ? "vk_iso.inp" : sh ? "vk_s.inp" : relax_design(k) ? "elastic_r.inp"
+                       : sinh_design(k) ? "maxwell_h.inp" : "elastic.inp";
     char plan[512];
     snprintf(plan, sizeof plan,
              "*GAP, NAME=twin, POOL=%s\n*BASE, CASE=%s\n%s"
              "*REGIMES\n 0.05, 0.25, 0.5\n*BOOTSTRAP, B=%d, SEED=5, REFIT=%d%s\n",
-             tw->pool_noise ? "NOISE" : "DATA", th ? "vk_iso.inp" : sh ? "vk_s.inp" : "elastic.inp",
-             menus[tw->kind], B, tw->refit, tw->interval);
+             tw->pool_noise ? "NOISE" : "DATA", base, menus[k], B, tw->refit, tw->interval);
     rc |= pf_gap_twin_text(dir, "plan.inp", plan);
     return rc;
 }
@@ -428,6 +562,9 @@ typedef struct {
     int unpinned, unpinned_of;       /* ... hidden ones whose cross law with nc free was not
                                         identifiable, of those (any size) */
     int rival_top;                   /* ... scored ones whose top was the Maxwell branch */
+    /* the relaxation and sinh twins, scored ones: effect 0 not
+     * identifiable, the top a rival; hidden ones of any size (nall) */
+    int unident[TWIN_KINDS], rival[TWIN_KINDS], nall[TWIN_KINDS];
 } tally;
 
 /* A private folder (mode 0700, a name nobody can guess) under $TMPDIR or
@@ -626,23 +763,25 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, twin *tw
         return rc;
     int accepted = strcmp(s.verdict[0], "accepted") == 0, top = pf_gap_top(&s);
     int k = tw->kind;
-    if (k == TWIN_NONE || k == TWIN_NONE_T || k == TWIN_NONE_S || k == TWIN_OFFMENU) {
+    if (k == TWIN_NONE || k == TWIN_NONE_T || k == TWIN_NONE_S || k == TWIN_NONE_R ||
+        k == TWIN_NONE_H || k == TWIN_OFFMENU) {
         t->n[k]++;
         t->hits[k] += k == TWIN_NONE ? accepted : k == TWIN_OFFMENU ? s.unexplained : top >= 0;
         return 0;
     }
     /* VK against a null effect: VK accepted and the null not; the others:
      * the hidden effect is the ladder's top (shear thinning: either cross
-     * law, with nc fixed or free) */
-    int recovered = k == TWIN_HIDDEN     ? accepted && strcmp(s.verdict[1], "accepted") != 0
-                    : k == TWIN_THINNING ? top == 0 || top == 1
-                                         : top == 0;
+     * law, with nc fixed or free; sinh: either sinh case) */
+    int recovered = k == TWIN_HIDDEN ? accepted && strcmp(s.verdict[1], "accepted") != 0
+                    : k == TWIN_THINNING || k == TWIN_SINH ? top == 0 || top == 1
+                                                           : top == 0;
     /* the CSV's top column: recovered */
     if ((rc = pf_gap_sizes_add(o, KIND_NAME[k], tw->size, &s, recovered ? 0 : -1, err,
                                errlen)) != 0)
         return rc;
     if (k == TWIN_THINNING)
         t->unpinned_of++, t->unpinned += strcmp(s.verdict[1], "not identifiable") == 0;
+    t->nall[k]++;
     if (tw->size < 3.0) {
         t->nsmall[k]++, t->small_hits[k] += recovered;
         return 0;
@@ -659,6 +798,8 @@ static int one_twin(const pf_entries *e, const pf_gap_selftest_opts *o, twin *tw
     t->thinning += k == TWIN_TEMPERATURE && strcmp(s.verdict[1], "accepted") == 0;
     t->relaxation += k == TWIN_THINNING && strcmp(s.verdict[2], "accepted") == 0;
     t->rival_top += k == TWIN_THINNING && top == 2;
+    t->rival[k] += top >= 0 && !recovered;
+    t->unident[k] += strcmp(s.verdict[0], "not identifiable") == 0;
     t->size_lo[k] = fmin(t->size_lo[k], tw->size), t->size_hi[k] = fmax(t->size_hi[k], tw->size);
     return 0;
 }
@@ -861,11 +1002,30 @@ void pf_gap_selftest_step(const pf_gap_selftest_opts *o, long done, long total)
         pf_progress_end(o->progress);
 }
 
-/* Pooled over the three designs with nothing hidden. */
+/* Pooled over the five designs with nothing hidden. */
 static double false_positives(const tally *t)
 {
-    return pf_gap_rate(t->hits[TWIN_NONE] + t->hits[TWIN_NONE_T] + t->hits[TWIN_NONE_S],
-                       t->n[TWIN_NONE] + t->n[TWIN_NONE_T] + t->n[TWIN_NONE_S]);
+    static const twin_kind none[] = {TWIN_NONE, TWIN_NONE_T, TWIN_NONE_S, TWIN_NONE_R,
+                                     TWIN_NONE_H};
+    int hits = 0, n = 0;
+    for (size_t i = 0; i < sizeof none / sizeof *none; i++)
+        hits += t->hits[none[i]], n += t->n[none[i]];
+    return pf_gap_rate(hits, n);
+}
+
+/* A relaxation family's lines: hidden twins recovered (size >= 3), below,
+ * covered; of the scored, a rival on top, effect 0 not identifiable; its
+ * nothing-hidden twins' false positives. */
+static void report_branch(const tally *t, twin_kind k, twin_kind none, const char *what)
+{
+    printf("  hidden %-27s %7s  (%d twins of size >= 3, sizes %.1f-%.1f; %d below, %s of "
+           "them), intervals holding the truth %s\n", what, PF_GAP_PCT(t->hits[k], t->n[k], 1),
+           t->n[k], t->size_lo[k], t->size_hi[k], t->nsmall[k],
+           PF_GAP_PCT(t->small_hits[k], t->nsmall[k], 0), PF_GAP_PCT(t->covered[k], t->n[k], 1));
+    printf("  ... a rival the top %7s, not identifiable %s (of the scored); nothing hidden "
+           "answered %s (of %d)\n", PF_GAP_PCT(t->rival[k], t->n[k], 1),
+           PF_GAP_PCT(t->unident[k], t->n[k], 1),
+           PF_GAP_PCT(t->hits[none], t->n[none], 1), t->n[none]);
 }
 
 static void report(const tally *t, const pf_gap_selftest_opts *o)
@@ -908,11 +1068,16 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
            PF_GAP_PCT(t->relaxation, t->n[TWIN_THINNING], 1),
            PF_GAP_PCT(t->rival_top, t->n[TWIN_THINNING], 1),
            PF_GAP_PCT(t->unpinned, t->unpinned_of, 1), t->unpinned_of);
+    if (t->nall[TWIN_RELAX] || t->n[TWIN_NONE_R])
+        report_branch(t, TWIN_RELAX, TWIN_NONE_R, "maxwell branch recovered");
+    if (t->nall[TWIN_SINH] || t->n[TWIN_NONE_H])
+        report_branch(t, TWIN_SINH, TWIN_NONE_H, "sinh law recovered");
     printf("  false positives, nothing hidden    %7s  (target <= 10; one temperature "
-           "%s, three %s, the shear-thinning menu %s)\n", PF_GAP_PCT_OF(false_positives(t), 1),
+           "%s, three %s, the shear-thinning menu %s%s)\n", PF_GAP_PCT_OF(false_positives(t), 1),
            PF_GAP_PCT(t->hits[TWIN_NONE], t->n[TWIN_NONE], 1),
            PF_GAP_PCT(t->hits[TWIN_NONE_T], t->n[TWIN_NONE_T], 1),
-           PF_GAP_PCT(t->hits[TWIN_NONE_S], t->n[TWIN_NONE_S], 1));
+           PF_GAP_PCT(t->hits[TWIN_NONE_S], t->n[TWIN_NONE_S], 1),
+           t->n[TWIN_NONE_R] || t->n[TWIN_NONE_H] ? "; the relaxation menus' above" : "");
     printf("  shrink intervals holding the truth %7s  (target 90-98; these fits' shrink "
            "on new specimens; temperature twins %s)\n", PF_GAP_PCT(t->covered[0], t->n[0], 1),
            PF_GAP_PCT(t->covered[TWIN_TEMPERATURE], t->n[TWIN_TEMPERATURE], 1));
@@ -923,6 +1088,26 @@ static void report(const tally *t, const pf_gap_selftest_opts *o)
         printf("  ... the procedure's shrink: not computed (--procedure 0)\n");
     printf("  off-menu effect reported unexplained %7s\n",
            PF_GAP_PCT(t->hits[TWIN_OFFMENU], t->n[TWIN_OFFMENU], 1));
+}
+
+/* A relaxation family's JSON: recovery_rate_NAME, NAME_scored, coverage_NAME,
+ * NAME_below_3x, NAME_rival_top_rate and NAME_unidentifiable_rate (of the
+ * scored), false_positive_rate_NAME and NAME_none_twins. */
+static void json_branch(pf_json *j, const tally *t, twin_kind k, twin_kind none,
+                        const char *name)
+{
+    char key[64];
+    pf_gap_json_family(j, name, t->hits[k], t->n[k], t->covered[k]);
+    snprintf(key, sizeof key, "%s_below_3x", name);
+    pf_json_number(j, key, t->nsmall[k]);
+    snprintf(key, sizeof key, "%s_rival_top_rate", name);
+    pf_json_number(j, key, pf_gap_rate(t->rival[k], t->n[k]));
+    snprintf(key, sizeof key, "%s_unidentifiable_rate", name);
+    pf_json_number(j, key, pf_gap_rate(t->unident[k], t->n[k]));
+    snprintf(key, sizeof key, "false_positive_rate_%s", name);
+    pf_json_number(j, key, pf_gap_rate(t->hits[none], t->n[none]));
+    snprintf(key, sizeof key, "%s_none_twins", name);
+    pf_json_number(j, key, t->n[none]);
 }
 
 int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *err,
@@ -938,15 +1123,19 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
                 rc = rc < 0 ? rc : 0;
                 continue;
             }
+            if (kind >= TWIN_RELAX && !o->only)   /* by --only alone */
+                continue;
             /* each kind keeps the seeds it had before the later ones came */
             unsigned long long seed =
                 kind < TWIN_FRICTION    ? (unsigned long long)(k * 3 + kind + 1)
                 : kind == TWIN_FRICTION ? 0x5851F42DULL + (unsigned long long)k
                 : kind < TWIN_THINNING  ? 0x2545F491ULL + (unsigned long long)(2 * k + kind)
-                                        : 0x6A09E667ULL + (unsigned long long)(2 * k + kind);
+                : kind < TWIN_RELAX     ? 0x6A09E667ULL + (unsigned long long)(2 * k + kind)
+                                        : 0xBB67AE85ULL + (unsigned long long)(4 * k + kind);
             twin tw = {(twin_kind)kind, 125.0, 0.0, kind == TWIN_OFFMENU || kind == TWIN_FRICTION,
                        MF_OFF, 0.0, 0.0, 0x9E3779B97F4A7C15ULL * seed, NAN, o->pool_noise,
-                       o->refit, pf_gap_selftest_interval(o, 0), o->procedure};
+                       o->refit, pf_gap_selftest_interval(o, 0), o->procedure, 0.0, 0.0, 0.0,
+                       0.0};
             if (kind == TWIN_HIDDEN)
                 tw.eta = ETA_LO * pow(ETA_HI / ETA_LO, pf_fit_uniform(&tw.rng));
             if (kind == TWIN_FRICTION)
@@ -961,6 +1150,17 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
             }
             if (kind == TWIN_TEMPERATURE)
                 tw.q = Q_LO * pow(Q_HI / Q_LO, pf_fit_uniform(&tw.rng));
+            if (kind == TWIN_RELAX) {
+                tw.E1 = E1_LO * pow(E1_HI / E1_LO, pf_fit_uniform(&tw.rng));
+                tw.tau = TAU_LO * pow(TAU_HI / TAU_LO, pf_fit_uniform(&tw.rng));
+            }
+            if (sinh_design(tw.kind))
+                tw.E1 = E1_H, tw.tau = TAU_H;
+            if (kind == TWIN_SINH) {
+                tw.E1 = E1H_LO * pow(E1H_HI / E1H_LO, pf_fit_uniform(&tw.rng));
+                tw.m1 = M_LO * pow(M_HI / M_LO, pf_fit_uniform(&tw.rng));
+                tw.n1 = N_H;
+            }
             pf_gap_selftest_step(o, k * TWIN_KINDS + kind, ntwins * TWIN_KINDS);
             rc = one_twin(e, o, &tw, &t, err, errlen);
         }
@@ -999,6 +1199,8 @@ int pf_gap_selftest(const pf_entries *e, const pf_gap_selftest_opts *o, char *er
     pf_json_number(&j, "false_positive_rate_thinning",
                    pf_gap_rate(t.hits[TWIN_NONE_S], t.n[TWIN_NONE_S]));
     pf_json_number(&j, "none_s_twins", t.n[TWIN_NONE_S]);
+    json_branch(&j, &t, TWIN_RELAX, TWIN_NONE_R, "relax");
+    json_branch(&j, &t, TWIN_SINH, TWIN_NONE_H, "sinh");
     pf_json_number(&j, "coverage", pf_gap_rate(t.covered[0], t.n[0]));
     pf_json_number(&j, "coverage_procedure",
                    o->procedure ? pf_gap_rate(t.covered_proc, t.n[0]) : NAN);

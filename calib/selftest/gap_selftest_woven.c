@@ -51,7 +51,14 @@
  * isothermal locking and viscous law (GLOCK, KLOCK, ETA, NV free), menu
  * {locking temperature (DGLOCK free under *FREE, RIG), stiffness
  * temperature (QG), temperature of the viscosity (QV)}: the
- * gap_woven_thermal_locking_*.inp cases. */
+ * gap_woven_thermal_locking_*.inp cases.
+ *
+ * On the angle design again, the shear locking itself: KLOCK (prop 17)
+ * log-uniform in KLOCK_LO..KLOCK_HI and GLOCK (prop 16) uniform in
+ * GLOCK_LO..GLOCK_HI hidden (generated through the locking case, tauf 0),
+ * the friction twins' menu with locking first; recovered when locking is
+ * the ladder's top (misalignment and friction its rivals at large angles);
+ * its nothing-hidden twins are the friction menu's (none). */
 #include "calib/gap_int.h"
 
 #include "driver/io/errbuf.h"
@@ -89,6 +96,10 @@
 #define KLOCK_T 5.0     /* MPa (the locking fixture case's start) */
 #define DGLOCK_LO 0.02  /* deg/deg: the hidden temperature slope of GLOCK, */
 #define DGLOCK_HI 0.5   /* log-uniform (0.4 to 10 deg at 180 and 220 C) */
+#define KLOCK_LO 1.0    /* MPa: the hidden shear locking's stiffness, log-uniform, */
+#define KLOCK_HI 30.0
+#define GLOCK_LO 25.0   /* deg: and its angle, uniform (the twins shear to 45 deg) */
+#define GLOCK_HI 38.0
 
 /* Hidden friction, nothing, friction off the menu, hidden matrix viscosity;
  * on the force-displacement design: hidden intra-ply slip, nothing; on the
@@ -97,16 +108,16 @@
  * locking angle, nothing beside an isothermal locking. */
 typedef enum {
     WT_HIDDEN, WT_NONE, WT_OFFMENU, WT_RATE, WT_SLIP, WT_NONE_FD, WT_THERMAL, WT_NONE_T,
-    WT_STIFF, WT_LOCKT, WT_NONE_L, WT_KINDS
+    WT_STIFF, WT_LOCKT, WT_NONE_L, WT_SHEARLOCK, WT_KINDS
 } wkind;
 
 /* Every kind's name (--only, the sizes' CSV). */
 static const char *const KIND_NAME[WT_KINDS] = {
     "friction", "none", "offmenu", "rate", "slip", "none_fd", "temperature", "none_t", "stiffness",
-    "locking", "none_l"};
+    "locking", "none_l", "shearlock"};
 
 #define WT_FD(kind) ((kind) == WT_SLIP || (kind) == WT_NONE_FD)
-#define WT_T(kind) ((kind) >= WT_THERMAL)
+#define WT_T(kind) ((kind) >= WT_THERMAL && (kind) <= WT_NONE_L)
 #define WT_L(kind) ((kind) == WT_LOCKT || (kind) == WT_NONE_L)
 #define WT_NOTHING(kind) \
     ((kind) == WT_NONE || (kind) == WT_NONE_FD || (kind) == WT_NONE_T || (kind) == WT_NONE_L)
@@ -270,7 +281,8 @@ static const char *const menus[WT_KINDS] = {EFF_F EFF_L EFF_M EFF_FM EFF_R,
                                             EFF_R EFF_F EFF_L EFF_M EFF_FM,
                                             EFF_S EFF_SF EFF_FS, EFF_S EFF_SF EFF_FS,
                                             EFF_T EFF_TF, EFF_T EFF_TF EFF_G, EFF_G EFF_T EFF_TF,
-                                            EFF_LD EFF_LG EFF_LV, EFF_LD EFF_LG EFF_LV};
+                                            EFF_LD EFF_LG EFF_LV, EFF_LD EFF_LG EFF_LV,
+                                            EFF_L EFF_F EFF_M EFF_FM EFF_R};
 
 /* One test's twin: dir/NAME.csv generated through the fixture case
  * gap_woven_PRE GEN SUF.inp, and the fixture cases gap_woven_PRE KIND
@@ -331,7 +343,8 @@ static int write_twin(const pf_entries *e, const pf_gap_selftest_opts *o, const 
                  "*BOOTSTRAP, B=200, SEED=1\n", menus[kind]);
         return pf_gap_twin_text(dir, "plan.inp", plan);
     }
-    design d = {"", kind == WT_RATE ? "rate" : "friction", 6, kinds};
+    design d = {"", kind == WT_RATE ? "rate" : kind == WT_SHEARLOCK ? "locking" : "friction", 6,
+                kinds};
     if (WT_L(kind))
         d = (design){"thermal_", "locking_dglock", 4, locking};
     else if (WT_T(kind))
@@ -471,6 +484,10 @@ static hidden draw_hidden(wkind kind, unsigned long long *rng)
                           ? DGLOCK_LO * pow(DGLOCK_HI / DGLOCK_LO, pf_fit_uniform(rng))
                           : 0.0;
         }
+    } else if (kind == WT_SHEARLOCK) {   /* KLOCK sizes it */
+        h.n = 2, h.idx[0] = PF_WOVEN_KLOCK, h.idx[1] = PF_WOVEN_GLOCK;
+        h.v[0] = KLOCK_LO * pow(KLOCK_HI / KLOCK_LO, pf_fit_uniform(rng));
+        h.v[1] = GLOCK_LO + (GLOCK_HI - GLOCK_LO) * pf_fit_uniform(rng);
     } else if (WT_FD(kind)) {
         hidden fd = {.nrig = 3, .rig = {"ESLIP", "FSLIP", "DFSLIP"}};
         h = fd;
@@ -484,10 +501,11 @@ static hidden draw_hidden(wkind kind, unsigned long long *rng)
     return h;
 }
 
-enum { NFAM = 6 };
-static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE, WT_SLIP, WT_THERMAL, WT_STIFF, WT_LOCKT};
-static const char *const fname[NFAM] = {"friction", "rate",      "slip",
-                                        "temperature", "stiffness", "locking"};
+enum { NFAM = 7 };
+static const wkind fam[NFAM] = {WT_HIDDEN, WT_RATE,  WT_SLIP,     WT_THERMAL,
+                                WT_STIFF,  WT_LOCKT, WT_SHEARLOCK};
+static const char *const fname[NFAM] = {"friction",  "rate",    "slip",     "temperature",
+                                        "stiffness", "locking", "shearlock"};
 
 /* The pooled rates of a tally.  The coverage is the angle designs' (Fig. 39
  * and thermal): with two specimens the slip twins get no interval, and
