@@ -201,7 +201,8 @@ static int setup_element(pf_form_membrane *mb, int e, char *err, size_t errlen)
     if (nen == 4)
         pf_form_warp_kappa(mb->dn + 8 * e, mb->kap + 2 * e);
     double *F = mb->F + 9 * e;
-    pf_mat3_identity(F), pf_mat3_identity(mb->U + 9 * e), pf_mat3_identity(mb->R + 9 * e);
+    pf_mat3_identity(F), pf_mat3_identity(mb->U + 9 * e);
+    mb->R[4 * e] = mb->R[4 * e + 3] = 1.0;    /* R = I, its zeros calloc's */
     memcpy(mb->frame + 9 * e, E, 9 * sizeof(double));
     mb->mscale[e] = 1.0;
     return 0;
@@ -240,7 +241,7 @@ static int alloc_arrays(pf_form_membrane *mb)
     size_t ne = (size_t)mb->nelem;
     struct { double **p; size_t n; } a[] = {
         {&mb->dn, 8}, {&mb->hg, 4}, {&mb->E, 9}, {&mb->area0, 1}, {&mb->khg, 1},
-        {&mb->mscale, 1}, {&mb->F, 9}, {&mb->U, 9}, {&mb->R, 9}, {&mb->frame, 9},
+        {&mb->mscale, 1}, {&mb->F, 9}, {&mb->U, 9}, {&mb->R, 4}, {&mb->frame, 9},
         {&mb->s, 4}, {&mb->sv, (size_t)mb->nsv}, {&mb->eint, 1}, {&mb->einel, 1},
         {&mb->Q, 3}, {&mb->whg, 1}, {&mb->fe, 12}, {&mb->dte, 1}, {&mb->lchar, 1}, {&mb->wse, 1},
         {&mb->wvd, 1}, {&mb->kenh, 2}, {&mb->hgax, 2}, {&mb->dnax, 8}, {&mb->wenh, 1},
@@ -460,13 +461,16 @@ ELEMENT_STEP double gradients(const double *dn, const double F[9], int nen, doub
     return det;
 }
 
-ELEMENT_STEP int stage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e,
-                          const double *x, int nen, char *err, size_t errlen)
+/* Slot i of the block <- element e, all but the kinematics: the nodes'
+ * positions, F1 (w->F1, row-major) and the frame, Old stress, state and
+ * energies, the gradients and length, coordMp; -1 when e turned over. */
+ELEMENT_STEP int stage_shape(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e,
+                             const double *x, int nen, char *err, size_t errlen)
 {
-    double *F1 = w->F1 + 9 * i, *R1 = w->R1 + 9 * i, *U1 = w->U1 + 9 * i, fr[9], D[9], S[3];
+    double *F1 = w->F1 + 9 * i, fr[9];
     double *sw = mb->sw + 2 * e, dns[8], (*g)[2] = (double (*)[2])(mb->grad + 8 * e);
     const pf_form_matl *ml = &mb->matl[mb->sec[e].mat];
-    const int *c = mb->mesh->conn + 4 * e;
+    const int *c = mb->mesh->conn + 4 * e, nsv = ml->mat->nstatev;
     double xe[4][3];    /* the nodes' positions, gathered once */
     PF_UNROLL(4)
     for (int a = 0; a < nen; a++)
@@ -479,19 +483,14 @@ ELEMENT_STEP int stage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, in
                  mb->mesh->elem_id[e]);
         return -1;
     }
-    pf_status st = pf_xblock_kinematics_plane(mb->U + 9 * e, F1, R1, U1, D, S);
-    if (st.code != PF_OK) {
-        snprintf(err, errlen, "element %d is inverted or degenerate (%s: %g)",
-                 mb->mesh->elem_id[e], st.what, st.value);
-        return -1;
-    }
     memcpy(mb->frame + 9 * e, fr, sizeof fr);
-    pf_xblock_stage(w, nb, i, 1, D, S, mb->U + 9 * e, U1, mb->F + 9 * e, F1);
     PF_UNROLL(4)
     for (int j = 0; j < 4; j++)
         w->stress0[i + j * nb] = mb->s[4 * e + j];
-    for (int j = 0; j < ml->mat->nstatev; j++)
-        w->state0[i + j * nb] = mb->sv[(size_t)e * mb->nsv + j];
+    const double *sv = mb->sv + (size_t)e * mb->nsv;   /* locals: the stores alias neither */
+    double *state0 = w->state0 + i;
+    for (int j = 0; j < nsv; j++)
+        state0[j * nb] = sv[j];
     w->eint0[i] = mb->eint[e], w->einel0[i] = mb->einel[e];
     w->density[i] = ml->mat->density;
     w->temp[i] = 0.0;
@@ -509,6 +508,25 @@ ELEMENT_STEP int stage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, in
     return 0;
 }
 
+/* stage_shape and the kinematics of slot i, point by point: R1 and U1
+ * row-major in w->R1, w->U1 (the fallback of stage_lanes, which says
+ * why it failed). */
+ELEMENT_STEP int stage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e,
+                          const double *x, int nen, char *err, size_t errlen)
+{
+    double *F1 = w->F1 + 9 * i, *R1 = w->R1 + 9 * i, *U1 = w->U1 + 9 * i, D[9], S[3];
+    if (stage_shape(mb, w, nb, i, e, x, nen, err, errlen))
+        return -1;
+    pf_status st = pf_xblock_kinematics_plane(mb->U + 9 * e, F1, R1, U1, D, S);
+    if (st.code != PF_OK) {
+        snprintf(err, errlen, "element %d is inverted or degenerate (%s: %g)",
+                 mb->mesh->elem_id[e], st.what, st.value);
+        return -1;
+    }
+    pf_xblock_stage(w, nb, i, 1, D, S, mb->U + 9 * e, U1, mb->F + 9 * e, F1);
+    return 0;
+}
+
 static int stage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const double *x,
                  char *err, size_t errlen)
 {
@@ -517,13 +535,70 @@ static int stage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const
     return stage_nen(mb, w, nb, i, e, x, 4, err, errlen);
 }
 
+/* stage_shape of slot i, F1's defgrad columns (11, 22, 33, 12, 21) into Fc
+ * for the whole block's kinematics, and the Old stretch and defgrad. */
+ELEMENT_STEP int stage_lane_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e,
+                               const double *x, int nen, double *Fc, char *err, size_t errlen)
+{
+    const double *F1 = w->F1 + 9 * i;
+    if (stage_shape(mb, w, nb, i, e, x, nen, err, errlen))
+        return -1;
+    Fc[i] = F1[0], Fc[i + nb] = F1[4], Fc[i + 2 * nb] = F1[8];
+    Fc[i + 3 * nb] = F1[1], Fc[i + 4 * nb] = F1[3];
+    pf_xblock_stage_old(w, nb, i, mb->U + 9 * e, mb->F + 9 * e);
+    return 0;
+}
+
+/* The block's slots with the kinematics of the whole block at once
+ * (pf_xblock_kinematics_lanes_rot, the same bits as point by point): F1's
+ * columns in w->R1, U1's stretch columns and R1's (c, s) in w->U1 (4 n and
+ * 2 n), which unstage reads (staged_rotation).  mb->U is in plane and
+ * symmetric (the closed form's, or I), as the lanes need.  0, or -1 when
+ * some element failed: the block is then staged point by point, which
+ * reports the first failure as it would have. */
+static int stage_lanes(pf_form_membrane *mb, pf_xblock *w, int n, const int *order,
+                       const double *x, char *err, size_t errlen)
+{
+    double *Fc = w->R1;
+    for (int i = 0; i < n; i++) {
+        int e = order[i], rc = mb->mesh->conn[4 * e + 3] < 0
+                                   ? stage_lane_nen(mb, w, n, i, e, x, 3, Fc, err, errlen)
+                                   : stage_lane_nen(mb, w, n, i, e, x, 4, Fc, err, errlen);
+        if (rc)
+            return -1;
+    }
+    return pf_xblock_kinematics_lanes_rot(w, n, Fc, w->stretch0, w->U1, w->U1 + 4 * n);
+}
+
+/* R1 and U1 of slot i as stage left them: the lanes' columns, or
+ * row-major (stage_nen); U1[8] is the staged F33. */
+static inline void staged_rotation(const pf_xblock *w, int nb, int i, int lanes, double R1[9],
+                                   double U1[9])
+{
+    if (!lanes) {
+        memcpy(R1, w->R1 + 9 * i, 9 * sizeof(double));
+        memcpy(U1, w->U1 + 9 * i, 9 * sizeof(double));
+        return;
+    }
+    const double *u = w->U1, *cs = w->U1 + 4 * nb;
+    double c = cs[i], sn = cs[i + nb];
+    pf_mat3_identity(R1);   /* polar_plane's R1 and U1, to the bit */
+    R1[0] = c, R1[1] = -sn, R1[3] = sn, R1[4] = c;
+    memset(U1, 0, 9 * sizeof(double));
+    U1[0] = u[i], U1[4] = u[i + nb], U1[1] = U1[3] = u[i + 3 * nb];
+    U1[8] = u[i + 2 * nb];
+}
+
 /* Element forces of e from its stress Sx (current basis), the bulk
  * viscosity pressure, the hourglass force and ENHANCED's in-plane forces fh
  * (NULL for the other forms). */
 ELEMENT_STEP void forces(pf_form_membrane *mb, int e, const double Sx[9], double sbv,
                          double vol, const double g[4][2], int nen, const double (*fh)[3])
 {
-    const double *fr = mb->frame + 9 * e, *hg = mb->hg + 4 * e, *Q = mb->Q + 3 * e;
+    double fr[9], hg[4], Q[3];  /* copies: the stores to f would reload them */
+    memcpy(fr, mb->frame + 9 * e, sizeof fr);
+    memcpy(hg, mb->hg + 4 * e, sizeof hg);
+    memcpy(Q, mb->Q + 3 * e, sizeof Q);
     double *f = mb->fe + 12 * e;
     PF_UNROLL(4)
     for (int a = 0; a < 4; a++) {
@@ -620,11 +695,12 @@ ELEMENT_STEP void rotate_plane(const double R[9], const double s[4], double Sx[9
 }
 
 ELEMENT_STEP int unstage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e,
-                            const double *v, double dt, int nen, char *err, size_t errlen)
+                            const double *v, double dt, int nen, int lanes, char *err,
+                            size_t errlen)
 {
     const pf_form_section *sec = &mb->sec[e];
     const pf_form_matl *ml = &mb->matl[sec->mat];
-    double *F1 = w->F1 + 9 * i, *U1 = w->U1 + 9 * i, *R1 = w->R1 + 9 * i, s1[4], de[4];
+    double *F1 = w->F1 + 9 * i, U1[9], R1[9], s1[4], de[4];
     PF_UNROLL(4)
     for (int j = 0; j < 4; j++) {
         s1[j] = w->stress1[i + j * nb], de[j] = w->strain[i + j * nb];
@@ -640,6 +716,7 @@ ELEMENT_STEP int unstage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, 
                  "in strainInc(k,3)", mb->mesh->elem_id[e], de[2]);
         return -1;
     }
+    staged_rotation(w, nb, i, lanes, R1, U1);
     U1[8] = F1[8];
     /* stage's gradients and warp measure, of the same positions and F1's plane */
     const double (*g)[2] = (const double (*)[2])(mb->grad + 8 * e), *sw = mb->sw + 2 * e;
@@ -659,10 +736,14 @@ ELEMENT_STEP int unstage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, 
     mb->dte[e] = pf_form_viscous_dt(mb->lchar[e] / cd, ml->vtime);
     memcpy(F0, F1, 9 * sizeof(double));
     memcpy(mb->U + 9 * e, U1, 9 * sizeof(double));
-    memcpy(mb->R + 9 * e, R1, 9 * sizeof(double));
+    double *R = mb->R + 4 * e;   /* in plane: polar_plane's */
+    R[0] = R1[0], R[1] = R1[1], R[2] = R1[3], R[3] = R1[4];
     memcpy(mb->s + 4 * e, s1, sizeof s1);
-    for (int j = 0; j < ml->mat->nstatev; j++)
-        mb->sv[(size_t)e * mb->nsv + j] = w->state1[i + j * nb];
+    const int nsv = ml->mat->nstatev;
+    const double *state1 = w->state1 + i;   /* locals: the stores alias neither */
+    double *sv = mb->sv + (size_t)e * mb->nsv;
+    for (int j = 0; j < nsv; j++)
+        sv[j] = state1[j * nb];
     mb->eint[e] = w->eint1[i], mb->einel[e] = w->einel1[i];
     double Sx[9];
     rotate_plane(R1, s1, Sx);
@@ -683,11 +764,11 @@ ELEMENT_STEP int unstage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, 
 }
 
 static int unstage(pf_form_membrane *mb, pf_xblock *w, int nb, int i, int e, const double *v,
-                   double dt, char *err, size_t errlen)
+                   double dt, int lanes, char *err, size_t errlen)
 {
     if (mb->mesh->conn[4 * e + 3] < 0)
-        return unstage_nen(mb, w, nb, i, e, v, dt, 3, err, errlen);
-    return unstage_nen(mb, w, nb, i, e, v, dt, 4, err, errlen);
+        return unstage_nen(mb, w, nb, i, e, v, dt, 3, lanes, err, errlen);
+    return unstage_nen(mb, w, nb, i, e, v, dt, 4, lanes, err, errlen);
 }
 
 int pf_form_membrane_block(pf_form_membrane *mb, int b, pf_xblock *w, const double *x,
@@ -696,7 +777,8 @@ int pf_form_membrane_block(pf_form_membrane *mb, int b, pf_xblock *w, const doub
     int n = mb->blk_n[b], first = mb->blk_first[b];
     const pf_form_matl *ml = &mb->matl[mb->blk_mat[b]];
     pf_xblock_shape(w, n);
-    for (int i = 0; i < n; i++)
+    int lanes = stage_lanes(mb, w, n, mb->order + first, x, err, errlen) == 0;
+    for (int i = 0; !lanes && i < n; i++)
         if (stage(mb, w, n, i, mb->order[first + i], x, err, errlen))
             return -1;
     if (pf_xblock_call(w, ml->vumat, n, 1, ml->mat->nstatev, ml->mat->props, ml->mat->nprops,
@@ -710,7 +792,7 @@ int pf_form_membrane_block(pf_form_membrane *mb, int b, pf_xblock *w, const doub
     int emin = -1;
     for (int i = 0; i < n; i++) {
         int e = mb->order[first + i];   /* increasing within a block */
-        if (unstage(mb, w, n, i, e, v, dt, err, errlen))
+        if (unstage(mb, w, n, i, e, v, dt, lanes, err, errlen))
             return -1;
         if (mb->dte[e] < dmin)
             dmin = mb->dte[e], emin = e;
@@ -749,8 +831,10 @@ double pf_form_membrane_hg_energy(const pf_form_membrane *mb, int e)
 void pf_form_membrane_output(const pf_form_membrane *mb, int e, double S[6], double LE[6],
                              double *shear, double *thickness)
 {
-    const double *R = mb->R + 9 * e, *U = mb->U + 9 * e, *fr = mb->frame + 9 * e;
-    double Sg[9], Sl[9], lnU[9], lnV[9], Q[9];
+    const double *U = mb->U + 9 * e, *fr = mb->frame + 9 * e, *r = mb->R + 4 * e;
+    double Sg[9], Sl[9], lnU[9], lnV[9], Q[9], R[9];
+    pf_mat3_identity(R);
+    R[0] = r[0], R[1] = r[1], R[3] = r[2], R[4] = r[3];
     for (int j = 0; j < 6; j++)
         Sg[PF_IDX(pf_xsym_ij[j][0], pf_xsym_ij[j][1])] =
             Sg[PF_IDX(pf_xsym_ij[j][1], pf_xsym_ij[j][0])] = j < 4 ? mb->s[4 * e + j] : 0.0;

@@ -137,7 +137,8 @@ typedef struct {
     double *dnax;           /* 8: dN_a/dX_K along them (dn when theta = 0) */
     double *kap;            /* 2: the warp's kappa_J (form_warp.h; M3D4R) */
     /* state, per element */
-    double *F, *U, *R;      /* 9 each: F = R U in the current / GN bases */
+    double *F, *U;          /* 9 each: F = R U in the current / GN bases */
+    double *R;              /* 4: R's in-plane block 11, 12, 21, 22 (R13 .. R32 0, R33 1) */
     double *frame;          /* 9: current basis rows e1, e2, n */
     double *s;              /* 4: stress 11, 22, 33, 12 in the GN basis */
     double *sv, *eint, *einel;

@@ -104,8 +104,22 @@ static int guard_changed(const pf_guard *g, int m, size_t nw0)
  * its low 32 bits being 0), no branch on a word: a vpternlog and an add
  * per 8 words, about half of what memcmp takes (the vumat_ call checks 19
  * guards of 4 words a point after every call).  Without AVX-512 gcc splits
- * the 64-byte vectors through memory, so the other CPUs keep memcmp. */
+ * the 64-byte vectors through memory: AVX2 has its own below, the other
+ * CPUs keep memcmp. */
 typedef uint64_t guard_vec __attribute__((vector_size(64)));
+
+/* Words i .. nw - 1 one at a time, the vector loops' rest (and all of a
+ * guard of 2^32 words or more, whose counters would wrap). */
+static inline uint64_t tail_changed(const double *end, size_t i, size_t nw)
+{
+    uint64_t diff = 0;
+    for (; i < nw; i++) {
+        uint64_t bits;
+        memcpy(&bits, end + i, sizeof bits);
+        diff |= bits ^ (CANARY_BITS | (uint64_t)(i & 0xFFFFFFFFu));
+    }
+    return diff;
+}
 
 __attribute__((target("avx512f"))) static uint64_t changed_wide(const double *end, size_t nw)
 {
@@ -117,22 +131,44 @@ __attribute__((target("avx512f"))) static uint64_t changed_wide(const double *en
         memcpy(&x, end + i, sizeof x);
         d |= x ^ e, e += step;
     }
-    uint64_t diff = 0;
-    for (; i < nw; i++) {
-        uint64_t bits;
-        memcpy(&bits, end + i, sizeof bits);
-        diff |= bits ^ (CANARY_BITS | (uint64_t)(i & 0xFFFFFFFFu));
-    }
+    uint64_t diff = tail_changed(end, i, nw);
     for (int j = 0; j < 8; j++)
         diff |= d[j];
     return diff;
 }
 
-__attribute__((target("avx512f"))) static int any_changed_wide(const pf_guard *g, int ng)
+/* The same at AVX2, 4 words a vector, four vectors a step: one load a
+ * vector against memcmp's two (the first guard's words and these), on a
+ * pass bound by those loads. */
+typedef uint64_t guard_vec4 __attribute__((vector_size(32)));
+
+__attribute__((target("avx2"))) static uint64_t changed_avx2(const double *end, size_t nw)
+{
+    const uint64_t C = CANARY_BITS;
+    const guard_vec4 step = {16, 16, 16, 16};
+    guard_vec4 d0 = {0}, d1 = {0}, d2 = {0}, d3 = {0}, x0, x1, x2, x3;
+    guard_vec4 e0 = {C, C + 1, C + 2, C + 3}, e1 = e0 + 4, e2 = e0 + 8, e3 = e0 + 12;
+    size_t i = 0, len = nw < ((size_t)1 << 32) ? nw : 0;
+    for (; i + 16 <= len; i += 16) {
+        memcpy(&x0, end + i, sizeof x0), memcpy(&x1, end + i + 4, sizeof x1);
+        memcpy(&x2, end + i + 8, sizeof x2), memcpy(&x3, end + i + 12, sizeof x3);
+        d0 |= x0 ^ e0, d1 |= x1 ^ e1, d2 |= x2 ^ e2, d3 |= x3 ^ e3;
+        e0 += step, e1 += step, e2 += step, e3 += step;
+    }
+    uint64_t diff = tail_changed(end, i, nw);
+    d0 |= d1 | d2 | d3;
+    for (int j = 0; j < 4; j++)
+        diff |= d0[j];
+    return diff;
+}
+
+/* Whether any of the ng guards changed, each by changed (one of the two
+ * above: a call a guard, 19 a vumat_ call). */
+static int any_changed_by(const pf_guard *g, int ng, uint64_t (*changed)(const double *, size_t))
 {
     uint64_t diff = 0;
     for (int m = 0; m < ng; m++)
-        diff |= changed_wide(guard_end(&g[m]), pf_guard_words(g[m].nb));
+        diff |= changed(guard_end(&g[m]), pf_guard_words(g[m].nb));
     return diff != 0;
 }
 #endif
@@ -142,7 +178,9 @@ static int any_changed(const pf_guard *g, int ng)
 {
 #if PF_CLONES_ON
     if (__builtin_cpu_supports("avx512f"))
-        return any_changed_wide(g, ng);
+        return any_changed_by(g, ng, changed_wide);
+    if (__builtin_cpu_supports("avx2"))
+        return any_changed_by(g, ng, changed_avx2);
 #endif
     size_t nw0 = ng > 0 ? pf_guard_words(g[0].nb) : 0;
     for (int m = 0; m < ng; m++)

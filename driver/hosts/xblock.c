@@ -289,11 +289,14 @@ static inline __attribute__((always_inline)) int lane_start(int nb, const double
 static inline __attribute__((always_inline)) void lane_end(
     int nb, const double *restrict F1, const double *restrict U0, double *restrict strain,
     double *restrict spin, double *restrict stretch, double *restrict defgrad,
-    double *restrict U1, int i, double a, double b, double n, double *det, double *nn)
+    double *restrict U1, double *restrict cs, int i, double a, double b, double n, double *det,
+    double *nn)
 {
     double f11 = F1[i], f22 = F1[i + nb], f33 = F1[i + 2 * nb], f12 = F1[i + 3 * nb];
     double f21 = F1[i + 4 * nb], w = U0[i + 3 * nb], c, s, u11, u22, u12;
     plane_rotation(f11, f12, f21, f22, a, b, n, &c, &s, &u11, &u22, &u12);
+    if (cs)
+        cs[i] = c, cs[i + nb] = s;
     plane_rates r;
     *nn = plane_rates_start(U0[i], w, w, U0[i + nb], U0[i + 2 * nb], u11, u12, u12, u22, f33,
                             &r);
@@ -320,7 +323,8 @@ static inline __attribute__((always_inline)) void lane_end(
 PF_CLONE_INLINE void lanes_chunk(int nb, const double *restrict F1, const double *restrict U0,
                                  double *restrict strain, double *restrict spin,
                                  double *restrict stretch, double *restrict defgrad,
-                                 double *restrict U1, int i0, double *bad)
+                                 double *restrict U1, double *restrict cs, int i0,
+                                 double *bad)
 {
     double a[XL], b[XL], n[XL], det[XL], nn[XL], ok[XL];
     XL_INDEPENDENT
@@ -333,7 +337,7 @@ PF_CLONE_INLINE void lanes_chunk(int nb, const double *restrict F1, const double
         n[j] = plane_norm(a[j], b[j]);
     XL_INDEPENDENT
     for (int j = 0; j < XL; j++)
-        lane_end(nb, F1, U0, strain, spin, stretch, defgrad, U1, i0 + j, a[j], b[j], n[j],
+        lane_end(nb, F1, U0, strain, spin, stretch, defgrad, U1, cs, i0 + j, a[j], b[j], n[j],
                  &det[j], &nn[j]);
     double sure = 0.0;
     for (int j = 0; j < XL; j++)
@@ -342,21 +346,35 @@ PF_CLONE_INLINE void lanes_chunk(int nb, const double *restrict F1, const double
         *bad += ok[j] == 1.0 && plane_rates_ok(det[j], sqrt(nn[j])) ? 0.0 : 1.0;
 }
 
-/* Built per vector width (core/clones.h): at AVX-512 a chunk is a vector. */
-PF_CLONES int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1,
-                                         const double *U0, double *U1)
+/* The whole block, R1's cosine and sine into cs unless it is NULL (a
+ * constant in each caller below: the test folds away). */
+PF_CLONE_INLINE int kinematics_lanes(pf_xblock *w, int n, const double *F1, const double *U0,
+                                     double *U1, double *cs)
 {
     double bad = 0.0, a, b, det, nn;
     int i = 0;
     for (; i + XL <= n; i += XL)
-        lanes_chunk(n, F1, U0, w->strain, w->spin, w->stretch1, w->defgrad1, U1, i, &bad);
+        lanes_chunk(n, F1, U0, w->strain, w->spin, w->stretch1, w->defgrad1, U1, cs, i, &bad);
     for (; i < n; i++) {
         int ok = lane_start(n, F1, i, &a, &b);
-        lane_end(n, F1, U0, w->strain, w->spin, w->stretch1, w->defgrad1, U1, i, a, b,
+        lane_end(n, F1, U0, w->strain, w->spin, w->stretch1, w->defgrad1, U1, cs, i, a, b,
                  plane_norm(a, b), &det, &nn);
         bad += ok && plane_rates_ok(det, sqrt(nn)) ? 0.0 : 1.0;
     }
     return bad == 0.0 ? 0 : -1;
+}
+
+/* Built per vector width (core/clones.h): at AVX-512 a chunk is a vector. */
+PF_CLONES int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1,
+                                         const double *U0, double *U1)
+{
+    return kinematics_lanes(w, n, F1, U0, U1, NULL);
+}
+
+PF_CLONES int pf_xblock_kinematics_lanes_rot(pf_xblock *w, int n, const double *F1,
+                                             const double *U0, double *U1, double *cs)
+{
+    return kinematics_lanes(w, n, F1, U0, U1, cs);
 }
 
 static int in_plane(const double F[9])

@@ -88,6 +88,11 @@ pf_status pf_xblock_kinematics_plane(const double U0[9], const double F1[9], dou
 int pf_xblock_kinematics_lanes(pf_xblock *w, int n, const double *F1, const double *U0,
                                double *U1);
 
+/* The same, and R1 = [c -s; s c] (pf_xblock_kinematics_plane's, to the bit)
+ * as its columns c, s in cs (2 n). */
+int pf_xblock_kinematics_lanes_rot(pf_xblock *w, int n, const double *F1, const double *U0,
+                                   double *U1, double *cs);
+
 /* strainInc, relSpinInc, stretch and defgrad of slot i (nshr 1 or 3). */
 void pf_xblock_stage(pf_xblock *w, int nb, int i, int nshr, const double D[9],
                      const double S[3], const double U0[9], const double U1[9],
@@ -97,6 +102,18 @@ void pf_xblock_stage(pf_xblock *w, int nb, int i, int nshr, const double D[9],
  * last answer in vumat_'s layout and copies it into the Old arrays whole. */
 void pf_xblock_stage_new(pf_xblock *w, int nb, int i, int nshr, const double D[9],
                          const double S[3], const double U1[9], const double F1[9]);
+
+/* stretchOld and defgradOld of slot i of an nshr = 1 block (pf_xsym_ij's
+ * and pf_xdef2_ij's order): the rest of pf_xblock_stage, for a host whose
+ * kinematics run as pf_xblock_kinematics_lanes_rot; inline, its 9 stores
+ * cost less than a call. */
+static inline void pf_xblock_stage_old(pf_xblock *w, int nb, int i, const double U0[9],
+                                       const double F0[9])
+{
+    double *s = w->stretch0 + i, *d = w->defgrad0 + i;
+    s[0] = U0[0], s[nb] = U0[4], s[2 * nb] = U0[8], s[3 * nb] = U0[1];
+    d[0] = F0[0], d[nb] = F0[4], d[2 * nb] = F0[8], d[3 * nb] = F0[1], d[4 * nb] = F0[3];
+}
 
 /* vumat_ on the n staged points at time t (stepTime = totalTime = t) with
  * increment dt; name is the 80-character blank-padded material name.  0, or
