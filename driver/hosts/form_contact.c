@@ -12,13 +12,6 @@
  * the node (as the contact-point host passes it). */
 #define STICK_FORCE 1e30
 
-/* A node the clearance bound did not clear: its distance to the tool (less
- * its offset), the normal there and its movement relative to the tool. */
-typedef struct {
-    double gap, n[3], dx[3];
-    int k;
-} near_node;
-
 struct pf_form_contact {
     int n;
     pf_form_law law;        /* labels, area point into our copies */
@@ -26,7 +19,12 @@ struct pf_form_contact {
     char name[PF_CWORK_NAMELEN];
     pf_cwork w;
     int *slot;              /* node of each block slot */
-    near_node *near;        /* an apply's nodes not cleared (first pass), in node order */
+    /* An apply's nodes the clearance bound did not clear (first pass), in node
+     * order: node, distance to the tool less its offset, normal there (3 a
+     * node) and movement relative to the tool (3), in arrays for
+     * pf_form_tool_gaps. */
+    int *nk;
+    double *ngap, *nnorm, *ndx;
     double tool_mass;       /* > 0: a free tool, the masses shared (pf_form_contact_share_mass) */
     int *labels;
     double *area, *xprev, *ft, *fn, *slip, *state;
@@ -95,9 +93,12 @@ static int alloc_arrays(pf_form_contact *c, int cap, int nsv)
     c->status = calloc(n, sizeof *c->status);
     c->gap0 = calloc(n, sizeof *c->gap0);
     c->moved = calloc(n, sizeof *c->moved);
-    c->near = calloc(n, sizeof *c->near);
+    c->nk = calloc(n, sizeof *c->nk);
+    c->ngap = calloc(n, sizeof *c->ngap);
+    c->nnorm = calloc(3 * n, sizeof *c->nnorm);
+    c->ndx = calloc(3 * n, sizeof *c->ndx);
     return c->slot && c->labels && c->area && c->xprev && c->ft && c->fn && c->slip &&
-           c->state && c->status && c->gap0 && c->moved && c->near &&
+           c->state && c->status && c->gap0 && c->moved && c->nk && c->ngap && c->nnorm && c->ndx &&
            pf_cwork_alloc(&c->w, cap, 3, nsv);
 }
 
@@ -153,7 +154,10 @@ void pf_form_contact_close(pf_form_contact *c)
     free(c->status);
     free(c->gap0);
     free(c->moved);
-    free(c->near);
+    free(c->nk);
+    free(c->ngap);
+    free(c->nnorm);
+    free(c->ndx);
     free(c);
 }
 
@@ -167,12 +171,14 @@ void pf_form_contact_share_mass(pf_form_contact *c, double tool_mass)
     c->tool_mass = tool_mass;
 }
 
-static inline void add_force(step *s, int k, const double n[3], double fn, const double ft[3])
+/* Node k's force on f, less on the tool's sum tf. */
+static inline void add_force(double *f, double tf[3], int k, const double n[3], double fn,
+                             const double ft[3])
 {
     for (int r = 0; r < 3; r++) {
         double fr = fn * n[r] + ft[r];
-        s->f[3 * k + r] += fr;
-        s->tf[r] -= fr;
+        f[3 * k + r] += fr;
+        tf[r] -= fr;
     }
 }
 
@@ -206,16 +212,29 @@ static inline int clear_of_tool(double *moved, const double *gap0, int k,
     return moved[k] * (1.0 + 1e-6) < gap0[k];
 }
 
-/* The normal part at the near node q (node k): 0 open, 1 in contact with
- * the normal q->n, the normal force in c->fn[k], the tangential slip
- * increment relative to the tool ds and the penalty stiffness *kn; -1 on bad
- * input. */
-static int normal_contact(pf_form_contact *c, const step *s, const near_node *q, double ds[3],
-                          double *kn, char *err, size_t errlen)
+/* An apply's constants and sums across its near nodes, in a local that never
+ * escapes: in c and s the stores to the nodes' arrays would make the
+ * compiler load them again at every node.  The sums start from c->e and
+ * s->tf and go back to them once, so they are the same sums in the same
+ * order. */
+typedef struct {
+    double kfac;            /* PF_FORM_CONTACT_ALPHA scale_penalty, over dt2 below */
+    double dt, dt2, damp2, mu, beta, vtool[3];
+    double damping, elastic, friction, tf[3];
+} pass;
+
+#define PASS_STEP static inline __attribute__((always_inline))
+
+/* The normal part at near node i (node k): 0 open, 1 in contact with
+ * the normal n = c->nnorm + 3 i, the normal force in c->fn[k], the tangential
+ * slip increment relative to the tool ds and the penalty stiffness *kn; -1 on
+ * bad input. */
+PASS_STEP int normal_contact(pf_form_contact *c, const step *s, pass *p, int i, double ds[3],
+                             double *kn, char *err, size_t errlen)
 {
-    const int k = q->k;
-    const double *v = s->v + 3 * k, *n = q->n, *dx = q->dx, gap = q->gap;
-    const double m = s->beta * s->mass[k];   /* 1 x m is m */
+    const int k = c->nk[i];
+    const double *v = s->v + 3 * k, *n = c->nnorm + 3 * i, *dx = c->ndx + 3 * i, gap = c->ngap[i];
+    const double m = p->beta * s->mass[k];   /* 1 x m is m */
     if (!isfinite(gap) || !isfinite(dot3(v, v))) {
         snprintf(err, errlen, "node %d: non-finite position or velocity at tool %s",
                  c->labels[k], s->t->name);
@@ -230,29 +249,29 @@ static int normal_contact(pf_form_contact *c, const step *s, const near_node *q,
                  c->labels[k], m, s->t->name);
         return -1;
     }
-    *kn = PF_FORM_CONTACT_ALPHA * c->law.scale_penalty * m / (s->dt * s->dt);
-    double damp = 2.0 * c->law.damping * sqrt(*kn * m), vn = 0.0, dn = dot3(dx, n);
+    *kn = p->kfac * m / p->dt2;
+    double damp = p->damp2 * sqrt(*kn * m), vn = 0.0, dn = dot3(dx, n);
     for (int r = 0; r < 3; r++)
-        vn += (v[r] - s->vtool[r]) * n[r], ds[r] = dx[r] - dn * n[r];
+        vn += (v[r] - p->vtool[r]) * n[r], ds[r] = dx[r] - dn * n[r];
     double spring = -*kn * gap, fn = spring - damp * vn;
     fn = fn > 0.0 ? fn : 0.0;
-    c->e.damping -= (fn - spring) * vn * s->dt;
-    c->e.elastic += 0.5 * spring * -gap;
+    p->damping -= (fn - spring) * vn * p->dt;
+    p->elastic += 0.5 * spring * -gap;
     c->fn[k] = fn;
     c->slip[k] += sqrt(dot3(ds, ds));
     return 1;
 }
 
 /* Coulomb with penalty stick kt = kn and the return map to mu N. */
-static void coulomb(pf_form_contact *c, step *s, int k, const double n[3],
-                    const double ds[3], double kt)
+PASS_STEP void coulomb(pf_form_contact *c, const step *s, pass *p, int k, const double n[3],
+                       const double ds[3], double kt)
 {
-    double *ft = c->ft + 3 * k, mag;
-    c->status[k] = pf_form_coulomb(ft, n, ds, kt, c->law.mu * c->fn[k], &c->e.friction, &mag)
+    double *ft = c->ft + 3 * k, mag, fn = c->fn[k];
+    c->status[k] = pf_form_coulomb_inline(ft, n, ds, kt, p->mu * fn, &p->friction, &mag)
                        ? PF_FORM_SLIP
                        : PF_FORM_STICK;
-    c->e.elastic += 0.5 * mag * mag / kt;
-    add_force(s, k, n, c->fn[k], ft);
+    p->elastic += 0.5 * mag * mag / kt;
+    add_force(s->f, p->tf, k, n, fn, ft);
 }
 
 /* Block slot i <- node k, as the contact-point host stages vfriction_. */
@@ -312,7 +331,7 @@ static int flush(pf_form_contact *c, step *s, int nb, char *err, size_t errlen)
         c->e.friction -= dot3(ft, ds);
         memcpy(c->state + (size_t)k * nsv, w->state + (size_t)i * nsv,
                (size_t)nsv * sizeof(double));
-        add_force(s, k, n, c->fn[k], ft);
+        add_force(s->f, s->tf, k, n, c->fn[k], ft);
     }
     return 0;
 }
@@ -351,7 +370,9 @@ static int begin_step(pf_form_contact *c, step *s, int nnodes, char *err, size_t
  * kept against that band (its gap less twice its offset), so that a node
  * cleared is outside it: M_c is the sum over every node, in node order, as
  * if each distance were worked out.  The test is written out here on local
- * copies, which the compiler keeps in registers across the node's stores. */
+ * copies, which the compiler keeps in registers across the node's stores;
+ * the distances of the nodes it leaves come after it, all at once
+ * (pf_form_tool_gaps). */
 static int near_nodes(pf_form_contact *c, const step *s, int nnodes, double *mc)
 {
     const double *x = s->x, *v = s->v, *off = s->offset, *mass = s->mass;
@@ -360,26 +381,33 @@ static int near_nodes(pf_form_contact *c, const step *s, int nnodes, double *mc)
     const double band = c->tool_mass > 0.0 ? 2.0 : 0.0;
     const unsigned char *touch = s->t->touch;
     const int moving = s->moving;
-    int nn = 0;
+    int *nk = c->nk, nn = 0;
+    double *ndx = c->ndx, *ngap = c->ngap;
     for (int k = 0; k < nnodes; k++) {
         double dx[3] = {0.0, 0.0, 0.0};
         if (touch && !touch[k])
             continue;   /* not on the slave surface of the tool's pair: stays open */
-        const double *xk = x + 3 * k, *vk = v + 3 * k;
+        const double *vk = v + 3 * k, x0 = x[3 * k], x1 = x[3 * k + 1], x2 = x[3 * k + 2];
         double *xp = xprev + 3 * k;
         if (moving)
-            dx[0] = xk[0] - xp[0] - d0, dx[1] = xk[1] - xp[1] - d1, dx[2] = xk[2] - xp[2] - d2;
-        xp[0] = xk[0], xp[1] = xk[1], xp[2] = xk[2];
+            dx[0] = x0 - xp[0] - d0, dx[1] = x1 - xp[1] - d1, dx[2] = x2 - xp[2] - d2;
+        xp[0] = x0, xp[1] = x1, xp[2] = x2;
         if (clear_of_tool(moved, gap0, k, dx) && isfinite(dot3(vk, vk))) {
             open_node(c, k);
             continue;
         }
-        near_node *q = c->near + nn++;
-        double d = pf_form_tool_gap(s->t, xk, q->n);
+        nk[nn] = k;
+        ndx[3 * nn] = dx[0], ndx[3 * nn + 1] = dx[1], ndx[3 * nn + 2] = dx[2];
+        nn++;
+    }
+    pf_form_tool_gaps(s->t, x, nn, nk, ngap, c->nnorm);
+    for (int i = 0; i < nn; i++) {
+        const int k = nk[i];
+        const double *xk = x + 3 * k, d = ngap[i];
         double size = fabs(xk[0]) + fabs(xk[1]) + fabs(xk[2]) + tsize + fabs(off[k]);
-        q->gap = d - off[k], q->k = k;
-        q->dx[0] = dx[0], q->dx[1] = dx[1], q->dx[2] = dx[2];
-        gap0[k] = q->gap - band * off[k] - 1e-9 * size, moved[k] = 0.0;
+        double gap = d - off[k];
+        ngap[i] = gap;
+        gap0[k] = gap - band * off[k] - 1e-9 * size, moved[k] = 0.0;
         if (band > 0.0 && d < 3.0 * off[k])
             sum += mass[k];
     }
@@ -395,26 +423,36 @@ static int apply_nodes(pf_form_contact *c, step *s, int nnodes, char *err, size_
     double mc;
     int nnear = near_nodes(c, s, nnodes, &mc), nb = 0;
     s->beta = c->tool_mass > 0.0 ? c->tool_mass / (c->tool_mass + mc) : 1.0;
-    for (int i = 0; i < nnear; i++) {
-        const near_node *q = c->near + i;
+    pass p = {PF_FORM_CONTACT_ALPHA * c->law.scale_penalty, s->dt, s->dt * s->dt,
+              2.0 * c->law.damping, c->law.mu, s->beta,
+              {s->vtool[0], s->vtool[1], s->vtool[2]}, c->e.damping, c->e.elastic,
+              c->e.friction, {s->tf[0], s->tf[1], s->tf[2]}};
+    const int coulomb_law = c->law.kind == PF_FORM_LAW_COULOMB;
+    int rc = 0;
+    for (int i = 0; rc == 0 && i < nnear; i++) {
         double ds[3], kn;
-        int in = normal_contact(c, s, q, ds, &kn, err, errlen);
-        if (in < 0)
-            return -1;
-        if (in == 0)
-            continue;
-        if (c->law.kind == PF_FORM_LAW_COULOMB) {
-            coulomb(c, s, q->k, q->n, ds, kn);
+        const int k = c->nk[i];
+        const double *n = c->nnorm + 3 * i;
+        int in = normal_contact(c, s, &p, i, ds, &kn, err, errlen);
+        if (in <= 0) {
+            rc = in;
             continue;
         }
-        stage(c, s, nb++, q->k, q->n, ds);
-        if (nb == c->w.cap) {
-            if (flush(c, s, nb, err, errlen))
-                return -1;
-            nb = 0;
+        if (coulomb_law) {
+            coulomb(c, s, &p, k, n, ds, kn);
+            continue;
         }
+        stage(c, s, nb++, k, n, ds);
+        if (nb == c->w.cap)
+            rc = flush(c, s, nb, err, errlen), nb = 0;
     }
-    return flush(c, s, nb, err, errlen);
+    c->e.damping = p.damping, c->e.elastic = p.elastic;
+    if (coulomb_law) {  /* flush sums a user law's into c->e and s->tf itself */
+        c->e.friction = p.friction;
+        for (int r = 0; r < 3; r++)
+            s->tf[r] = p.tf[r];
+    }
+    return rc ? -1 : flush(c, s, nb, err, errlen);
 }
 
 int pf_form_contact_apply(pf_form_contact *c, const pf_form_tool *t, int nnodes, const double *x,

@@ -489,6 +489,7 @@ ELEMENT_STEP int stage_shape(pf_form_membrane *mb, pf_xblock *w, int nb, int i, 
         w->stress0[i + j * nb] = mb->s[4 * e + j];
     const double *sv = mb->sv + (size_t)e * mb->nsv;   /* locals: the stores alias neither */
     double *state0 = w->state0 + i;
+    PF_UNROLL(2)
     for (int j = 0; j < nsv; j++)
         state0[j * nb] = sv[j];
     w->eint0[i] = mb->eint[e], w->einel0[i] = mb->einel[e];
@@ -618,6 +619,17 @@ ELEMENT_STEP void forces(pf_form_membrane *mb, int e, const double Sx[9], double
     }
 }
 
+/* sum_a (v_a . d) gamma_a, in the node order (each q_i is its own sum). */
+static inline double hg_rate(const double *v, const int c[4], const double d[3],
+                             const double hg[4])
+{
+    double q = 0.0;
+    PF_UNROLL(4)
+    for (int a = 0; a < 4; a++)
+        q += dot(v + 3 * c[a], d) * hg[a];
+    return q;
+}
+
 /* Hourglass mode rate q_i = sum_a (v_a . e_i) gamma_a in the two in-plane
  * directions and along the normal; Q += k q dt (stiffness) or Q = c q
  * (viscous, its work accumulated). */
@@ -625,17 +637,14 @@ static void hourglass(pf_form_membrane *mb, int e, const double *v, double dt)
 {
     const int *c = mb->mesh->conn + 4 * e;
     const double *fr = mb->frame + 9 * e, *hg = mb->hg + 4 * e;
-    double q[3] = {0, 0, 0};
-    PF_UNROLL(4)
-    for (int a = 0; a < 4; a++)
-        PF_UNROLL(3)
-        for (int r = 0; r < 3; r++)
-            q[r] += dot(v + 3 * c[a], fr + 3 * r) * hg[a];
+    double q[3];
     double *Q = mb->Q + 3 * e;
-    if (mb->sec[e].hg.enhanced) {   /* the plane: hourglass_enhanced */
+    q[2] = hg_rate(v, c, fr + 6, hg);
+    if (mb->sec[e].hg.enhanced) {   /* the plane: hourglass_enhanced, which needs no q[0..1] */
         Q[2] += HG_NORMAL * mb->khg[e] * q[2] * dt;
         return;
     }
+    q[0] = hg_rate(v, c, fr, hg), q[1] = hg_rate(v, c, fr + 3, hg);
     if (mb->sec[e].hg.viscous) {
         double c = mb->khg[e] * sqrt(mb->mscale[e]);
         for (int r = 0; r < 3; r++) {
@@ -742,6 +751,7 @@ ELEMENT_STEP int unstage_nen(pf_form_membrane *mb, pf_xblock *w, int nb, int i, 
     const int nsv = ml->mat->nstatev;
     const double *state1 = w->state1 + i;   /* locals: the stores alias neither */
     double *sv = mb->sv + (size_t)e * mb->nsv;
+    PF_UNROLL(2)
     for (int j = 0; j < nsv; j++)
         sv[j] = state1[j * nb];
     mb->eint[e] = w->eint1[i], mb->einel[e] = w->einel1[i];

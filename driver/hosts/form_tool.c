@@ -91,16 +91,29 @@ static double axis_distance(const double p[3], const double a[3], double lo, dou
  * binary floating point, short of underflow and overflow: hence the bounds
  * on w), nz = w / sd = 1 and nr = -0 / sd = -0, and n = -0 e + a, whose
  * zeros carry the sign of -q (e = q / |q|, |q| > 0). */
+/* die_gap's flat face: 1 and *gap, n there, or 0 where p is not clearly
+ * over it (cc = (radius + fillet)^2 (1 + 1e-9), the bound on the distance
+ * from the axis). */
+static inline __attribute__((always_inline)) int die_flat(const double a[3], double f,
+                                                         double cc, const double p[3],
+                                                         double n[3], double *gap)
+{
+    double zeta = dot3(p, a);
+    double w0 = zeta + f, q[3] = {p[0] - zeta * a[0], p[1] - zeta * a[1], p[2] - zeta * a[2]};
+    if (!(w0 > 1e-100 && w0 < 1e100 && dot3(q, q) > cc))
+        return 0;
+    for (int r = 0; r < 3; r++)
+        n[r] = -0.0 * q[r] + a[r];
+    *gap = w0 - f;
+    return 1;
+}
+
 static double die_gap(const pf_form_tool *t, const double p[3], double n[3])
 {
     const double *a = t->axis, f = t->fillet, c = t->radius + f;
-    double zeta = dot3(p, a), e[3];
-    double w0 = zeta + f, q[3] = {p[0] - zeta * a[0], p[1] - zeta * a[1], p[2] - zeta * a[2]};
-    if (w0 > 1e-100 && w0 < 1e100 && dot3(q, q) > c * c * (1.0 + 1e-9)) {
-        for (int r = 0; r < 3; r++)
-            n[r] = -0.0 * q[r] + a[r];
-        return w0 - f;
-    }
+    double zeta = dot3(p, a), e[3], gap;
+    if (die_flat(a, f, c * c * (1.0 + 1e-9), p, n, &gap))
+        return gap;
     double rho = axis_distance(p, a, zeta, zeta, e);
     double u = rho - (t->radius + f), w = zeta + f; /* Q = {u >= 0, w <= 0} */
     double du = u < 0.0 ? -u : 0.0, dw = w > 0.0 ? w : 0.0, sd, nr, nz;
@@ -139,4 +152,25 @@ double pf_form_tool_gap(const pf_form_tool *t, const double x[3], double n[3])
     }
     n[0] = n[1] = 0.0, n[2] = 1.0;
     return INFINITY;
+}
+
+void pf_form_tool_gaps(const pf_form_tool *t, const double *x, int m, const int *k, double *d,
+                       double *n)
+{
+    if (t->kind != PF_FORM_TOOL_DIE) {
+        for (int i = 0; i < m; i++)
+            d[i] = pf_form_tool_gap(t, x + 3 * k[i], n + 3 * i);
+        return;
+    }
+    /* the die's constants in locals, across the points' stores */
+    const double a[3] = {t->axis[0], t->axis[1], t->axis[2]}, f = t->fillet;
+    const double c = t->radius + f, cc = c * c * (1.0 + 1e-9);
+    const double r0 = t->ref[0], r1 = t->ref[1], r2 = t->ref[2];
+    const double o0 = t->offset[0], o1 = t->offset[1], o2 = t->offset[2];
+    for (int i = 0; i < m; i++) {
+        const double *xi = x + 3 * k[i];
+        double p[3] = {xi[0] - r0 - o0, xi[1] - r1 - o1, xi[2] - r2 - o2};   /* as gap's */
+        if (!die_flat(a, f, cc, p, n + 3 * i, d + i))
+            d[i] = die_gap(t, p, n + 3 * i);
+    }
 }

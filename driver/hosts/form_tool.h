@@ -74,6 +74,12 @@ int pf_form_tool_check(const pf_form_tool *t, char *err, size_t errlen);
  * of the die's opening) n is one of the candidates, chosen reproducibly. */
 double pf_form_tool_gap(const pf_form_tool *t, const double x[3], double n[3]);
 
+/* pf_form_tool_gap of the m points x + 3 k[i] (i < m, x node-major): d[i]
+ * and the normal at n + 3 i, the same bits, with the tool's constants
+ * loaded once (the contact's near nodes, most of them over a die's face). */
+void pf_form_tool_gaps(const pf_form_tool *t, const double *x, int m, const int *k, double *d,
+                       double *n);
+
 /* A unit vector normal to the unit vector a, chosen reproducibly (from the
  * coordinate axis least aligned with a). */
 void pf_form_tool_perpendicular(const double a[3], double e[3]);

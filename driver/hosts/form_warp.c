@@ -58,33 +58,41 @@ void pf_form_warp_kappa(const double dn[8], double kap[2])
 double pf_form_warp_measure(const double xe[4][3], const double gamma[4], const double dn[8],
                             const double kap[2], double s[2], pf_form_warp_geom *g)
 {
-    double (*G)[3] = g->G, *q = g->q, *n = g->n;
-    memset(g->G, 0, sizeof g->G);
-    memset(g->q, 0, sizeof g->q);
-    PF_UNROLL(4)
-    for (int a = 0; a < 4; a++)     /* positions relative to node 0: no cancellation */
+    /* The sums in locals (stores to g would make the compiler reload them),
+     * stored once.  Node 0's terms are (x_0 - x_0) dN = +-0, and +0 + +-0 is
+     * +0: the sums start at node 1, the same bits for finite positions (the
+     * caller's, current_F's, are: it fails on any other). */
+    double G[2][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, q[3] = {0.0, 0.0, 0.0}, n[3];
+    PF_UNROLL(3)
+    for (int a = 1; a < 4; a++)     /* positions relative to node 0: no cancellation */
         PF_UNROLL(3)
         for (int i = 0; i < 3; i++) {
             double xa = xe[a][i] - xe[0][i];
             G[0][i] += xa * dn[2 * a], G[1][i] += xa * dn[2 * a + 1], q[i] += xa * gamma[a];
         }
+    memcpy(g->G, G, sizeof G);
+    memcpy(g->q, q, sizeof q);
     cross(G[0], G[1], n);
     double l = sqrt(dot(n, n));
     s[0] = s[1] = 1.0;
     g->l = l, g->qn = 0.0;
-    if (!(l > 0.0))
+    if (!(l > 0.0)) {
+        memcpy(g->n, n, sizeof n);
         return 0.0;
+    }
     PF_UNROLL(3)
     for (int i = 0; i < 3; i++)
         n[i] /= l;
+    memcpy(g->n, n, sizeof n);
     double qn = dot(q, n);
     g->qn = qn;
     if (qn == 0.0)
         return 0.0;
     PF_UNROLL(2)
     for (int J = 0; J < 2; J++) {
-        g->w[J] = kap[J] * qn * qn, g->C[J] = dot(G[J], G[J]);
-        s[J] = sqrt(1.0 + g->w[J] / g->C[J]);
+        double w = kap[J] * qn * qn, C = dot(G[J], G[J]);
+        g->w[J] = w, g->C[J] = C;
+        s[J] = sqrt(1.0 + w / C);
     }
     return qn;
 }
