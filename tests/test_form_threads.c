@@ -4,7 +4,11 @@
  * and with blocks of 256, 64 and 37 elements, gives the same bits of the
  * positions,
  * reactions, tool forces and energies (the nodal update and the element
- * pass are dealt out to the threads, the sums kept in one order). */
+ * pass are dealt out to the threads, the sums kept in one order).  A stack
+ * of two plies with S4R on their membranes and a user law between them
+ * likewise: with shells (and no dashpot) the nodal update with the shells'
+ * gather and rotations, and the stable increment's rotary inertia and
+ * largest frequencies, are dealt out too. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -16,9 +20,12 @@
 #include <string.h>
 #include <time.h>
 
+#include <plyform/abaqus.h>
+
 #include "driver/cases/form_case.h"
 #include "driver/hosts/form_meet.h"
 #include "tests/support/form.h"
+#include "tests/support/text.h"
 
 #define STEP_TIME 0.002     /* 400 increments: the holder and the die on the blank */
 
@@ -93,6 +100,146 @@ static void test_threads_bits(void **state)
         drop(&l);
     }
     drop(&ref);
+}
+
+/* ---- a stack with shells ---- */
+
+/* Two plies, n1 x n1 and n2 x n2 elements of 2 mm (M3D4R, then S4R on the
+ * same nodes: the S4R of a ply at 5001 + its element's offset), the upper
+ * pressed onto the lower by the free holder and pulled along x, the user
+ * law PF_FRIC between them (fixtures/forming/stack_two_plies.inp, larger
+ * and with shells). */
+static void stack_text(text_buf *b, int n1, int n2)
+{
+    text_put(b, "*BLANK, LENGTH=%d, WIDTH=%d, SIZE=2, NAME=PLY1\n"
+                "*BLANK, LENGTH=%d, WIDTH=%d, SIZE=2, NAME=PLY2, Z=0.3, FIRST NODE=%d, "
+                "FIRST ELEMENT=%d\n", 2 * n1, 2 * n1, 2 * n2, 2 * n2, 1001 + n1 * n1,
+             1001 + n1 * n1);
+    text_put(b, "*MEMBRANE SECTION, ELSET=PLY1, MATERIAL=PF_ISO_PLY\n 0.3\n"
+                "*MEMBRANE SECTION, ELSET=PLY2, MATERIAL=PF_ISO_PLY\n 0.3\n"
+                "*ELEMENT, TYPE=S4R, ELSET=PF_BEND_ELASTIC_UD\n");
+    for (int p = 0, id = 5001; p < 2; p++) {
+        int n = p ? n2 : n1, first = p ? 1001 + n1 * n1 : 1;
+        for (int j = 0; j < n; j++)
+            for (int i = 0; i < n; i++, id++) {
+                int k = first + j * (n + 1) + i;
+                text_put(b, " %d, %d, %d, %d, %d\n", id, k, k + 1, k + n + 2, k + n + 1);
+            }
+    }
+    text_put(b, "*SHELL GENERAL SECTION, ELSET=PF_BEND_ELASTIC_UD, USER, PROPERTIES=8, "
+                "VARIABLES=3\n 0.3\n 0.3, 1., 0., 90., 5., 3., 0., 125.\n"
+                "*MATERIAL, NAME=PF_ISO_PLY\n*DENSITY\n 1.0e-09,\n"
+                "*USER MATERIAL, CONSTANTS=2\n 1000., 0.\n"
+                "*TOOL, NAME=HOLDER, TYPE=PLANE, MASS=1e-4\n 0., 0., 0.45, 0., 0., -1.\n"
+                "*TOOL, NAME=DIE, TYPE=PLANE\n 0., 0., -0.15, 0., 0., 1.\n"
+                "*SURFACE, TYPE=ELEMENT, NAME=LOWER\n PLY1, SPOS\n"
+                "*SURFACE, TYPE=ELEMENT, NAME=UPPER\n PLY2\n"
+                "*SURFACE INTERACTION, NAME=FRIC\n*FRICTION\n 0.3\n"
+                "*CONTACT DAMPING, DEFINITION=CRITICAL DAMPING FRACTION\n 0.3\n"
+                "*SURFACE INTERACTION, NAME=PF_FRIC_PLY, USER, PROPERTIES=7, DEPVAR=8\n"
+                " 1000., 100., 0.2, 0.01, 0.005, 0., 0.\n"
+                "*CONTACT PAIR, INTERACTION=FRIC\n PLY2, HOLDER\n PLY1, DIE\n"
+                "*CONTACT PAIR, INTERACTION=PF_FRIC_PLY\n UPPER, LOWER\n"
+                "*AMPLITUDE, NAME=LOAD\n 0., 0., 0.0005, 1., 0.03, 1.\n"
+                "*AMPLITUDE, NAME=PULL\n 0., 0., 0.0005, 1., 0.03, 1.\n"
+                "*STEP\n*DYNAMIC, EXPLICIT\n , 0.03\n"
+                "*BOUNDARY\n HOLDER, 1, 2\n DIE, 1, 3\n PLY1, 1, 2\n PLY2, 2, 2\n"
+                "*BOUNDARY, TYPE=VELOCITY, AMPLITUDE=PULL\n PLY2, 1, 1, 10.\n"
+                "*CLOAD, AMPLITUDE=LOAD\n HOLDER, 3, -100.\n"
+                "*OUTPUT, HISTORY, NUMBER INTERVAL=10\n*END STEP\n");
+}
+
+#define STACK_TIME 0.0008
+
+typedef struct {
+    last_row l;
+    double *rot, *w;        /* the shells' rotations and angular velocities */
+    const pf_form_shell *sh;
+} stack_row;
+
+static int keep_stack_row(void *ctx, const pf_form_run *r)
+{
+    stack_row *s = ctx;
+    memcpy(s->rot, s->sh->rot, 3 * (size_t)s->l.nn * sizeof(double));
+    memcpy(s->w, s->sh->w, 3 * (size_t)s->l.nn * sizeof(double));
+    return keep_row(&s->l, r);
+}
+
+static void run_stack(int nth, stack_row *s)
+{
+    pf_form_case fc;
+    pf_form_membrane mb;
+    pf_form_shell sh;
+    pf_form_plies *pl = NULL;
+    text_buf b;
+    text_open(&b, 1 << 16);
+    stack_text(&b, 17, 15);
+    form_test_read("stack_shells.inp", b.b, &fc);
+    free(b.b);
+    for (int k = 0; k < fc.npairs; k++)
+        fc.pairs[k].law.user.vuinteraction = vuinteraction_;
+    fc.step.time = STACK_TIME;
+    fc.step.nthreads = nth;
+    form_test_open_shells(&fc, &mb, &sh, 64);
+    /* more than two chunks of nodes and of shell elements (256 and 512) */
+    assert_true(fc.mesh.nnode > 2 * 256);
+    assert_true(sh.nel > 512);
+    char err[1024];
+    int rc = pf_form_plies_open(&pl, &mb, fc.pairs, fc.npairs, err, sizeof err);
+    if (rc)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    memset(s, 0, sizeof *s);
+    s->l.nn = fc.mesh.nnode, s->l.nt = fc.ntools, s->sh = &sh;
+    s->l.x = calloc(3 * (size_t)s->l.nn, sizeof(double));
+    s->l.react = calloc(3 * (size_t)s->l.nn, sizeof(double));
+    s->rot = calloc(3 * (size_t)s->l.nn, sizeof(double));
+    s->w = calloc(3 * (size_t)s->l.nn, sizeof(double));
+    assert_true(s->l.x && s->l.react && s->rot && s->w);
+    pf_form_job job = form_test_job(&fc, &mb, NULL, keep_stack_row, s);
+    job.step.sh = &sh;
+    job.step.pl = pl;
+    form_test_run(&job);
+    s->sh = NULL;
+    pf_form_plies_close(pl);
+    pf_form_shell_close(&sh);
+    pf_form_membrane_close(&mb);
+    pf_form_case_free(&fc);
+}
+
+static void drop_stack(stack_row *s)
+{
+    drop(&s->l);
+    free(s->rot), free(s->w);
+}
+
+static void test_stack_shells_bits(void **state)
+{
+    (void)state;
+    stack_row ref, s;
+    run_stack(1, &ref);
+    size_t n3 = 3 * (size_t)ref.l.nn;
+    double rmax = 0.0;
+    for (size_t q = 0; q < n3; q++)
+        rmax = fmax(rmax, fabs(ref.rot[q]));
+    print_message("%ld increments, ALLWK %.6g, ALLIE %.6g, largest rotation %.3g\n",
+                  ref.l.en.inc, ref.l.en.allwk, ref.l.en.allie, rmax);
+    assert_true(ref.l.en.inc > 100);
+    assert_true(rmax > 0.0);                    /* the shells bend */
+    assert_true(ref.l.en.allwk != 0.0);
+    assert_true(ref.l.tf[0][2] != 0.0);         /* the holder presses */
+    for (int nth = 2; nth <= 3; nth++) {
+        run_stack(nth, &s);
+        assert_int_equal(s.l.rows, ref.l.rows);
+        assert_memory_equal(s.l.x, ref.l.x, n3 * sizeof(double));
+        assert_memory_equal(s.l.react, ref.l.react, n3 * sizeof(double));
+        assert_memory_equal(s.rot, ref.rot, n3 * sizeof(double));
+        assert_memory_equal(s.w, ref.w, n3 * sizeof(double));
+        assert_memory_equal(s.l.tf, ref.l.tf, sizeof ref.l.tf);
+        assert_memory_equal(&s.l.en, &ref.l.en, sizeof ref.l.en);
+        drop_stack(&s);
+    }
+    drop_stack(&ref);
 }
 
 /* The loop over every element's dte that the smallest increment was
@@ -224,6 +371,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_threads_bits),
+        cmocka_unit_test(test_stack_shells_bits),
         cmocka_unit_test(test_stable_from_blocks),
         cmocka_unit_test(test_meeting),
     };

@@ -26,11 +26,17 @@ struct pf_form_run {
     pf_form_tool *tool;     /* current tools (offset updated) */
     double *tool_f;         /* 3 per tool: force of the blank on it */
     double *wterm;          /* 3 per node: the work of its dof's external force this increment */
-    double wk_rot;          /* the shells' rotations' share of that work */
+    double *wrot;           /* 3 per blank node: the same of its shell rotation (reaction moment) */
     pf_form_energy en;
     double t, dt, dt_prev, t_end;
     double t_out;           /* the time the increment lands on when lands */
     int lands;
+    /* With shells or ply pairs the stable increment is worked out on the
+     * threads (stable_pass): the membranes' d_m and its element before,
+     * and next_dt's answer and message from the meeting after. */
+    int split_dt, dm_elem, dt_rc;
+    double d_m;
+    char dt_err[512];
     /* 1: the membrane blocks' minima of dte hold the smallest (they hold
      * every element, and a pass has run since the last mass scaling) */
     int dte_blocks, blocks_all;
@@ -43,6 +49,9 @@ struct pf_form_run {
     /* What is not yet claimed, [lo, hi) packed as lo << 32 | hi (claim):
      * the nodal update's chunks of nodes and the element pass's blocks. */
     _Alignas(64) _Atomic unsigned long long chunks, unclaimed;
+    /* the stable increment's: the shells' nodes' chunks, then the shells'
+     * elements' and the pairs' slave nodes' */
+    _Alignas(64) _Atomic unsigned long long inertia, lams;
     _Alignas(64) int quit;
     /* The workers wait at this gate until every one has started (gate 1),
      * so that when one cannot start the others are told to quit (gate 2)
@@ -56,6 +65,7 @@ struct worker {
     pf_form_run *r;
     pthread_t id;
     int tid, failed_block;
+    double lmax, w2;        /* this thread's largest of the shells' lam, the pairs' w^2 */
     pf_xblock w;
     char err[1024];         /* a shell's message names its section's file:line */
 };
@@ -149,6 +159,7 @@ static void pass_blocks(worker *w)
 
 static void pass_nodes(worker *w);
 static void advance_clock(void *arg);
+static int stable_pass(worker *w);
 
 /* An increment on every thread: the nodes moved (chunks claimed from
  * both ends), the clock advanced, the element pass; the main thread's share
@@ -167,6 +178,8 @@ static void *worker_main(void *arg)
         meet(w, NULL);
         if (w->r->quit)
             return NULL;
+        if (stable_pass(w))
+            continue;   /* the main thread reports it and stops the run */
         pass_nodes(w);
         meet(w, advance_clock);
         pass_blocks(w);
@@ -184,8 +197,14 @@ static void add_work(pf_form_run *r)
     double wk = 0.0;
     for (int q = 0; q < 3 * r->ntot; q++)
         wk += wt[q];
-    if (r->job->step.sh)
-        wk += r->wk_rot;
+    const pf_form_shell *sh = r->job->step.sh;
+    if (sh) {   /* the rotations' share summed apart, then added: as one loop over them */
+        double wr = 0.0;
+        for (int k = 0; k < r->nn; k++)
+            for (int i = 0; sh->on[k] && i < 3; i++)
+                wr += r->wrot[3 * k + i];
+        wk += wr;
+    }
     r->en.allwk += wk;
 }
 
@@ -331,10 +350,10 @@ static int want_mass_scaling(const pf_form_run *r)
 
 /* ---- the increment ---- */
 
-/* The smallest dte from the blocks' minima where they hold it: the
- * element pass worked them out on each block's core, where this loop on
- * one thread would read every dte again while the others wait. */
-static double stable_dt(const pf_form_run *r, int *elem)
+/* The membranes' smallest dte from the blocks' minima where they hold it:
+ * the element pass worked them out on each block's core, where this loop
+ * on one thread would read every dte again while the others wait. */
+static double membrane_dt(const pf_form_run *r, int *elem)
 {
     double d = INFINITY;
     if (r->dte_blocks)
@@ -343,19 +362,15 @@ static double stable_dt(const pf_form_run *r, int *elem)
         for (int e = 0; e < r->mb->nelem; e++)
             if (r->mb->dte[e] < d)
                 d = r->mb->dte[e], *elem = e;
-    if (r->job->step.sh)     /* rotary inertia, then the shells' frequencies added */
-        d = pf_form_shell_stable(r->job->step.sh, r->m, d);
-    if (r->job->step.pl)     /* the user interface laws' own penalties */
-        d = pf_form_plies_stable(r->job->step.pl, r->m, d);
-    return stable_factor(&r->job->step) * d;
+    return d;
 }
 
-/* The increment: stable or the user's, shortened to land on t_out (the
- * step's end).  -1 when the user's increment is above the stable one. */
-static int next_dt(pf_form_run *r, double t_out, char *err, size_t errlen)
+/* The increment from the stable one ds (element e's): stable or the
+ * user's, shortened to land on t_out (the step's end).  -1 when the user's
+ * increment is above the stable one. */
+static int take_dt(pf_form_run *r, double ds, int e, double t_out, char *err, size_t errlen)
 {
-    int e = 0;
-    double dt = r->job->step.dt_fixed, ds = stable_dt(r, &e);
+    double dt = r->job->step.dt_fixed;
     if (dt > ds) {
         snprintf(err, errlen, "increment %ld, t = %g: the fixed time increment %g is above "
                  "the stable increment %g of element %d: the run would blow up",
@@ -370,22 +385,136 @@ static int next_dt(pf_form_run *r, double t_out, char *err, size_t errlen)
     double rest = t_out - r->t, n = ceil(rest / dt * (1.0 - 1e-9));
     dt = n > 1.0 ? rest / n : rest;
     r->dt = dt;
+    r->lands = r->dt == t_out - r->t, r->t_out = t_out;
     return 0;
 }
 
-/* The shells' rotational degrees of freedom, updated as the translations:
- * w^{n+1/2}, the reaction moments and their work. */
-static double move_rotations(pf_form_run *r, double dta, double t0, double t1)
+/* ---- the stable increment with shells or ply pairs, on nth threads ---- */
+
+/* Nodes per chunk of the nodal update and of the shells' rotary inertia.
+ * A node's internal force, velocity, reaction and position (and rotary
+ * inertia) depend on that node alone, and the work of the external forces
+ * is kept per degree of freedom (wterm, wrot the rotations') and summed in
+ * their order by one thread (add_work): the bits are those of one loop
+ * over the nodes for any chunk size and thread count. */
+#define NODE_CHUNK 256
+
+/* Shell elements and slave nodes per chunk of the stable increment's
+ * largest frequencies: each chunk's largest, then each thread's, then the
+ * largest of the threads' (finish_dt), the same for any split. */
+#define LAM_CHUNK 512
+
+/* The items of the frequencies' range: the shells' chunks, then each
+ * pair's. */
+static int lam_items(const pf_form_run *r)
+{
+    const pf_form_shell *sh = r->job->step.sh;
+    const pf_form_plies *pl = r->job->step.pl;
+    int n = sh ? (sh->nel + LAM_CHUNK - 1) / LAM_CHUNK : 0;
+    for (int q = 0; pl && q < pf_form_plies_npairs(pl); q++)
+        n += (pf_form_plies_nslave(pl, q) + LAM_CHUNK - 1) / LAM_CHUNK;
+    return n;
+}
+
+/* Item c of that range into w's largest lam or w^2. */
+static void lam_item(pf_form_run *r, worker *w, int c)
+{
+    const pf_form_shell *sh = r->job->step.sh;
+    const pf_form_plies *pl = r->job->step.pl;
+    int nsh = sh ? (sh->nel + LAM_CHUNK - 1) / LAM_CHUNK : 0;
+    if (c < nsh) {
+        int e1 = (c + 1) * LAM_CHUNK < sh->nel ? (c + 1) * LAM_CHUNK : sh->nel;
+        double l = pf_form_shell_lam(sh, r->m, c * LAM_CHUNK, e1);
+        w->lmax = l > w->lmax ? l : w->lmax;
+        return;
+    }
+    c -= nsh;
+    for (int q = 0;; q++) {
+        int ns = pf_form_plies_nslave(pl, q), nc = (ns + LAM_CHUNK - 1) / LAM_CHUNK;
+        if (c < nc) {
+            int j1 = (c + 1) * LAM_CHUNK < ns ? (c + 1) * LAM_CHUNK : ns;
+            w->w2 = fmax(w->w2, pf_form_plies_omega2(pl, r->m, q, c * LAM_CHUNK, j1));
+            return;
+        }
+        c -= nc;
+    }
+}
+
+/* The last thread at the frequencies' meeting: the largest of the
+ * threads', the shells' bound added to d_m, then the pairs', and the
+ * increment. */
+static void finish_dt(void *arg)
+{
+    pf_form_run *r = arg;
+    double lmax = 0.0, w2 = 0.0, d = r->d_m;
+    for (int i = 0; i < r->nth; i++) {
+        lmax = r->wk[i].lmax > lmax ? r->wk[i].lmax : lmax;
+        w2 = fmax(w2, r->wk[i].w2);
+    }
+    if (r->job->step.sh)     /* rotary inertia, then the shells' frequencies added */
+        d = pf_form_shell_stable(lmax, d);
+    if (r->job->step.pl)     /* the user interface laws' own penalties */
+        d = pf_form_plies_stable(w2, d);
+    r->dt_rc = take_dt(r, stable_factor(&r->job->step) * d, r->dm_elem, r->t_out, r->dt_err,
+                       sizeof r->dt_err);
+}
+
+/* This thread's share of the stable increment (with split_dt): the
+ * shells' rotary inertia by chunks of nodes, then, every node's in, the
+ * largest frequencies by chunks.  -1 when the increment is refused (the
+ * message in dt_err), on every thread. */
+static int stable_pass(worker *w)
+{
+    pf_form_run *r = w->r;
+    pf_form_shell *sh = r->job->step.sh;
+    if (!r->split_dt)
+        return 0;
+    for (int c; sh && (c = claim(&r->inertia, w->tid)) >= 0;) {
+        int k0 = c * NODE_CHUNK, k1 = k0 + NODE_CHUNK < r->nn ? k0 + NODE_CHUNK : r->nn;
+        pf_form_shell_inertia(sh, r->m, r->d_m, k0, k1);
+    }
+    if (sh)
+        meet(w, NULL);
+    w->lmax = w->w2 = 0.0;
+    for (int c; (c = claim(&r->lams, w->tid)) >= 0;)
+        lam_item(r, w, c);
+    meet(w, finish_dt);
+    return r->dt_rc;
+}
+
+/* The increment: next_dt's on one thread without shells or pairs (the
+ * membranes' minima are the blocks'), else the membranes' d_m here and the
+ * rest on the threads (stable_pass, after the workers start). */
+static int next_dt(pf_form_run *r, double t_out, char *err, size_t errlen)
+{
+    int e = 0;
+    double d = membrane_dt(r, &e);
+    if (!r->split_dt)
+        return take_dt(r, stable_factor(&r->job->step) * d, e, t_out, err, errlen);
+    r->d_m = d, r->dm_elem = e, r->t_out = t_out, r->dt_rc = 0;
+    atomic_store(&r->inertia, (unsigned long long)((r->nn + NODE_CHUNK - 1) / NODE_CHUNK));
+    atomic_store(&r->lams, (unsigned long long)lam_items(r));
+    return 0;
+}
+
+/* A viscous section's rotations: the dashpot made implicit through mint
+ * (form_shell.h), one system over the blank. */
+static void rotations_dashpot(pf_form_run *r, double dta, double t0, double t1)
 {
     pf_form_shell *sh = r->job->step.sh;
-    double wk = 0.0;
-    if (sh->drow) {     /* a viscous section: its dashpot implicit, through mint (form_shell.h) */
-        for (int q = 0; q < 3 * r->nn; q++)
-            if (sh->presc[q] >= 0)
-                sh->wbc[q] = dof_velocity(r, &r->job->bc[sh->presc[q]], t0, t1);
-        pf_form_shell_dashpot(sh, dta);
-    }
-    for (int k = 0; k < r->nn; k++)
+    for (int q = 0; q < 3 * r->nn; q++)
+        if (sh->presc[q] >= 0)
+            sh->wbc[q] = dof_velocity(r, &r->job->bc[sh->presc[q]], t0, t1);
+    pf_form_shell_dashpot(sh, dta);
+}
+
+/* The shells' rotational degrees of freedom of the blank's nodes k0 .. k1
+ * - 1, updated as the translations: w^{n+1/2}, the reaction moments and
+ * their work terms (wrot, summed by add_work). */
+static void move_rotations(pf_form_run *r, int k0, int k1, double dta, double t0, double t1)
+{
+    pf_form_shell *sh = r->job->step.sh;
+    for (int k = k0; k < k1; k++)
         for (int i = 0; sh->on[k] && i < 3; i++) {
             int q = 3 * k + i, b = sh->presc[q];
             double wold = sh->w[q], wnew;
@@ -396,22 +525,14 @@ static double move_rotations(pf_form_run *r, double dta, double t0, double t1)
                 wnew = wold - dta * sh->mint[q] / sh->I[k];
                 sh->react[q] = 0.0;
             }
-            wk += sh->react[q] * 0.5 * ((r->en.inc == 0 ? 0.0 : r->dt_prev * wold) +
-                                        r->dt * wnew);
+            r->wrot[q] = sh->react[q] * 0.5 * ((r->en.inc == 0 ? 0.0 : r->dt_prev * wold) +
+                                               r->dt * wnew);
             sh->w[q] = wnew;
             sh->rot[q] += r->dt * wnew;
         }
-    return wk;
 }
 
 /* ---- the nodal update, on nth threads (chunks of nodes claimed from both ends) ---- */
-
-/* Nodes per chunk of the nodal update.  A node's internal force, velocity,
- * reaction and position depend on that node alone, and the work of the
- * external forces is kept per degree of freedom (wterm) and summed in
- * their order by one thread (add_work): the bits are those of one loop over
- * the nodes for any chunk size and thread count. */
-#define NODE_CHUNK 256
 
 /* f_int of the blank's nodes k0 .. k1 - 1 from the last element pass, each
  * node's contributions in element order. */
@@ -467,30 +588,42 @@ static void move_nodes(pf_form_run *r, int k0, int k1)
         }
 }
 
-/* This thread's share of the nodal update.  The first increment has no
- * element forces yet (f_int = 0).  The shells' gather and dashpot span the
- * blank: with shells the main thread moves every node. */
+/* The nodes k0 .. k1 - 1 moved: their forces gathered (the first
+ * increment has no element forces yet: f_int = 0), then their translations
+ * and, with shells, rotations (a viscous section's after its dashpot, with
+ * all of the nodes). */
+static void move_chunk(pf_form_run *r, int k0, int k1)
+{
+    pf_form_shell *sh = r->job->step.sh;
+    const int kb = k1 < r->nn ? k1 : r->nn;    /* the blank's nodes of the chunk */
+    if (r->en.inc > 0) {
+        gather_fint(r, k0, kb);
+        if (sh)
+            pf_form_shell_gather(sh, r->fint, k0, kb);
+    }
+    move_nodes(r, k0, k1);
+    if (sh) {
+        if (sh->drow)
+            rotations_dashpot(r, mid_dt(r), r->t, r->t + r->dt);
+        move_rotations(r, k0, kb, mid_dt(r), r->t, r->t + r->dt);
+    }
+}
+
+/* This thread's share of the nodal update.  A viscous section's dashpot
+ * spans the blank: with one the main thread moves every node. */
 static void pass_nodes(worker *w)
 {
     pf_form_run *r = w->r;
-    pf_form_shell *sh = r->job->step.sh;
-    const int first = r->en.inc == 0, nn = r->nn, ntot = r->ntot;
-    if (sh) {
-        if (w->tid > 0)
-            return;
-        if (!first) {
-            gather_fint(r, 0, nn);
-            pf_form_shell_gather(sh, r->fint);
-        }
-        move_nodes(r, 0, ntot);
-        r->wk_rot = move_rotations(r, mid_dt(r), r->t, r->t + r->dt);
+    const pf_form_shell *sh = r->job->step.sh;
+    const int ntot = r->ntot;
+    if (sh && sh->drow) {
+        if (w->tid == 0)
+            move_chunk(r, 0, ntot);
         return;
     }
     for (int c; (c = claim(&r->chunks, w->tid)) >= 0;) {
         int k0 = c * NODE_CHUNK, k1 = k0 + NODE_CHUNK < ntot ? k0 + NODE_CHUNK : ntot;
-        if (!first)
-            gather_fint(r, k0, k1 < nn ? k1 : nn);
-        move_nodes(r, k0, k1);
+        move_chunk(r, k0, k1);
     }
 }
 
@@ -574,10 +707,13 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
         mass_scale(r), r->dte_blocks = 0;
     if (next_dt(r, t_out, err, errlen))
         return -1;
-    r->lands = r->dt == t_out - r->t, r->t_out = t_out;
     atomic_store(&r->chunks, (unsigned long long)((r->ntot + NODE_CHUNK - 1) / NODE_CHUNK));
     atomic_store(&r->unclaimed, (unsigned long long)all_blocks(r));   /* [0, all) */
     meet(&r->wk[0], NULL);      /* the workers start */
+    if (stable_pass(&r->wk[0])) {
+        snprintf(err, errlen, "%s", r->dt_err);
+        return -1;
+    }
     pass_nodes(&r->wk[0]);
     meet(&r->wk[0], advance_clock);
     if (element_pass(r, err, errlen))
@@ -592,7 +728,8 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
 static int alloc_run(pf_form_run *r)
 {
     size_t n3 = 3 * (size_t)r->ntot + 1;
-    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload, &r->wterm};
+    double **d[] = {&r->x, &r->v, &r->fint, &r->fext, &r->react, &r->fload, &r->wterm,
+                    &r->wrot};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         if (!(*d[i] = calloc(n3, sizeof(double))))
             return -1;
@@ -619,7 +756,7 @@ static int alloc_run(pf_form_run *r)
 static void free_run(pf_form_run *r)
 {
     free(r->x), free(r->v), free(r->fint), free(r->fext), free(r->react), free(r->m);
-    free(r->fload), free(r->wterm);
+    free(r->fload), free(r->wterm), free(r->wrot);
     free(r->half_t), free(r->presc), free(r->slot), free(r->tool), free(r->tool_f);
     for (int k = 0; r->contact && k < r->nt; k++)
         pf_form_contact_close(r->contact[k]);
@@ -733,6 +870,7 @@ int pf_form_explicit_run(const pf_form_job *job, char *err, size_t errlen)
     r.job = job, r.mb = job->mb, r.nn = job->mb->mesh->nnode, r.nt = job->ntools;
     r.ntot = r.nn + r.nt, r.t_end = job->step.time;
     r.nth = job->step.nthreads > 1 ? job->step.nthreads : 1;
+    r.split_dt = job->step.sh || job->step.pl;
     int rc = setup(&r, err, errlen);
     if (rc == 0 && job->step.sh && pf_form_shell_threads(job->step.sh, r.nth)) {
         snprintf(err, errlen, "out of memory for the shells' buffers of %d threads", r.nth);

@@ -844,12 +844,15 @@ int pf_form_plies_apply(pf_form_plies *p, const double *x, const double *v, cons
     return 0;
 }
 
-/* The largest k A / M of pair q's slave nodes: M the two-body mass with
- * the facet of the last apply, or half the node's mass before one. */
-static double pair_omega2(const pair_rt *q, const pf_form_mesh *m, const double *mass)
+/* The largest k A / M of the slave nodes j0 .. j1 - 1 of pair q: M the
+ * two-body mass with the facet of the last apply, or half the node's mass
+ * before one. */
+double pf_form_plies_omega2(const pf_form_plies *p, const double *mass, int qi, int j0, int j1)
 {
+    const pair_rt *q = &p->p[qi];
+    const pf_form_mesh *m = p->m;
     double w2 = 0.0;
-    for (int j = 0; q->kmax > 0.0 && j < q->ns; j++) {
+    for (int j = j0; q->kmax > 0.0 && j < j1; j++) {
         double ms = mass[q->snode[j]], mm = ms;
         if (q->ft_at[j].e >= 0) {
             int e = q->def->me[q->ft_at[j].e];
@@ -862,11 +865,8 @@ static double pair_omega2(const pair_rt *q, const pf_form_mesh *m, const double 
     return w2;
 }
 
-double pf_form_plies_stable(const pf_form_plies *p, const double *mass, double d)
+double pf_form_plies_stable(double w2, double d)
 {
-    double w2 = 0.0;
-    for (int k = 0; k < p->n; k++)
-        w2 = fmax(w2, pair_omega2(&p->p[k], p->m, mass));
     return w2 > 0.0 ? 1.0 / sqrt(1.0 / (d * d) + 0.25 * w2) : d;
 }
 

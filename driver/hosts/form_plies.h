@@ -92,9 +92,12 @@ void pf_form_plies_close(pf_form_plies *p);
 int pf_form_plies_apply(pf_form_plies *p, const double *x, const double *v, const double *mass,
                         double dt, double *f, char *err, size_t errlen);
 
-/* The increment d of the rest of the model combined with the user laws'
- * contact frequencies at the nodes' masses mass. */
-double pf_form_plies_stable(const pf_form_plies *p, const double *mass, double d);
+/* The user laws' largest contact frequency squared at the nodes' masses
+ * mass over pair q's slave nodes j0 .. j1 - 1 (0 when none: a maximum, the
+ * same for any split of the pairs' nodes); then the increment d of the rest
+ * of the model combined with the largest, w2, of all of them. */
+double pf_form_plies_omega2(const pf_form_plies *p, const double *mass, int q, int j0, int j1);
+double pf_form_plies_stable(double w2, double d);
 
 /* Energies since open, summed over the pairs. */
 void pf_form_plies_energies(const pf_form_plies *p, pf_form_contact_energy *e);

@@ -249,13 +249,13 @@ int pf_form_shell_pass(pf_form_shell *sh, const double *x, const double *v, doub
             snprintf(err, errlen, "increment %ld, t = %g: %s", inc, t, msg);
             return -1;
         }
-    pf_form_shell_gather(sh, fint);
+    pf_form_shell_gather(sh, fint, 0, sh->nnode);
     return 0;
 }
 
-void pf_form_shell_gather(pf_form_shell *sh, double *fint)
+void pf_form_shell_gather(pf_form_shell *sh, double *fint, int k0, int k1)
 {
-    for (int k = 0; k < sh->nnode; k++) {
+    for (int k = k0; k < k1; k++) {
         if (!sh->on[k])
             continue;
         double f[6] = {0, 0, 0, 0, 0, 0};

@@ -247,14 +247,21 @@ void pf_form_shell_close(pf_form_shell *sh);
  * carrier's increment holds. */
 void pf_form_shell_set_carried(pf_form_shell *sh);
 
-/* Rotary inertia from the nodal masses m and the translational stable
- * increment d_m, then the combined bound 1 / sqrt(1/d_m^2 + 1/dt_s^2). */
-double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m);
+/* The stable increment in three parts, so that the nodes and the elements
+ * may be split between threads (form_explicit.c): the rotary inertia of
+ * the nodes k0 .. k1 - 1 from the nodal masses m and the translational
+ * stable increment d_m; once every node has its inertia, the largest
+ * frequency squared of the elements e0 .. e1 - 1 (0 when none); from the
+ * largest over all of them, the combined bound 1 / sqrt(1/d_m^2 +
+ * 1/dt_s^2).  The largest is the same for any split (a maximum). */
+void pf_form_shell_inertia(pf_form_shell *sh, const double *m, double d_m, int k0, int k1);
+double pf_form_shell_lam(const pf_form_shell *sh, const double *m, int e0, int e1);
+double pf_form_shell_stable(double lmax, double d_m);
 
 /* All shells at the nodes x with the velocities v (3 per node) and the
  * shell's angular velocities over the increment dt ending at t: their
  * forces added into fint, moments into mint.  -1 naming the element.
- * The blocks then pf_form_shell_gather, on one thread. */
+ * The blocks, then pf_form_shell_gather. */
 int pf_form_shell_pass(pf_form_shell *sh, const double *x, const double *v, double t,
                        double dt, long inc, double *fint, char *err, size_t errlen);
 
@@ -272,9 +279,10 @@ void pf_form_shell_dashpot(pf_form_shell *sh, double dta);
  * and corner forces.  -1 naming the element (no increment in the message). */
 int pf_form_shell_block(pf_form_shell *sh, int k, int tid, const double *x, const double *v,
                         double t, double dt, long inc, char *err, size_t errlen);
-/* The corners' forces into fint (added) and the moments into mint, node by
- * node in a fixed order. */
-void pf_form_shell_gather(pf_form_shell *sh, double *fint);
+/* The corners' forces into fint (added) and the moments into mint of the
+ * nodes k0 .. k1 - 1, each node's corners in a fixed order: a node's sums
+ * depend on it alone, so the nodes may be split between threads. */
+void pf_form_shell_gather(pf_form_shell *sh, double *fint, int k0, int k1);
 
 /* Rotational kinetic energy, section + transverse shear energy, hourglass. */
 void pf_form_shell_energies(const pf_form_shell *sh, double *ke, double *se, double *ae);

@@ -40,19 +40,17 @@ void pf_form_shell_set_carried(pf_form_shell *sh)
 }
 
 /* The rotary inertia: I = max(m t^2 / 12, k d_m^2), k the sum of the
- * node's shells' kr. */
-static void rotary_inertia(pf_form_shell *sh, const double *m, double d_m)
+ * node's shells' kr in element order (the order of its corners' slots ne):
+ * the sum a loop over the elements adding into the nodes makes. */
+void pf_form_shell_inertia(pf_form_shell *sh, const double *m, double d_m, int k0, int k1)
 {
-    const int *conn = sh->def->conn;
-    for (int k = 0; k < sh->nnode; k++)
-        sh->I[k] = 0.0;
-    for (int e = 0; e < sh->nel; e++)
-        for (int a = 0; a < 4; a++)
-            sh->I[conn[4 * e + a]] += sh->kr[e];
     double dm2 = isfinite(d_m) ? d_m * d_m : 0.0;
-    for (int k = 0; k < sh->nnode; k++)
-        if (sh->on[k])
-            sh->I[k] = fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, sh->I[k] * dm2);
+    for (int k = k0; k < k1; k++) {
+        double s = 0.0;
+        for (int j = sh->ne_start[k]; j < sh->ne_start[k + 1]; j++)
+            s += sh->kr[sh->ne[j] / 24];
+        sh->I[k] = sh->on[k] ? fmax(m[k] * sh->tn[k] * sh->tn[k] / 12.0, s * dm2) : s;
+    }
 }
 
 /* Why the largest lam and one square root: 2 / sqrt(lam), each operation
@@ -60,12 +58,11 @@ static void rotary_inertia(pf_form_shell *sh, const double *m, double d_m)
  * at the largest lam to the bit, without a root and a division for each.
  * The least masses and inertias compare by < (the masses and inertias are
  * > 0 and finite: the comparison is fmin's, without the call). */
-double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m)
+double pf_form_shell_lam(const pf_form_shell *sh, const double *m, int e0, int e1)
 {
     const int *conn = sh->def->conn;
-    rotary_inertia(sh, m, d_m);
     double lmax = 0.0;
-    for (int e = 0; e < sh->nel; e++) {
+    for (int e = e0; e < e1; e++) {
         const int *c = conn + 4 * e;
         double mmin = m[c[0]], imin = sh->I[c[0]];
         for (int a = 1; a < 4; a++) {
@@ -75,6 +72,11 @@ double pf_form_shell_stable(pf_form_shell *sh, const double *m, double d_m)
         double lam = sh->kt[e] / mmin + sh->kr[e] / imin;
         lmax = lam > lmax ? lam : lmax;
     }
+    return lmax;
+}
+
+double pf_form_shell_stable(double lmax, double d_m)
+{
     double ds = lmax > 0.0 ? 2.0 / sqrt(lmax) : INFINITY;
     if (!isfinite(d_m))
         return ds;

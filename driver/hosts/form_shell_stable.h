@@ -1,8 +1,8 @@
 /* The stable increment of the forming host's S4R (form_shell.h, "Stable
  * increment" and "Rotary inertia"): each element's trace bounds of its
  * translational and rotational stiffness, kt and kr, kept up to date by the
- * pass, from which the time loop's pf_form_shell_stable takes the rotary
- * inertia and the shells' bound.  Private to the shell's files
+ * pass, from which the time loop takes the rotary inertia and the shells'
+ * bound (pf_form_shell_inertia, pf_form_shell_lam, pf_form_shell_stable).  Private to the shell's files
  * (form_shell*.c); the public calls are in form_shell.h.
  *
  * Why the pass keeps kt and kr rather than the stable call working them
