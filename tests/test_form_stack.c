@@ -665,9 +665,11 @@ static void test_round_the_rim(void **state)
 }
 
 /* A mesh blown up: a corner of the master ply, then a node of the slave,
- * not at a finite position.  Refused naming the element / node, where a NaN
- * corner sent the facets' hash into (long) NaN cell ranges, loops of about
- * 2^64 cells and past a facet's CELLS buckets. */
+ * not at a finite position.  Refused naming the element / node, where the
+ * boxes passed a NaN corner over (the facet then searched with NaN shapes,
+ * its contact lost without a word) and an all-NaN box sent the facets' hash
+ * into (long) NaN cell ranges, loops of about 2^64 cells, past a facet's
+ * CELLS buckets. */
 static void test_not_finite(void **state)
 {
     (void)state;
