@@ -404,15 +404,26 @@ static int take_dt(pf_form_run *r, double ds, int e, double t_out, char *err, si
  * largest of the threads' (finish_dt), the same for any split. */
 #define LAM_CHUNK 512
 
+/* The chunks of size items that n items make, and where chunk c ends. */
+static int nchunks(int n, int size)
+{
+    return (n + size - 1) / size;
+}
+
+static int chunk_end(int c, int size, int n)
+{
+    return (c + 1) * size < n ? (c + 1) * size : n;
+}
+
 /* The items of the frequencies' range: the shells' chunks, then each
  * pair's. */
 static int lam_items(const pf_form_run *r)
 {
     const pf_form_shell *sh = r->job->step.sh;
     const pf_form_plies *pl = r->job->step.pl;
-    int n = sh ? (sh->nel + LAM_CHUNK - 1) / LAM_CHUNK : 0;
+    int n = sh ? nchunks(sh->nel, LAM_CHUNK) : 0;
     for (int q = 0; pl && q < pf_form_plies_npairs(pl); q++)
-        n += (pf_form_plies_nslave(pl, q) + LAM_CHUNK - 1) / LAM_CHUNK;
+        n += nchunks(pf_form_plies_nslave(pl, q), LAM_CHUNK);
     return n;
 }
 
@@ -421,18 +432,18 @@ static void lam_item(pf_form_run *r, worker *w, int c)
 {
     const pf_form_shell *sh = r->job->step.sh;
     const pf_form_plies *pl = r->job->step.pl;
-    int nsh = sh ? (sh->nel + LAM_CHUNK - 1) / LAM_CHUNK : 0;
+    int nsh = sh ? nchunks(sh->nel, LAM_CHUNK) : 0;
     if (c < nsh) {
-        int e1 = (c + 1) * LAM_CHUNK < sh->nel ? (c + 1) * LAM_CHUNK : sh->nel;
+        int e1 = chunk_end(c, LAM_CHUNK, sh->nel);
         double l = pf_form_shell_lam(sh, r->m, c * LAM_CHUNK, e1);
         w->lmax = l > w->lmax ? l : w->lmax;
         return;
     }
     c -= nsh;
     for (int q = 0;; q++) {
-        int ns = pf_form_plies_nslave(pl, q), nc = (ns + LAM_CHUNK - 1) / LAM_CHUNK;
+        int ns = pf_form_plies_nslave(pl, q), nc = nchunks(ns, LAM_CHUNK);
         if (c < nc) {
-            int j1 = (c + 1) * LAM_CHUNK < ns ? (c + 1) * LAM_CHUNK : ns;
+            int j1 = chunk_end(c, LAM_CHUNK, ns);
             w->w2 = fmax(w->w2, pf_form_plies_omega2(pl, r->m, q, c * LAM_CHUNK, j1));
             return;
         }
@@ -470,8 +481,8 @@ static int stable_pass(worker *w)
     if (!r->split_dt)
         return 0;
     for (int c; sh && (c = claim(&r->inertia, w->tid)) >= 0;) {
-        int k0 = c * NODE_CHUNK, k1 = k0 + NODE_CHUNK < r->nn ? k0 + NODE_CHUNK : r->nn;
-        pf_form_shell_inertia(sh, r->m, r->d_m, k0, k1);
+        int k1 = chunk_end(c, NODE_CHUNK, r->nn);
+        pf_form_shell_inertia(sh, r->m, r->d_m, c * NODE_CHUNK, k1);
     }
     if (sh)
         meet(w, NULL);
@@ -492,7 +503,7 @@ static int next_dt(pf_form_run *r, double t_out, char *err, size_t errlen)
     if (!r->split_dt)
         return take_dt(r, stable_factor(&r->job->step) * d, e, t_out, err, errlen);
     r->d_m = d, r->dm_elem = e, r->t_out = t_out, r->dt_rc = 0;
-    atomic_store(&r->inertia, (unsigned long long)((r->nn + NODE_CHUNK - 1) / NODE_CHUNK));
+    atomic_store(&r->inertia, (unsigned long long)nchunks(r->nn, NODE_CHUNK));
     atomic_store(&r->lams, (unsigned long long)lam_items(r));
     return 0;
 }
@@ -622,8 +633,7 @@ static void pass_nodes(worker *w)
         return;
     }
     for (int c; (c = claim(&r->chunks, w->tid)) >= 0;) {
-        int k0 = c * NODE_CHUNK, k1 = k0 + NODE_CHUNK < ntot ? k0 + NODE_CHUNK : ntot;
-        move_chunk(r, k0, k1);
+        move_chunk(r, c * NODE_CHUNK, chunk_end(c, NODE_CHUNK, ntot));
     }
 }
 
@@ -707,7 +717,7 @@ static int increment(pf_form_run *r, double t_out, char *err, size_t errlen)
         mass_scale(r), r->dte_blocks = 0;
     if (next_dt(r, t_out, err, errlen))
         return -1;
-    atomic_store(&r->chunks, (unsigned long long)((r->ntot + NODE_CHUNK - 1) / NODE_CHUNK));
+    atomic_store(&r->chunks, (unsigned long long)nchunks(r->ntot, NODE_CHUNK));
     atomic_store(&r->unclaimed, (unsigned long long)all_blocks(r));   /* [0, all) */
     meet(&r->wk[0], NULL);      /* the workers start */
     if (stable_pass(&r->wk[0])) {
